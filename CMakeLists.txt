@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(glance VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every executable lands in build/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(GLANCE_BUILD_UI "Build the renderer, the FLTK viewer and offscreen rendering" ON)
+option(GLANCE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GLANCE_BUILD_BENCH "Build glance-bench (Google Benchmark)" ON)
+option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+find_package(glm REQUIRED)
+
+# Warnings are errors on our own targets only.
+add_library(glance_warnings INTERFACE)
+target_compile_options(glance_warnings INTERFACE -Wall -Wextra -Werror)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string operator+
+# (GCC bug 105329); the warning says nothing about our code there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(glance_warnings INTERFACE -Wno-restrict)
+endif()
+if(GLANCE_SANITIZE)
+  target_compile_options(glance_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(glance_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+if(GLANCE_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+add_subdirectory(assets)
+
+if(GLANCE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,48 @@
+// glance-cli: Glance's core, headless. Dispatches to one command per file.
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"inspect", glance::cli::run_inspect, "bones, dofs, units, frames and channel ranges"},
+    {"fk", glance::cli::run_fk, "forward kinematics: bone end positions as CSV"},
+    {"augment", glance::cli::run_augment, "add head and eye gaze to a clip"},
+#ifdef GLANCE_HAVE_RENDER
+    {"render", glance::cli::run_render, "render frames to PNG offscreen (OSMesa)"},
+#endif
+};
+
+void usage(FILE* out) {
+  std::fprintf(out, "usage: glance-cli COMMAND [options]   (glance-cli COMMAND --help)\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-9s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    usage(stdout);
+    return 0;
+  }
+  for (const Command& c : kCommands)
+    if (cmd == c.name) return c.run(argc, argv);
+  std::fprintf(stderr, "glance-cli: unknown command '%s'\n", cmd.c_str());
+  usage(stderr);
+  return 2;
+}

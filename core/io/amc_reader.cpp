@@ -1,0 +1,232 @@
+#include "core/io/amc_reader.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string_view>
+#include <unordered_map>
+
+#include "core/io/file_io.h"
+#include "core/io/number_parse.h"
+#include "core/io/text_lines.h"
+
+namespace glance {
+
+namespace {
+
+[[noreturn]] void fail(int line, std::string message) { throw ParseFailure{line, std::move(message)}; }
+
+std::string quoted(std::string_view t) {
+  std::string s = "'";
+  s += clip_token(t);
+  if (t.size() > 40) s += "...";
+  return s + "'";
+}
+
+bool is_int_token(std::string_view t) {
+  std::size_t i = (!t.empty() && (t[0] == '-' || t[0] == '+')) ? 1 : 0;
+  if (i == t.size()) return false;
+  for (; i < t.size(); ++i)
+    if (static_cast<unsigned>(t[i] - '0') >= 10u) return false;
+  return true;
+}
+
+class AmcParser {
+ public:
+  AmcParser(Motion& m, const Skeleton& s) : m_(m), s_(s) {
+    m_.channel_count = s.channel_count();
+    for (int b = 0; b < s.bone_count(); ++b) by_name_.emplace(s.name(b), b);
+    predicted_next_.assign(s.bone_count(), -1);
+    seen_.assign(s.bone_count(), -1);
+    missing_.assign(s.bone_count(), 0);
+    first_missing_.assign(s.bone_count(), 0);
+    m_.angle_unit = s.asf_angle_unit();
+  }
+
+  void run() {
+    const std::string& text = m_.source;
+    if (text.size() >= (std::size_t{1} << 32)) fail(0, "file too large (over 4 GiB)");
+    if (text.find('\0') != std::string::npos) {
+      // Name the line the binary data sits on.
+      std::size_t z = text.find('\0');
+      int ln = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(z), '\n'));
+      fail(ln, "binary data (expected AMC text)");
+    }
+    LineReader reader(text);
+    m_.lines.reserve(text.size() / 24 + 16);
+    std::string_view line;
+    bool first_line = true;
+    int prev_bone = -1;
+    while (reader.next(line)) {
+      int ln = reader.line_number();
+      AmcLine rec{static_cast<std::uint32_t>(reader.line_begin()), static_cast<std::uint32_t>(reader.line_end()),
+                  static_cast<std::uint32_t>(reader.next_begin()), -1, -1};
+      if (first_line) {
+        first_line = false;
+        if (reader.next_begin() > reader.line_end())
+          m_.line_ending = text.substr(reader.line_end(), reader.next_begin() - reader.line_end());
+      }
+      std::string_view rest = line;
+      std::string_view tok = next_token(rest);
+      if (tok.empty() || tok[0] == '#') {
+        m_.lines.push_back(rec);
+        continue;
+      }
+      if (tok[0] == ':') {
+        if (frame_ >= 0) fail(ln, "header keyword " + quoted(tok) + " after the first frame");
+        header(tok, ln);
+        m_.lines.push_back(rec);
+        continue;
+      }
+      if (is_int_token(tok)) {
+        if (!next_token(rest).empty()) fail(ln, "frame number line has extra values (expected just the frame number)");
+        int number;
+        if (!parse_int(tok, number)) fail(ln, "frame number " + quoted(tok) + " out of range");
+        if (frame_ >= 0) finish_frame();
+        start_frame(number, ln);
+        rec.frame = frame_;
+        m_.lines.push_back(rec);
+        prev_bone = -1;
+        continue;
+      }
+      if (frame_ < 0) fail(ln, "bone line " + quoted(tok) + " before the first frame number (expected a frame number)");
+      int bone = lookup(tok, prev_bone);
+      if (bone < 0) fail(ln, "unknown bone " + quoted(tok) + " (not in the skeleton)");
+      if (seen_[bone] == frame_) fail(ln, "bone '" + s_.name(bone) + "' listed twice in frame " + std::to_string(number_));
+      seen_[bone] = frame_;
+      values(bone, rest, ln);
+      rec.frame = frame_;
+      rec.bone = bone;
+      m_.lines.push_back(rec);
+      prev_bone = bone;
+      last_line_ = ln;
+    }
+    if (frame_ < 0) {
+      if (m_.lines.empty() || text.find_first_not_of(" \t\r\n") == std::string::npos)
+        fail(reader.line_number(), "empty file (expected AMC frames)");
+      fail(reader.line_number(), "no frames (expected a frame number after the header)");
+    }
+    bool ends_mid_line = !text.empty() && text.back() != '\n';
+    int before = missing_total_;
+    finish_frame();
+    if (ends_mid_line && missing_total_ > before)
+      fail(reader.line_number(), "file ends in the middle of frame " + std::to_string(number_) + " (truncated?)");
+    for (int b = 0; b < s_.bone_count(); ++b)
+      if (missing_[b] > 0)
+        m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " + std::to_string(missing_[b]) +
+                              " frame(s) (first: frame " + std::to_string(first_missing_[b]) +
+                              "); kept at its neutral value there");
+    m_.original_values = m_.values;
+  }
+
+ private:
+  void header(std::string_view tok, int ln) {
+    if (tok == ":FULLY-SPECIFIED") m_.fully_specified = true;
+    else if (tok == ":DEGREES") m_.angle_unit = AngleUnit::degrees;
+    else if (tok == ":RADIANS") m_.angle_unit = AngleUnit::radians;
+    else if (tok == ":FORCE-ALL-JOINTS-BE-3DOF") m_.force_3dof = true;
+    else
+      fail(ln, "unknown header keyword " + quoted(tok) +
+                   " (expected :FULLY-SPECIFIED :DEGREES :RADIANS :FORCE-ALL-JOINTS-BE-3DOF)");
+  }
+
+  void start_frame(int number, int /*ln*/) {
+    ++frame_;
+    number_ = number;
+    m_.frame_numbers.push_back(number);
+    if (frame_ == 1 && m_.values.capacity() < 4096) {
+      // Estimate the frame count from the first frame's size to avoid regrowing.
+      std::size_t used = m_.lines.back().next;
+      std::size_t per_frame = used > first_frame_begin_ ? used - first_frame_begin_ : 1;
+      std::size_t guess = m_.source.size() / per_frame + 2;
+      m_.values.reserve(guess * static_cast<std::size_t>(m_.channel_count));
+      m_.frame_numbers.reserve(guess);
+    }
+    if (frame_ == 0) first_frame_begin_ = m_.lines.empty() ? 0 : m_.lines.back().next;
+    m_.values.resize(m_.values.size() + static_cast<std::size_t>(m_.channel_count), 0.0);
+  }
+
+  void finish_frame() {
+    for (int b = 0; b < s_.bone_count(); ++b) {
+      if (s_.channels(b).count == 0 || seen_[b] == frame_) continue;
+      if (missing_[b]++ == 0) first_missing_[b] = number_;
+      ++missing_total_;
+    }
+  }
+
+  int lookup(std::string_view tok, int prev) {
+    if (prev >= 0) {
+      int guess = predicted_next_[prev];
+      if (guess >= 0 && s_.name(guess) == tok) return guess;
+    } else if (first_bone_ >= 0 && s_.name(first_bone_) == tok) {
+      return first_bone_;
+    }
+    auto it = by_name_.find(tok);
+    int bone = it == by_name_.end() ? -1 : it->second;
+    if (prev >= 0) predicted_next_[prev] = bone;
+    else first_bone_ = bone;
+    return bone;
+  }
+
+  void values(int bone, std::string_view rest, int ln) {
+    const BoneChannels& ch = s_.channels(bone);
+    double* out = m_.values.data() + static_cast<std::size_t>(frame_) * m_.channel_count + ch.first;
+    int n = 0;
+    int padded = ch.count < 3 ? 3 : ch.count;
+    for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest)) {
+      if (n < ch.count) {
+        if (!parse_double(t, out[n]))
+          fail(ln, "bad value " + quoted(t) + " for " + s_.channel_label(ch.first + n) + " (expected a finite number)");
+      } else {
+        double pad;
+        if (!m_.force_3dof || n >= padded || !parse_double(t, pad)) {
+          // Count the rest for the message.
+          int total = n + 1;
+          while (!next_token(rest).empty()) ++total;
+          fail(ln, count_message(bone, total));
+        }
+      }
+      ++n;
+    }
+    if (n != ch.count && !(m_.force_3dof && n == padded)) fail(ln, count_message(bone, n));
+  }
+
+  std::string count_message(int bone, int got) const {
+    const BoneChannels& ch = s_.channels(bone);
+    std::string dofs;
+    for (Dof d : s_.dofs(bone)) dofs += (dofs.empty() ? "" : " ") + std::string(dof_name(d));
+    std::string expected = std::to_string(ch.count);
+    if (m_.force_3dof && ch.count < 3) expected += " or 3 (padded)";
+    return "bone '" + s_.name(bone) + "' has " + std::to_string(got) + " value(s), expected " + expected +
+           (dofs.empty() ? " (no dofs)" : " (dof " + dofs + ")");
+  }
+
+  Motion& m_;
+  const Skeleton& s_;
+  std::unordered_map<std::string_view, int> by_name_;
+  std::vector<int> predicted_next_, seen_, missing_, first_missing_;
+  int first_bone_ = -1;
+  int frame_ = -1, number_ = 0, missing_total_ = 0, last_line_ = 0;
+  std::size_t first_frame_begin_ = 0;
+};
+
+}  // namespace
+
+Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std::string& file) {
+  Motion m;
+  m.source = std::move(text);
+  try {
+    AmcParser p(m, skeleton);
+    p.run();
+  } catch (const ParseFailure& f) {
+    return Error{file, f.line, f.message};
+  }
+  return m;
+}
+
+Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton) {
+  auto text = read_file(path);
+  if (!text) return text.error();
+  return parse_amc(std::move(*text), skeleton, path);
+}
+
+}  // namespace glance

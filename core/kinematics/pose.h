@@ -1,0 +1,38 @@
+#pragma once
+// Forward kinematics: the world pose of every bone for one frame. Conventions of
+// ../shared/reference/README.md: R = R_parent * C * M * C^-1, end = start + length * R * dir.
+
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/kinematics/skeleton.h"
+
+namespace glance {
+
+// Caller-owned result buffers; sized once with resize(), then reused every frame.
+struct Pose {
+  std::vector<glm::dmat3> rotation;  // world rotation R of each bone
+  std::vector<glm::dvec3> start;     // world start of each bone (root: its position)
+  std::vector<glm::dvec3> end;       // world end (root: its position)
+
+  void resize(int bone_count);
+};
+
+// Computes the pose of every bone from one frame of channel values. `angle_scale` turns a
+// stored angle into radians (Motion::angle_scale()). `pose` must be sized for the skeleton;
+// nothing is allocated.
+void compute_pose(const Skeleton& skeleton, const double* channels, double angle_scale,
+                  Pose& pose);
+
+// Same, for the bones of `chain` only (a root-first list from Skeleton::chain_to); other
+// entries of `pose` are left as they are.
+void compute_chain_pose(const Skeleton& skeleton, const std::vector<int>& chain,
+                        const double* channels, double angle_scale, Pose& pose);
+
+// M: the bone's own rotation from its AMC values, applied in dof order.
+glm::dmat3 bone_motion_rotation(const Skeleton& skeleton, int bone, const double* channels,
+                                double angle_scale);
+
+}  // namespace glance

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data lives beside the project, never inside it.
+get_filename_component(GLANCE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+file(GLOB_RECURSE GLANCE_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(glance_core_tests ${GLANCE_CORE_TEST_SOURCES})
+target_link_libraries(glance_core_tests PRIVATE glance_core glance_warnings GTest::gtest_main)
+target_compile_definitions(glance_core_tests PRIVATE
+  GLANCE_SHARED_DIR="${GLANCE_SHARED_DIR}"
+  GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GLANCE_CLI="$<TARGET_FILE:glance-cli>")
+add_dependencies(glance_core_tests glance-cli)
+gtest_discover_tests(glance_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+if(GLANCE_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+if(GLANCE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,70 @@
+// Parsing and forward kinematics on the long CMU clip (issue 2's speed targets).
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/io/amc_reader.h"
+#include "core/io/asf_reader.h"
+#include "core/io/file_io.h"
+#include "core/kinematics/pose.h"
+
+namespace glance {
+namespace {
+
+const std::string kDir = std::string(GLANCE_SHARED_DIR) + "/mocap/";
+
+struct Clip {
+  Skeleton skeleton;
+  std::string text;
+  Motion motion;
+};
+
+const Clip& clip() {
+  static Clip c = [] {
+    Clip c{*load_asf(kDir + "135-martialArts.asf"), *read_file(kDir + "135_06-martialArts.amc"), {}};
+    c.motion = *parse_amc(c.text, c.skeleton, "135_06");
+    return c;
+  }();
+  return c;
+}
+
+void BM_AmcParse(benchmark::State& state) {
+  const Clip& c = clip();
+  for (auto _ : state) {
+    std::string text = c.text;  // parse_amc takes ownership of its text
+    auto m = parse_amc(std::move(text), c.skeleton, "135_06");
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.text.size()));
+}
+BENCHMARK(BM_AmcParse)->Unit(benchmark::kMillisecond);
+
+void BM_AmcCopyOnly(benchmark::State& state) {
+  const Clip& c = clip();
+  for (auto _ : state) {
+    std::string text = c.text;
+    benchmark::DoNotOptimize(text);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.text.size()));
+}
+BENCHMARK(BM_AmcCopyOnly)->Unit(benchmark::kMillisecond);
+
+void BM_ForwardKinematicsAllBones(benchmark::State& state) {
+  const Clip& c = clip();
+  Pose pose;
+  pose.resize(c.skeleton.bone_count());
+  const double scale = c.motion.angle_scale();
+  int f = 0;
+  for (auto _ : state) {
+    compute_pose(c.skeleton, c.motion.frame(f), scale, pose);
+    benchmark::DoNotOptimize(pose.end.data());
+    if (++f == c.motion.frame_count()) f = 0;
+  }
+  state.SetItemsProcessed(state.iterations());  // items = frames
+  state.counters["bones"] = c.skeleton.bone_count();
+}
+BENCHMARK(BM_ForwardKinematicsAllBones);
+
+}  // namespace
+}  // namespace glance

@@ -1,0 +1,32 @@
+#pragma once
+// Where the real motion capture and reference positions live (../shared, never copied),
+// and which skeleton each clip plays on (../shared/mocap/README.md).
+
+#include <string>
+#include <vector>
+
+namespace glance::test {
+
+inline std::string shared_path(const std::string& rel) { return std::string(GLANCE_SHARED_DIR) + "/" + rel; }
+
+struct Clip {
+  std::string amc;  // file name in mocap/
+  std::string asf;
+  int frames;
+};
+
+inline const std::vector<Clip>& shared_clips() {
+  static const std::vector<Clip> clips = {
+      {"07_05-walk.amc", "07-walk.asf", 517},
+      {"09_06-run.amc", "09-run.asf", 141},
+      {"131_04-dance.amc", "131-dance.asf", 1086},
+      {"135_06-martialArts.amc", "135-martialArts.asf", 3261},
+      {"08_04.amc", "08.asf", 484},
+      {"02_01-crlf.amc", "12-crlf.asf", 343},
+      {"Dance_LinearEuler_15.amc", "131-dance.asf", 1086},
+      {"nonCMU-tabs.amc", "nonCMU-tabs.asf", 300},
+  };
+  return clips;
+}
+
+}  // namespace glance::test
