@@ -1,0 +1,167 @@
+// glance-cli augment: adds the thesis' head and eye gaze to a clip (issue 3).
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "clip_loader.h"
+#include "commands.h"
+#include "core/augment/augment.h"
+#include "core/gaze/gaze_params.h"
+#include "core/io/amc_writer.h"
+#include "core/io/environment_reader.h"
+#include "core/io/environment_track.h"
+#include "core/io/eye_csv_writer.h"
+#include "core/io/file_io.h"
+
+#include <glm/geometric.hpp>
+
+namespace glance::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: glance-cli augment --asf A.asf --amc M.amc [--env E.environment]\n"
+    "                          --out-amc O.amc --out-eyes O.csv [options]\n"
+    "\n"
+    "Adds head and eye gaze toward the objects of an environment file to a clip: the output\n"
+    "AMC differs from the input only on the head bone's lines; the eye CSV has one row per\n"
+    "frame (angles in degrees, yaw positive to the character's left, pitch positive up).\n"
+    "Without --env, or with nothing ever in view, the output AMC equals the input.\n"
+    "\n"
+    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n"
+    "  --k 0.5            fraction of the gaze shift taken by the head, in [0, 1]\n"
+    "  --k1 1 --k2 1 --k3 1   attention weights of size, nearness and speed (eq. 2.1)\n"
+    "  --fov-h 100        field of view, degrees left and right of the head's forward axis\n"
+    "  --fov-v 60         field of view, degrees up and down\n"
+    "  --eye-limit 45     eye yaw and pitch relative to the head are clamped to +-this\n"
+    "  --fps 120          clip frame rate, for object velocities\n"
+    "  --model thesis     gaze model (thesis)\n"
+    "  --head-forward V   override the head's forward axis in its local frame: x,y,z or +z, -x..\n"
+    "  --head-up V        override the head's up axis in its local frame (same forms)\n"
+    "\n"
+    "Outputs are written atomically; an output path equal to an input is refused.\n"
+    "Exit status: 0 done, 1 a write failed, 2 bad usage or bad input.\n";
+
+int usage_error(const std::string& message) {
+  report("augment: " + message);
+  std::fputs("(glance-cli augment --help for usage)\n", stderr);
+  return 2;
+}
+
+// "+x" / "-z" / "x" or "a,b,c" into a non-zero vector.
+bool parse_axis(const std::string& text, glm::dvec3& out) {
+  std::string t = text;
+  double sign = 1.0;
+  if (!t.empty() && (t[0] == '+' || t[0] == '-') && t.size() == 2) {
+    sign = t[0] == '-' ? -1.0 : 1.0;
+    t = t.substr(1);
+  }
+  if (t.size() == 1 &&
+      (t[0] == 'x' || t[0] == 'y' || t[0] == 'z' || t[0] == 'X' || t[0] == 'Y' || t[0] == 'Z')) {
+    out = glm::dvec3(0.0);
+    out[(t[0] | 0x20) - 'x'] = sign;
+    return true;
+  }
+  double v[3];
+  size_t pos = 0;
+  for (int i = 0; i < 3; ++i) {
+    size_t end = text.find(',', pos);
+    if ((i < 2) != (end != std::string::npos)) return false;
+    std::string item = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    try {
+      size_t used = 0;
+      v[i] = std::stod(item, &used);
+      if (used != item.size()) return false;
+    } catch (...) {
+      return false;
+    }
+    pos = end + 1;
+  }
+  out = glm::dvec3(v[0], v[1], v[2]);
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) &&
+         glm::dot(out, out) > 0;
+}
+
+}  // namespace
+
+int run_augment(int argc, char** argv) {
+  Args args({"asf", "amc", "env", "out-amc", "out-eyes", "k", "k1", "k2", "k3", "fov-h", "fov-v",
+             "eye-limit", "fps", "model", "head-forward", "head-up"},
+            {"help"});
+  if (!args.parse(argc, argv, 2)) return usage_error(args.error());
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!args.positional().empty())
+    return usage_error("unexpected argument '" + args.positional().front() + "'");
+  for (const char* required : {"asf", "amc", "out-amc", "out-eyes"})
+    if (!args.get(required)) return usage_error(std::string("needs --") + required);
+
+  GazeParams p;
+  const GazeParams defaults;
+  if (!args.number("k", defaults.k, p.k) || !args.number("k1", defaults.k1, p.k1) ||
+      !args.number("k2", defaults.k2, p.k2) || !args.number("k3", defaults.k3, p.k3) ||
+      !args.number("fov-h", defaults.fov_h, p.fov_h) ||
+      !args.number("fov-v", defaults.fov_v, p.fov_v) ||
+      !args.number("eye-limit", defaults.eye_limit, p.eye_limit) ||
+      !args.number("fps", defaults.fps, p.fps))
+    return usage_error(args.error());
+  const std::string model_name = args.get_or("model", "thesis");
+  auto model = parse_gaze_model(model_name);
+  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis)");
+  p.model = *model;
+  if (auto v = args.get("head-forward"); v && !parse_axis(*v, p.forward_axis))
+    return usage_error("--head-forward: expected x,y,z or +x/-x/+y/-y/+z/-z, got '" + *v + "'");
+  if (auto v = args.get("head-up"); v && !parse_axis(*v, p.up_axis))
+    return usage_error("--head-up: expected x,y,z or +x/-x/+y/-y/+z/-z, got '" + *v + "'");
+  if (std::string bad = validate_params(p); !bad.empty()) return usage_error(bad);
+
+  const std::string asf = *args.get("asf"), amc = *args.get("amc");
+  const std::string out_amc = *args.get("out-amc"), out_eyes = *args.get("out-eyes");
+  const std::string env_path = args.get_or("env", "");
+  std::vector<std::string> inputs = {asf, amc};
+  if (!env_path.empty()) inputs.push_back(env_path);
+  for (const std::string* out : {&out_amc, &out_eyes})
+    for (const std::string& in : inputs)
+      if (same_file(*out, in)) return usage_error("output " + *out + " is an input (" + in + ")");
+  if (same_file(out_amc, out_eyes))
+    return usage_error("--out-amc and --out-eyes are the same file");
+
+  auto skeleton = load_skeleton_or_report(asf);
+  if (!skeleton) return 2;
+  auto motion = load_motion_or_report(amc, *skeleton);
+  if (!motion) return 2;
+  EnvironmentTrack objects = empty_environment_track(motion->frame_count());
+  if (!env_path.empty()) {
+    auto env = load_environment(env_path);
+    if (!env) {
+      report(env.error().str());
+      return 2;
+    }
+    objects = sample_environment(*env, motion->frame_numbers, p.fps);
+  }
+
+  auto track = augment_motion(*skeleton, objects, p, *motion);
+  if (!track) {
+    report("augment: " + track.error().str());
+    return 2;
+  }
+  auto w1 = write_file_atomic(out_amc, format_amc(*motion, *skeleton));
+  if (!w1) {
+    report(w1.error().str());
+    return 1;
+  }
+  auto w2 =
+      write_file_atomic(out_eyes, format_eye_csv(*track, motion->frame_numbers, objects.names));
+  if (!w2) {
+    report(w2.error().str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace glance::cli

@@ -1,0 +1,23 @@
+#pragma once
+// The interface every gaze model implements, so that augment, the viewer and the benchmark run
+// any model the same way. A solver belongs to one character (skeleton + head frame) and may keep
+// state between frames (the thesis model keeps none; a "natural" model with saccades and head
+// lag would); frames must then be stepped in order after reset().
+
+#include "core/gaze/gaze_frame.h"
+#include "core/io/environment.h"
+
+namespace glance {
+
+class GazeSolver {
+ public:
+  virtual ~GazeSolver() = default;
+  // Forgets any state carried between frames (call before frame 0 or after a jump).
+  virtual void reset() = 0;
+  // Runs the model on one frame. `channels` holds the frame's captured AMC values; the solver
+  // rewrites the head bone's rotation channels in place and leaves every other value alone.
+  // Allocates nothing.
+  virtual void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) = 0;
+};
+
+}  // namespace glance

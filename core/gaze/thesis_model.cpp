@@ -1,0 +1,148 @@
+#include "core/gaze/thesis_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "core/gaze/dof_rotation.h"
+
+namespace glance {
+
+namespace {
+
+double wrap_pi(double a) {
+  if (a > M_PI) return a - 2.0 * M_PI;
+  if (a <= -M_PI) return a + 2.0 * M_PI;
+  return a;
+}
+
+// Yaw and pitch of a local direction: azimuth about up (toward left positive), elevation.
+void yaw_pitch(const HeadFrame& h, const glm::dvec3& d, double& yaw, double& pitch) {
+  const double l = glm::dot(d, h.left), u = glm::dot(d, h.up), f = glm::dot(d, h.forward);
+  yaw = std::atan2(l, f);
+  pitch = std::atan2(u, std::sqrt(l * l + f * f));
+}
+
+}  // namespace
+
+void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h, double& theta_v) {
+  const glm::dvec3& e = h.eye_mid_offset;
+  const double tl = glm::dot(t, h.left), tu = glm::dot(t, h.up), tf = glm::dot(t, h.forward);
+  const double el = glm::dot(e, h.left), eu = glm::dot(e, h.up), ef = glm::dot(e, h.forward);
+  // After the turn Q the eye midpoint is Q e and the target must lie on its forward ray:
+  // Q^T t = (el, eu, ef + s) in (left, up, forward) with s > 0. |Q^T t| = |t| gives the
+  // forward component sp; the pitch sets the up component, then the yaw the azimuth.
+  const double r2 = glm::dot(t, t) - el * el;
+  const double sp2 = r2 - eu * eu;
+  if (sp2 <= ef * ef || sp2 <= 0.0) {
+    yaw_pitch(h, t - e, theta_h, theta_v);
+    return;
+  }
+  const double sp = std::sqrt(sp2);
+  const double r = std::sqrt(r2);
+  const double phi = std::atan2(eu, sp);
+  theta_v = std::asin(std::clamp(tu / r, -1.0, 1.0)) - phi;
+  const double fp = std::sqrt(std::max(r2 - tu * tu, 0.0));
+  theta_h = wrap_pi(std::atan2(tl, tf) - std::atan2(el, fp));
+}
+
+glm::dmat3 head_turn(const HeadFrame& h, double yaw, double pitch) {
+  const glm::dmat3 basis(h.left, h.up, h.forward);  // columns
+  const glm::dmat3 q = rotation_about_axis(1, yaw) * rotation_about_axis(0, -pitch);
+  return basis * q * glm::transpose(basis);
+}
+
+ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
+                           const GazeParams& params, double angle_scale)
+    : skeleton_(skeleton),
+      head_(head),
+      params_(params),
+      attention_(make_attention_settings(params, head.length)),
+      angle_scale_(angle_scale),
+      eye_limit_(params.eye_limit * M_PI / 180.0) {
+  const BoneChannels& bc = skeleton.channels(head.bone);
+  exact_dofs_ = bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
+                bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
+  pose_.resize(skeleton.bone_count());
+}
+
+void ThesisSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {
+  const int hb = head_.bone;
+  compute_chain_pose(skeleton_, head_.chain, channels, angle_scale_, pose_);
+  const glm::dmat3 r = pose_.rotation[hb];
+  const glm::dvec3 pivot = pose_.start[hb];
+  const glm::dvec3 mid = pivot + r * head_.eye_mid_offset;
+  const int target = choose_target(attention_, head_, r, mid, objects);
+
+  out.target = target;
+  out.head_yaw = 0.0;
+  out.head_pitch = 0.0;
+  if (target < 0) {
+    out.state = GazeState::idle;
+    const glm::dvec3 fwd = r * head_.forward;
+    out.fix = mid + fwd * (params_.idle_distance * head_.length);
+    for (int e = 0; e < 2; ++e) {
+      out.eye_yaw[e] = 0.0;
+      out.eye_pitch[e] = 0.0;
+      out.eye_centre[e] = pivot + r * head_.eye_offset[e];
+      out.eye_dir[e] = fwd;
+    }
+    return;
+  }
+
+  out.state = GazeState::fixated;
+  const glm::dvec3 goal = objects.position[target];
+  out.fix = goal;
+  double theta_h = 0.0, theta_v = 0.0;
+  thesis_head_angles(head_, glm::transpose(r) * (goal - pivot), theta_h, theta_v);
+  const double yaw = params_.k * theta_h, pitch = params_.k * theta_v;
+  out.head_yaw = yaw;
+  out.head_pitch = pitch;
+
+  glm::dmat3 turned = r;
+  if (yaw != 0.0 || pitch != 0.0) {
+    const glm::dmat3 q = head_turn(head_, yaw, pitch);
+    const glm::dmat3& c = skeleton_.axis(hb);
+    const glm::dmat3& cinv = skeleton_.axis_inverse(hb);
+    const glm::dmat3 m = bone_motion_rotation(skeleton_, hb, channels, angle_scale_);
+    write_bone_rotation(skeleton_, hb, m * cinv * q * c, angle_scale_, channels);
+    if (exact_dofs_) {
+      turned = r * q;
+    } else {  // best effort: the head as its dofs could take it
+      const glm::dmat3 m2 = bone_motion_rotation(skeleton_, hb, channels, angle_scale_);
+      turned = pose_.rotation[skeleton_.parent(hb)] * c * m2 * cinv;
+    }
+  }
+
+  const glm::dmat3 to_local = glm::transpose(turned);
+  for (int e = 0; e < 2; ++e) {
+    const glm::dvec3 centre = pivot + turned * head_.eye_offset[e];
+    out.eye_centre[e] = centre;
+    const glm::dvec3 d = to_local * (goal - centre);
+    const double len = glm::length(d);
+    if (!(len > 0.0)) {
+      out.eye_yaw[e] = out.eye_pitch[e] = 0.0;
+      out.eye_dir[e] = turned * head_.forward;
+      continue;
+    }
+    double ey, ep;
+    yaw_pitch(head_, d, ey, ep);
+    const double cy = std::clamp(ey, -eye_limit_, eye_limit_);
+    const double cp = std::clamp(ep, -eye_limit_, eye_limit_);
+    out.eye_yaw[e] = cy;
+    out.eye_pitch[e] = cp;
+    glm::dvec3 local;
+    if (cy == ey && cp == ep) {
+      local = d / len;
+    } else {
+      const double cosp = std::cos(cp);
+      local = cosp * std::sin(cy) * head_.left + std::sin(cp) * head_.up +
+              cosp * std::cos(cy) * head_.forward;
+    }
+    out.eye_dir[e] = turned * local;
+  }
+}
+
+}  // namespace glance

@@ -1,0 +1,68 @@
+#pragma once
+// The thesis' gaze model (chapters 2-3), frame by frame and without state:
+// 1. head frame by forward kinematics of the root-to-head chain (eq. 3.1);
+// 2. attention: the heaviest object in view (eq. 2.1), none -> idle;
+// 3. head (eq. 3.2): thetaH (yaw about the head's up axis) and thetaV (pitch about the turned
+//    left axis) are the angles that turn the forward axis, through the turned eye midpoint, onto
+//    the target -- the direction from the eye midpoint to the target in the head's local frame,
+//    corrected for the eye midpoint moving as the head turns about its joint (without that
+//    correction k = 1 would miss the target by a parallax of a few degrees on near objects).
+//    The head turns by k*thetaH then k*thetaV on top of the captured rotation, without roll:
+//    R' = R * Rot(up, k*thetaH) * Rot(left, -k*thetaV), written into the head's own dofs
+//    (M' = M * C^-1 * Q * C, see dof_rotation.h). When the target lies inside the sphere the
+//    eyes sweep about the joint, the plain direction from the eye midpoint is used instead.
+// 4. eyes, from the turned head: each eye's yaw and pitch to the target relative to the head,
+//    clamped to +-eye_limit.
+// Idle: head untouched, both eyes straight ahead (yaw = pitch = 0), the fixation point
+// idle_distance head lengths ahead of the eye midpoint along the head's forward axis.
+// Dof limits of the head are not applied (the thesis does not mention them).
+
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+
+#include "core/gaze/attention.h"
+#include "core/gaze/gaze_params.h"
+#include "core/gaze/gaze_solver.h"
+#include "core/gaze/head_frame.h"
+#include "core/kinematics/pose.h"
+#include "core/kinematics/skeleton.h"
+
+namespace glance {
+
+// The head's turn toward `target_local` (target minus the head bone's start, in the head's local
+// frame) for eye midpoint `eye_mid` (local, from the head bone's start): thetaH, thetaV in
+// radians, as described above.
+void thesis_head_angles(const HeadFrame& head, const glm::dvec3& target_local, double& theta_h,
+                        double& theta_v);
+
+// Q = Rot(up, yaw) * Rot(left, -pitch) in the head's local frame: yaw toward the left, then
+// pitch upward about the turned left axis.
+glm::dmat3 head_turn(const HeadFrame& head, double yaw, double pitch);
+
+class ThesisSolver final : public GazeSolver {
+ public:
+  // Keeps references to `skeleton` and `head` (they must outlive the solver) and sizes its
+  // buffers; `angle_scale` is the clip's radians per stored angle (Motion::angle_scale()).
+  // `params` must have passed validate_params().
+  ThesisSolver(const Skeleton& skeleton, const HeadFrame& head, const GazeParams& params,
+               double angle_scale);
+
+  void reset() override {}
+  void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) override;
+
+  // The pose of the head chain computed by the last step() (before the head was turned).
+  const Pose& pose() const { return pose_; }
+
+ private:
+  const Skeleton& skeleton_;
+  const HeadFrame& head_;
+  GazeParams params_;
+  AttentionSettings attention_;
+  double angle_scale_;
+  double eye_limit_;  // radians
+  bool exact_dofs_;   // three rotation dofs about distinct axes: R' = R * Q exactly
+  Pose pose_;
+};
+
+}  // namespace glance

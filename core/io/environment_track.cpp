@@ -1,0 +1,67 @@
+#include "core/io/environment_track.h"
+
+#include <algorithm>
+
+namespace glance {
+
+EnvironmentTrack empty_environment_track(int frame_count) {
+  EnvironmentTrack t;
+  t.frame_count = frame_count;
+  return t;
+}
+
+EnvironmentTrack sample_environment(const Environment& env, const std::vector<int>& frame_numbers,
+                                    double fps) {
+  EnvironmentTrack t;
+  const int nf = static_cast<int>(frame_numbers.size());
+  const int no = static_cast<int>(env.objects.size());
+  t.object_count = no;
+  t.frame_count = nf;
+  const size_t cells = static_cast<size_t>(nf) * static_cast<size_t>(no);
+  t.position.assign(cells, glm::dvec3(0.0));
+  t.radius.assign(cells, 0.0);
+  t.velocity.assign(cells, glm::dvec3(0.0));
+  t.present.assign(cells, 0);
+  for (int o = 0; o < no; ++o) {
+    const EnvironmentObject& obj = env.objects[o];
+    t.names.push_back(obj.name);
+    const auto& keys = obj.keys;
+    if (keys.empty()) continue;
+    for (int f = 0; f < nf; ++f) {
+      const int num = frame_numbers[f];
+      if (num < keys.front().frame || num > keys.back().frame) continue;
+      // First key at or after `num`.
+      auto it = std::lower_bound(keys.begin(), keys.end(), num,
+                                 [](const EnvironmentKey& k, int n) { return k.frame < n; });
+      const size_t at = static_cast<size_t>(f) * no + o;
+      if (it->frame == num) {
+        t.position[at] = it->position;
+        t.radius[at] = it->radius;
+      } else {
+        const EnvironmentKey& b = *it;
+        const EnvironmentKey& a = *(it - 1);
+        const double s = double(num - a.frame) / double(b.frame - a.frame);
+        t.position[at] = a.position + s * (b.position - a.position);
+        t.radius[at] = a.radius + s * (b.radius - a.radius);
+      }
+      t.present[at] = 1;
+    }
+    // Velocity over the clip frames where the object is present.
+    for (int f = 0; f < nf; ++f) {
+      const size_t at = static_cast<size_t>(f) * no + o;
+      if (!t.present[at]) continue;
+      const bool prev = f > 0 && t.present[at - no];
+      const bool next = f + 1 < nf && t.present[at + no];
+      const int f0 = prev ? f - 1 : f;
+      const int f1 = next ? f + 1 : f;
+      const int dn = frame_numbers[f1] - frame_numbers[f0];
+      if (f0 == f1 || dn == 0) continue;
+      const glm::dvec3 dp = t.position[static_cast<size_t>(f1) * no + o] -
+                            t.position[static_cast<size_t>(f0) * no + o];
+      t.velocity[at] = dp * (fps / double(dn));
+    }
+  }
+  return t;
+}
+
+}  // namespace glance

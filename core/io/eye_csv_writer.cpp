@@ -1,0 +1,81 @@
+#include "core/io/eye_csv_writer.h"
+
+#include <charconv>
+#include <cmath>
+#include <string_view>
+
+namespace glance {
+
+const char* const kEyeCsvHeader =
+    "frame,state,target,fix_x,fix_y,fix_z,head_yaw,head_pitch,l_yaw,l_pitch,r_yaw,r_pitch,"
+    "l_x,l_y,l_z,l_dx,l_dy,l_dz,r_x,r_y,r_z,r_dx,r_dy,r_dz";
+
+namespace {
+
+void put_number(std::string& out, double v) {
+  if (std::abs(v) < 5e-7) v = 0.0;  // no "-0.000000"
+  char buf[64];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
+  out.push_back(',');
+  std::string_view text(buf, ec == std::errc() ? p - buf : 0);
+  if (text == "-0.000000") text = "0.000000";
+  if (ec == std::errc())
+    out.append(text);
+  else
+    out.append("nan");
+}
+
+void put_vec(std::string& out, const glm::dvec3& v) {
+  put_number(out, v.x);
+  put_number(out, v.y);
+  put_number(out, v.z);
+}
+
+void put_name(std::string& out, const std::string& name) {
+  if (name.find_first_of(",\"\r\n") == std::string::npos) {
+    out += name;
+    return;
+  }
+  out.push_back('"');
+  for (char c : name) {
+    if (c == '"') out.push_back('"');
+    out.push_back(c);
+  }
+  out.push_back('"');
+}
+
+}  // namespace
+
+std::string format_eye_csv(const GazeTrack& t, const std::vector<int>& frame_numbers,
+                           const std::vector<std::string>& names) {
+  const double deg = 180.0 / M_PI;
+  std::string out;
+  out.reserve(64 + static_cast<size_t>(t.frame_count) * 300);
+  out += kEyeCsvHeader;
+  out.push_back('\n');
+  for (int f = 0; f < t.frame_count; ++f) {
+    out += std::to_string(f < static_cast<int>(frame_numbers.size()) ? frame_numbers[f] : f);
+    const bool fixated = t.state[f] == GazeState::fixated;
+    out += fixated ? ",fixated," : ",idle,";
+    const int target = t.target[f];
+    if (fixated && target >= 0 && target < static_cast<int>(names.size()))
+      put_name(out, names[target]);
+    else
+      out.push_back('-');
+    put_vec(out, t.fix[f]);
+    put_number(out, t.head_yaw[f] * deg);
+    put_number(out, t.head_pitch[f] * deg);
+    for (int e = 0; e < 2; ++e) {
+      put_number(out, t.eye_yaw[e][f] * deg);
+      put_number(out, t.eye_pitch[e][f] * deg);
+    }
+    for (int e = 0; e < 2; ++e) {
+      put_vec(out, t.eye_centre[e][f]);
+      put_vec(out, t.eye_dir[e][f]);
+    }
+    out.push_back('\n');
+  }
+  return out;
+}
+
+}  // namespace glance

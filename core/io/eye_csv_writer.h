@@ -1,0 +1,26 @@
+#pragma once
+// Writes a GazeTrack as the eye CSV of issue 3: one header line, then one row per clip frame.
+//   frame,state,target,fix_x,fix_y,fix_z,head_yaw,head_pitch,l_yaw,l_pitch,r_yaw,r_pitch,
+//   l_x,l_y,l_z,l_dx,l_dy,l_dz,r_x,r_y,r_z,r_dx,r_dy,r_dz
+// frame: the AMC frame number; state: idle | fixated; target: the object's name or '-';
+// angles in degrees (yaw positive toward the character's left, pitch positive upward);
+// positions in world ASF units; every number fixed-point with 6 decimals ("-0.000000" is
+// written as "0.000000"). Lines end in '\n'. Later models append columns, never reorder these.
+
+#include <string>
+#include <vector>
+
+#include "core/gaze/gaze_track.h"
+
+namespace glance {
+
+// The header line, without its line ending.
+extern const char* const kEyeCsvHeader;
+
+// Formats `track`; `frame_numbers` are the clip's AMC frame numbers (one per track frame) and
+// `names` the environment's object names (indexed by GazeTrack::target). Names holding a comma,
+// quote or line break are quoted as RFC 4180 says.
+std::string format_eye_csv(const GazeTrack& track, const std::vector<int>& frame_numbers,
+                           const std::vector<std::string>& names);
+
+}  // namespace glance
