@@ -1,0 +1,8 @@
+#version 330 core
+// Unlit colour: lines and the grid.
+
+in vec4 v_color;
+
+out vec4 frag_color;
+
+void main() { frag_color = v_color; }

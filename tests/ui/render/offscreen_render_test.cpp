@@ -1,0 +1,309 @@
+// Pixel checks of the renderer under OSMesa: each test places something where the camera
+// matrices say it must appear and reads the pixels there.
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "scene_fixtures.h"
+#include "ui/render/offscreen/offscreen_renderer.h"
+
+namespace glance::render {
+namespace {
+
+using testing::pixel;
+using testing::project;
+using testing::to_bytes;
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 200;
+
+// A camera looking at the origin from the front, slightly above.
+OrbitCamera front_camera() {
+  OrbitCamera camera;
+  camera.target = {0.0f, 0.0f, 0.0f};
+  camera.distance = 12.0f;
+  camera.yaw = 0.3f;
+  camera.pitch = -0.2f;
+  return camera;
+}
+
+DrawList empty_list() {
+  DrawList list;
+  list.show_grid = false;
+  return list;
+}
+
+class OffscreenRenderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    ASSERT_TRUE(offscreen_.init(kWidth, kHeight, error)) << error;
+  }
+  // Renders `list` and returns the image, top row first.
+  std::vector<std::uint8_t> render(const DrawList& list, const OrbitCamera& camera) {
+    offscreen_.render(list, camera);
+    std::vector<std::uint8_t> rgba;
+    offscreen_.read_pixels(rgba);
+    return rgba;
+  }
+  // The pixel at the projection of `world`.
+  glm::ivec4 at(const std::vector<std::uint8_t>& rgba, const OrbitCamera& camera,
+                const glm::vec3& world, glm::vec2 offset_px = {0.0f, 0.0f}) {
+    const glm::vec2 p = project(camera, kWidth, kHeight, world) + offset_px;
+    return pixel(rgba, kWidth, int(p.x), int(p.y));
+  }
+  OffscreenRenderer offscreen_;
+};
+
+TEST_F(OffscreenRenderTest, EmptyListIsTheBackgroundColourEverywhere) {
+  DrawList list = empty_list();
+  list.background = {0.2f, 0.4f, 0.6f, 1.0f};
+  const std::vector<std::uint8_t> rgba = render(list, front_camera());
+  ASSERT_EQ(rgba.size(), std::size_t(kWidth) * kHeight * 4);
+  const glm::ivec4 expected = to_bytes(list.background);  // (51, 102, 153, 255)
+  for (int y = 0; y < kHeight; y += 7) {
+    for (int x = 0; x < kWidth; x += 5) {
+      ASSERT_EQ(pixel(rgba, kWidth, x, y), expected) << x << "," << y;
+    }
+  }
+}
+
+TEST_F(OffscreenRenderTest, YellowSphereAppearsWhereItsCentreProjectsAndNowhereElse) {
+  const OrbitCamera camera = front_camera();
+  const glm::vec4 yellow{1.0f, 0.9f, 0.0f, 1.0f};
+  // Up and to the right of the target, so a vertical flip or a mirrored x would miss it.
+  const glm::vec3 centre{2.5f, 1.5f, -1.0f};
+  DrawList list = empty_list();
+  list.spheres.push_back({centre, 0.5f, yellow});
+  const std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::vec2 p = project(camera, kWidth, kHeight, centre);
+  ASSERT_GT(p.x, kWidth / 2 + 20);
+  ASSERT_LT(p.y, kHeight / 2 - 10);
+  const glm::ivec4 c = at(rgba, camera, centre);
+  EXPECT_GT(c.r, 170);
+  EXPECT_GT(c.g, 150);
+  EXPECT_LT(c.b, 80);
+  // The sphere's on-screen radius: 0.5 units at its depth.
+  const float depth = -(camera.view() * glm::vec4(centre, 1.0f)).z;
+  const float radius_px = 0.5f / (depth * std::tan(camera.fov_y / 2.0f)) * (kHeight / 2.0f);
+  const glm::ivec4 background = to_bytes(list.background);
+  for (glm::vec2 away : {glm::vec2(2.0f, 0.0f), glm::vec2(-2.0f, 0.0f), glm::vec2(0.0f, 2.0f),
+                         glm::vec2(0.0f, -2.0f)}) {
+    EXPECT_EQ(at(rgba, camera, centre, away * radius_px), background) << away.x << "," << away.y;
+  }
+  // Inside its outline (80% of the radius) the pixels are still yellowish.
+  for (glm::vec2 in : {glm::vec2(0.8f, 0.0f), glm::vec2(-0.8f, 0.0f), glm::vec2(0.0f, 0.8f),
+                       glm::vec2(0.0f, -0.8f)}) {
+    const glm::ivec4 e = at(rgba, camera, centre, in * radius_px);
+    EXPECT_GT(e.r, e.b + 40) << in.x << "," << in.y;
+  }
+  // The mirrored spot (where a flipped image would put it) is background.
+  const glm::ivec4 mirrored = pixel(rgba, kWidth, int(p.x), kHeight - 1 - int(p.y));
+  EXPECT_EQ(mirrored, background);
+}
+
+TEST_F(OffscreenRenderTest, BoneIsShadedAndDiffersFromTheBackground) {
+  OrbitCamera camera = front_camera();
+  camera.yaw = 0.0f;
+  camera.pitch = 0.0f;
+  DrawList list = empty_list();
+  list.bones.push_back({{0.0f, -2.0f, 0.0f}, {0.0f, 2.0f, 0.0f}, 0.6f, {0.8f, 0.8f, 0.8f, 1.0f}});
+  const std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::ivec4 background = to_bytes(list.background);
+  const float radius_px = 0.6f / (12.0f * std::tan(camera.fov_y / 2.0f)) * (kHeight / 2.0f);
+  const glm::ivec4 middle = at(rgba, camera, {0.0f, 0.0f, 0.0f});
+  EXPECT_GT(middle.r + middle.g + middle.b, background.r + background.g + background.b + 150);
+  // Along the bone, near both ends, it is drawn; beside it, it is not.
+  EXPECT_NE(at(rgba, camera, {0.0f, 1.8f, 0.0f}), background);
+  EXPECT_NE(at(rgba, camera, {0.0f, -1.8f, 0.0f}), background);
+  EXPECT_EQ(at(rgba, camera, {0.0f, 0.0f, 0.0f}, {2.0f * radius_px, 0.0f}), background);
+  EXPECT_EQ(at(rgba, camera, {0.0f, 0.0f, 0.0f}, {-2.0f * radius_px, 0.0f}), background);
+  // Shaded, not flat: the key light comes from the upper left, so the left flank is brighter.
+  const glm::ivec4 left = at(rgba, camera, {0.0f, 0.0f, 0.0f}, {-0.7f * radius_px, 0.0f});
+  const glm::ivec4 right = at(rgba, camera, {0.0f, 0.0f, 0.0f}, {0.7f * radius_px, 0.0f});
+  EXPECT_GT(left.r, right.r + 20);
+}
+
+TEST_F(OffscreenRenderTest, RemovingTheGazeRaysChangesTheImageWhereTheyWere) {
+  const DrawList with_lines = testing::sixteen_figures();
+  DrawList without_lines = with_lines;
+  without_lines.lines.clear();
+  const OrbitCamera camera = testing::framing_camera(with_lines, kWidth, kHeight);
+  const std::vector<std::uint8_t> a = render(with_lines, camera);
+  const std::vector<std::uint8_t> b = render(without_lines, camera);
+  int changed = 0;
+  for (std::size_t i = 0; i < a.size(); i += 4) changed += (a[i] != b[i] || a[i + 1] != b[i + 1]);
+  EXPECT_GT(changed, 100);
+  // The first figure's first gaze ray is yellow (1, 0.85, 0.1) near its far end.
+  const DrawLine& ray = with_lines.lines[0];
+  const glm::vec2 p = project(camera, kWidth, kHeight, glm::mix(ray.a, ray.b, 0.9f));
+  bool found = false;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const glm::ivec4 c = pixel(a, kWidth, int(p.x) + dx, int(p.y) + dy);
+      found = found || (c.r > 200 && c.g > 170 && c.b < 80);
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST_F(OffscreenRenderTest, EyePupilIsDarkWhereTheGazePointsAtTheCamera) {
+  const OrbitCamera camera = front_camera();
+  const glm::vec3 centre{0.0f, 0.0f, 0.0f};
+  const float radius = 2.0f;
+  const glm::vec3 to_camera = glm::normalize(camera.eye_position() - centre);
+  const float radius_px =
+      radius / (camera.distance * std::tan(camera.fov_y / 2.0f)) * (kHeight / 2.0f);
+  DrawList list = empty_list();
+  list.eyes.push_back({centre, to_camera, radius});
+  std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::ivec4 pupil = at(rgba, camera, centre);
+  EXPECT_LT(std::max({pupil.r, pupil.g, pupil.b}), 40);
+  // Well outside the iris (60% of the radius, about 37 degrees off the gaze; the iris spans 30),
+  // toward the light: white.
+  const glm::ivec4 white = at(rgba, camera, centre, glm::vec2(-0.42f, -0.42f) * radius_px);
+  EXPECT_GT(std::min({white.r, white.g, white.b}), 140);
+  // Looking away from the camera: the centre is white eyeball.
+  list.eyes[0].gaze = -to_camera;
+  rgba = render(list, camera);
+  const glm::ivec4 back = at(rgba, camera, centre);
+  EXPECT_GT(std::min({back.r, back.g, back.b}), 170);
+  // Looking to the camera's left: the dark disc moves to the left edge of the ball.
+  const glm::vec3 left = -glm::normalize(glm::vec3(glm::inverse(camera.view())[0]));
+  list.eyes[0].gaze = glm::normalize(to_camera + left * 1.2f);  // ~50 degrees left
+  rgba = render(list, camera);
+  const glm::vec2 gaze_spot = glm::vec2(-std::sin(std::atan(1.2f)) * radius_px, 0.0f);
+  const glm::ivec4 iris = at(rgba, camera, centre, gaze_spot);
+  EXPECT_LT(std::max({iris.r, iris.g, iris.b}), 60);
+  const glm::ivec4 centre_now = at(rgba, camera, centre);
+  EXPECT_GT(std::min({centre_now.r, centre_now.g, centre_now.b}), 170);
+}
+
+TEST_F(OffscreenRenderTest, GridLinesLieOnTheGroundBetweenEmptyCells) {
+  OrbitCamera camera = front_camera();
+  camera.pitch = -0.6f;
+  DrawList list;
+  list.grid_spacing = 1.0f;
+  list.grid_lines = 10;
+  const std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::ivec4 background = to_bytes(list.background);
+  // A grid line through (2, 0, *): some pixel within one of its projection differs.
+  auto drawn_near = [&](const glm::vec3& world) {
+    const glm::vec2 p = project(camera, kWidth, kHeight, world);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (pixel(rgba, kWidth, int(p.x) + dx, int(p.y) + dy) != background) return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_TRUE(drawn_near({2.0f, 0.0f, 0.5f}));
+  EXPECT_TRUE(drawn_near({0.5f, 0.0f, -3.0f}));
+  EXPECT_TRUE(drawn_near({0.0f, 0.0f, 0.0f}));
+  // The middle of a cell is empty.
+  EXPECT_EQ(at(rgba, camera, {0.5f, 0.0f, 0.5f}), background);
+  EXPECT_EQ(at(rgba, camera, {-1.5f, 0.0f, 1.5f}), background);
+  // Hiding the grid leaves only the background.
+  list.show_grid = false;
+  const std::vector<std::uint8_t> hidden = render(list, camera);
+  EXPECT_EQ(pixel(hidden, kWidth, int(project(camera, kWidth, kHeight, {0, 0, 0}).x),
+                  int(project(camera, kWidth, kHeight, {0, 0, 0}).y)),
+            background);
+}
+
+TEST_F(OffscreenRenderTest, NearerObjectsHideFartherOnes) {
+  OrbitCamera camera = front_camera();
+  camera.yaw = 0.0f;
+  camera.pitch = 0.0f;
+  DrawList list = empty_list();
+  // Red in front (z = 2, nearer the camera at +Z), blue behind, drawn in the other order too.
+  list.spheres.push_back({{0.0f, 0.0f, -2.0f}, 1.5f, {0.1f, 0.2f, 1.0f, 1.0f}});
+  list.spheres.push_back({{0.0f, 0.0f, 2.0f}, 1.0f, {1.0f, 0.1f, 0.1f, 1.0f}});
+  glm::ivec4 c = at(render(list, camera), camera, {0.0f, 0.0f, 2.0f});
+  EXPECT_GT(c.r, c.b + 80);
+  std::swap(list.spheres[0], list.spheres[1]);
+  c = at(render(list, camera), camera, {0.0f, 0.0f, 2.0f});
+  EXPECT_GT(c.r, c.b + 80);
+}
+
+TEST_F(OffscreenRenderTest, SameListRendersBitIdenticallyEveryTime) {
+  const DrawList list = testing::sixteen_figures();
+  const OrbitCamera camera = testing::framing_camera(list, kWidth, kHeight);
+  const std::vector<std::uint8_t> first = render(list, camera);
+  const std::vector<std::uint8_t> second = render(list, camera);
+  EXPECT_EQ(first, second);
+  // A fresh context and renderer give the same bytes too.
+  std::vector<std::uint8_t> fresh;
+  std::string error;
+  ASSERT_TRUE(render_to_pixels(list, camera, kWidth, kHeight, fresh, error)) << error;
+  EXPECT_EQ(first, fresh);
+  // And the figures are really there: a good share of the image is not background.
+  const glm::ivec4 background = to_bytes(list.background);
+  int covered = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) covered += pixel(first, kWidth, x, y) != background;
+  }
+  EXPECT_GT(covered, kWidth * kHeight / 20);
+}
+
+TEST_F(OffscreenRenderTest, ResizeChangesTheImageSize) {
+  std::string error;
+  ASSERT_TRUE(offscreen_.resize(64, 32, error)) << error;
+  DrawList list = empty_list();
+  offscreen_.render(list, front_camera());
+  std::vector<std::uint8_t> rgba;
+  offscreen_.read_pixels(rgba);
+  ASSERT_EQ(rgba.size(), std::size_t(64 * 32 * 4));
+  EXPECT_EQ(pixel(rgba, 64, 63, 31), to_bytes(list.background));
+  EXPECT_FALSE(offscreen_.resize(0, 32, error));
+  EXPECT_NE(error.find("0x32"), std::string::npos) << error;
+}
+
+TEST(Renderer, InitWithoutLoaderFailsAndDrawBeforeInitDoesNothing) {
+  Renderer renderer;
+  std::string error;
+  EXPECT_FALSE(renderer.init(nullptr, error));
+  EXPECT_FALSE(error.empty());
+  EXPECT_FALSE(renderer.ready());
+  renderer.draw(DrawList{}, OrbitCamera{}, 10, 10);  // must not touch GL
+}
+
+TEST(OffscreenRenderer, BadSizeIsReported) {
+  OffscreenRenderer offscreen;
+  std::string error;
+  EXPECT_FALSE(offscreen.init(0, 100, error));
+  EXPECT_NE(error.find("0x100"), std::string::npos) << error;
+  EXPECT_FALSE(offscreen.init(100, 20000, error));
+}
+
+TEST(OffscreenRenderer, ReportsAThreeThreeCoreOrNewerContext) {
+  OffscreenRenderer offscreen;
+  std::string error;
+  ASSERT_TRUE(offscreen.init(8, 8, error)) << error;
+  const std::string& description = offscreen.renderer().context_description();
+  EXPECT_NE(description.find("Core Profile"), std::string::npos) << description;
+}
+
+TEST(BenchmarkOffscreen, SixteenFiguresAt720p) {
+  const DrawList list = testing::sixteen_figures();
+  ASSERT_EQ(list.bones.size(), 16u * 31u);
+  ASSERT_EQ(list.spheres.size(), 16u * 31u);
+  ASSERT_EQ(list.eyes.size(), 16u * 2u);
+  ASSERT_EQ(list.lines.size(), 16u * 4u);
+  const OrbitCamera camera = testing::framing_camera(list, 1280, 720);
+  std::string error;
+  const double fps = benchmark_offscreen(list, camera, 1280, 720, 30, &error);
+  EXPECT_GT(fps, 0.0) << error;
+  std::printf("benchmark_offscreen: 16 figures at 1280x720: %.1f frames/s\n", fps);
+  RecordProperty("frames_per_second", std::to_string(fps));
+  EXPECT_EQ(benchmark_offscreen(list, camera, 64, 64, 0, &error), 0.0);
+  EXPECT_FALSE(error.empty());
+}
+
+}  // namespace
+}  // namespace glance::render

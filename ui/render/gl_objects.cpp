@@ -1,0 +1,121 @@
+#include "ui/render/gl_objects.h"
+
+#include <vector>
+
+namespace glance::render {
+
+void delete_buffer(GLuint id) { glDeleteBuffers(1, &id); }
+void delete_vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
+void delete_shader(GLuint id) { glDeleteShader(id); }
+void delete_program(GLuint id) { glDeleteProgram(id); }
+
+Buffer Buffer::create() {
+  GLuint id = 0;
+  glGenBuffers(1, &id);
+  Buffer buffer;
+  buffer.handle_ = GlHandle<delete_buffer>(id);
+  return buffer;
+}
+
+void Buffer::upload(GLenum target, const void* data, std::size_t bytes) {
+  glBindBuffer(target, id());
+  if (bytes > capacity_) {
+    std::size_t grown = capacity_ == 0 ? 4096 : capacity_;
+    while (grown < bytes) grown *= 2;
+    glBufferData(target, static_cast<GLsizeiptr>(grown), nullptr, GL_DYNAMIC_DRAW);
+    capacity_ = grown;
+  }
+  if (bytes > 0) glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
+}
+
+VertexArray VertexArray::create() {
+  GLuint id = 0;
+  glGenVertexArrays(1, &id);
+  VertexArray vao;
+  vao.handle_ = GlHandle<delete_vertex_array>(id);
+  return vao;
+}
+
+void VertexArray::bind() const { glBindVertexArray(id()); }
+
+void VertexArray::float_attribute(GLuint location, int components, std::size_t stride,
+                                  std::size_t offset, GLuint divisor) const {
+  glEnableVertexAttribArray(location);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(stride),
+                        reinterpret_cast<const void*>(offset));
+  glVertexAttribDivisor(location, divisor);
+}
+
+namespace {
+
+std::string info_log(GLuint object, bool is_program) {
+  GLint length = 0;
+  if (is_program) {
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  } else {
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  }
+  std::vector<char> log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+  if (is_program) {
+    glGetProgramInfoLog(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  } else {
+    glGetShaderInfoLog(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  }
+  return std::string(log.data());
+}
+
+}  // namespace
+
+bool Shader::compile(GLenum stage, const char* source, const char* name, std::string& error) {
+  handle_ = GlHandle<delete_shader>(glCreateShader(stage));
+  if (!handle_) {
+    error = std::string("glCreateShader failed for ") + name;
+    return false;
+  }
+  glShaderSource(id(), 1, &source, nullptr);
+  glCompileShader(id());
+  GLint ok = GL_FALSE;
+  glGetShaderiv(id(), GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    error = std::string("compiling shader ") + name + ": " + info_log(id(), false);
+    handle_.reset();
+    return false;
+  }
+  return true;
+}
+
+bool Program::link(const char* vertex_source, const char* fragment_source, const char* name,
+                   const AttributeBinding* attributes, std::size_t attribute_count,
+                   std::string& error) {
+  Shader vertex;
+  Shader fragment;
+  const std::string vertex_name = std::string(name) + ".vert";
+  const std::string fragment_name = std::string(name) + ".frag";
+  if (!vertex.compile(GL_VERTEX_SHADER, vertex_source, vertex_name.c_str(), error)) return false;
+  if (!fragment.compile(GL_FRAGMENT_SHADER, fragment_source, fragment_name.c_str(), error)) {
+    return false;
+  }
+  handle_ = GlHandle<delete_program>(glCreateProgram());
+  glAttachShader(id(), vertex.id());
+  glAttachShader(id(), fragment.id());
+  for (std::size_t i = 0; i < attribute_count; ++i) {
+    glBindAttribLocation(id(), attributes[i].location, attributes[i].name);
+  }
+  glLinkProgram(id());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(id(), GL_LINK_STATUS, &ok);
+  glDetachShader(id(), vertex.id());
+  glDetachShader(id(), fragment.id());
+  if (ok != GL_TRUE) {
+    error = std::string("linking program ") + name + ": " + info_log(id(), true);
+    handle_.reset();
+    return false;
+  }
+  return true;
+}
+
+void Program::use() const { glUseProgram(id()); }
+
+GLint Program::uniform(const char* name) const { return glGetUniformLocation(id(), name); }
+
+}  // namespace glance::render

@@ -1,0 +1,98 @@
+#include "ui/render/shader_programs.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shader_sources.h"
+
+namespace glance::render {
+
+bool BoneProgram::create(std::string& error) {
+  const AttributeBinding attributes[] = {{kOffsetEnd, "a_offset_end"},
+                                         {kA, "i_a"},
+                                         {kB, "i_b"},
+                                         {kRadius, "i_radius"},
+                                         {kColor, "i_color"}};
+  if (!program_.link(shaders::bone_vert, shaders::lit_frag, "bone", attributes, 5, error)) {
+    return false;
+  }
+  view_ = program_.uniform("u_view");
+  projection_ = program_.uniform("u_projection");
+  return true;
+}
+
+void BoneProgram::use(const glm::mat4& view, const glm::mat4& projection) const {
+  program_.use();
+  glUniformMatrix4fv(view_, 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(projection_, 1, GL_FALSE, glm::value_ptr(projection));
+}
+
+bool SphereProgram::create(std::string& error) {
+  const AttributeBinding attributes[] = {{kPosition, "a_position"},
+                                         {kCenter, "i_center"},
+                                         {kRadius, "i_radius"},
+                                         {kColor, "i_color"},
+                                         {kGaze, "i_gaze"}};
+  if (!program_.link(shaders::sphere_vert, shaders::sphere_frag, "sphere", attributes, 5, error)) {
+    return false;
+  }
+  view_ = program_.uniform("u_view");
+  projection_ = program_.uniform("u_projection");
+  eyes_ = program_.uniform("u_eyes");
+  return true;
+}
+
+void SphereProgram::use(const glm::mat4& view, const glm::mat4& projection, bool eyes) const {
+  program_.use();
+  glUniformMatrix4fv(view_, 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(projection_, 1, GL_FALSE, glm::value_ptr(projection));
+  glUniform1i(eyes_, eyes ? 1 : 0);
+}
+
+bool LineProgram::create(std::string& error) {
+  const AttributeBinding attributes[] = {{kA, "i_a"}, {kB, "i_b"}, {kColor, "i_color"}};
+  if (!program_.link(shaders::line_vert, shaders::flat_frag, "line", attributes, 3, error)) {
+    return false;
+  }
+  view_ = program_.uniform("u_view");
+  projection_ = program_.uniform("u_projection");
+  viewport_ = program_.uniform("u_viewport");
+  width_ = program_.uniform("u_width");
+  near_ = program_.uniform("u_near");
+  return true;
+}
+
+void LineProgram::use(const glm::mat4& view, const glm::mat4& projection, glm::vec2 viewport_px,
+                      float width_px, float near_plane) const {
+  program_.use();
+  glUniformMatrix4fv(view_, 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(projection_, 1, GL_FALSE, glm::value_ptr(projection));
+  glUniform2f(viewport_, viewport_px.x, viewport_px.y);
+  glUniform1f(width_, width_px);
+  glUniform1f(near_, near_plane);
+}
+
+bool GridProgram::create(std::string& error) {
+  if (!program_.link(shaders::grid_vert, shaders::flat_frag, "grid", nullptr, 0, error)) {
+    return false;
+  }
+  view_projection_ = program_.uniform("u_view_projection");
+  lines_ = program_.uniform("u_lines");
+  spacing_ = program_.uniform("u_spacing");
+  center_ = program_.uniform("u_center");
+  minor_ = program_.uniform("u_minor");
+  major_ = program_.uniform("u_major");
+  return true;
+}
+
+void GridProgram::use(const glm::mat4& view_projection, int lines, float spacing, glm::vec3 center,
+                      glm::vec3 minor, glm::vec3 major) const {
+  program_.use();
+  glUniformMatrix4fv(view_projection_, 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform1i(lines_, lines);
+  glUniform1f(spacing_, spacing);
+  glUniform3f(center_, center.x, center.y, center.z);
+  glUniform3f(minor_, minor.x, minor.y, minor.z);
+  glUniform3f(major_, major.x, major.y, major.z);
+}
+
+}  // namespace glance::render
