@@ -66,7 +66,7 @@ void stick_swing(double t, DemoFrame& f) {
   const double e = ramp(t, 0.0, 0.75);
   const double side = e * wave(t, 2.5);
   const double updown = e * wave(t, 1.25);
-  f.add("rhumerus", 4.0 - 70.0 + 22.0 * updown, 42.0 * side, -4.0);
+  f.add("rhumerus", 4.0 - 70.0 + 22.0 * updown, 36.0 * side, -4.0);
   f.add("rradius", -6.0 + 6.0 * e * wave(t, 1.25, 0.5));
   f.add("rhand", -8.0 * e * wave(t, 1.25, 0.3), 10.0 * e * wave(t, 2.5, 0.4));
   f.add("rfingers", -65.0);  // closed around the stick
