@@ -13,6 +13,8 @@ namespace {
 // Limits keep the CMU meaning where the axes allow it; with zero axes the signs follow
 // the right-hand rule about X (left), Y (up), Z (forward): hip flexion and elbow flexion are
 // negative rx, knee flexion positive rx, left abduction positive rz, right negative.
+// The head bone is CMU-sized (skull base to the eyes' level, about 9 cm) because eye placement
+// is measured in head lengths; the crown lies about a centimetre above its end.
 std::vector<DemoBone> make_bones() {
   const std::vector<DemoDofLimit> spine{{-25, 45}, {-30, 30}, {-25, 25}};
   return {
@@ -39,14 +41,14 @@ std::vector<DemoBone> make_bones() {
       {"lowerback", "root", {0.0, 1.0, 0.03}, 3.0, "rx ry rz", spine},
       {"upperback", "lowerback", {0.0, 1.0, -0.02}, 3.1, "rx ry rz", spine},
       {"thorax", "upperback", {0.0, 1.0, -0.06}, 3.1, "rx ry rz", spine},
-      {"lowerneck", "thorax", {0.0, 1.0, 0.15}, 1.1, "rx ry rz", {{-30, 40}, {-30, 30}, {-25, 25}}},
+      {"lowerneck", "thorax", {0.0, 1.0, 0.15}, 1.2, "rx ry rz", {{-30, 40}, {-30, 30}, {-25, 25}}},
       {"upperneck",
        "lowerneck",
        {0.0, 1.0, 0.08},
-       1.0,
+       1.1,
        "rx ry rz",
        {{-30, 40}, {-35, 35}, {-25, 25}}},
-      {"head", "upperneck", {0.0, 1.0, 0.02}, 2.3, "rx ry rz", {{-30, 40}, {-35, 35}, {-25, 25}}},
+      {"head", "upperneck", {0.0, 1.0, 0.02}, 1.65, "rx ry rz", {{-30, 40}, {-35, 35}, {-25, 25}}},
       {"lclavicle", "thorax", {1.0, -0.22, -0.06}, 3.3, "ry rz", {{-15, 15}, {-10, 30}}},
       {"lhumerus",
        "lclavicle",

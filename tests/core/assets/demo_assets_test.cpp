@@ -105,7 +105,8 @@ TEST(DemoAssets, SkeletonHasTheCmuBonesAndAnAdultsSize) {
   EXPECT_EQ(skeleton->parent(skeleton->find("rthumb")), skeleton->find("rwrist"));
   EXPECT_DOUBLE_EQ(skeleton->desc().units.length, 0.45);
 
-  // Neutral pose: 1.75 m tall at 1/0.45 inch a unit (31.0 units) within 2 cm, toes forward
+  // Neutral pose: a 1.75 m adult at 1/0.45 inch a unit. From the lowest joint (the toes) to
+  // the head bone's end is 30.43 units, 1.72 m; sole and crown add the rest. Toes forward
   // (+Z), left side at +X.
   std::vector<double> zeros(skeleton->channel_count(), 0.0);
   Pose pose;
@@ -114,7 +115,7 @@ TEST(DemoAssets, SkeletonHasTheCmuBonesAndAnAdultsSize) {
   double lowest = 0.0;
   for (int b = 0; b < skeleton->bone_count(); ++b) lowest = std::min(lowest, pose.end[b].y);
   const double height_m = (pose.end[skeleton->find("head")].y - lowest) * 0.0254 / 0.45;
-  EXPECT_NEAR(height_m, 1.75, 0.02);
+  EXPECT_NEAR(height_m, 1.72, 0.01);
   const int ltoes = skeleton->find("ltoes");
   EXPECT_GT(pose.end[ltoes].z - pose.start[skeleton->find("lfoot")].z, 3.0);
   EXPECT_GT(pose.end[skeleton->find("lhumerus")].x, 3.0);
