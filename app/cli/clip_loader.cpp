@@ -9,7 +9,9 @@
 
 namespace glance::cli {
 
-void report(const std::string& message) { std::fprintf(stderr, "glance-cli: %s\n", message.c_str()); }
+void report(const std::string& message) {
+  std::fprintf(stderr, "glance-cli: %s\n", message.c_str());
+}
 
 bool stderr_is_terminal() { return isatty(2) == 1; }
 
@@ -28,7 +30,8 @@ std::optional<Motion> load_motion_or_report(const std::string& path, const Skele
     report(m.error().str());
     return std::nullopt;
   }
-  for (const std::string& w : m->warnings) std::fprintf(stderr, "glance-cli: %s: warning: %s\n", path.c_str(), w.c_str());
+  for (const std::string& w : m->warnings)
+    std::fprintf(stderr, "glance-cli: %s: warning: %s\n", path.c_str(), w.c_str());
   return std::move(*m);
 }
 

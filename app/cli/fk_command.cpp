@@ -38,7 +38,8 @@ bool parse_frames(const std::string& text, std::vector<int>& out, std::string& e
   std::size_t pos = 0;
   while (pos <= text.size()) {
     std::size_t comma = text.find(',', pos);
-    std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    std::string item =
+        text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     std::size_t dash = item.find('-', 1);
     int a, b;
     if (dash != std::string::npos) {
@@ -95,8 +96,8 @@ int run_fk(int argc, char** argv) {
       int f = motion->find_frame(n);
       if (f < 0) {
         report("fk: frame " + std::to_string(n) + " is not in " + *args.get("amc") + " (frames " +
-               std::to_string(motion->frame_numbers.front()) + ".." + std::to_string(motion->frame_numbers.back()) +
-               ")");
+               std::to_string(motion->frame_numbers.front()) + ".." +
+               std::to_string(motion->frame_numbers.back()) + ")");
         return 2;
       }
       frames.push_back(f);
@@ -136,7 +137,8 @@ int run_fk(int argc, char** argv) {
       std::fwrite(out.data(), 1, out.size(), stdout);
       out.clear();
     }
-    if (progress && i % 500 == 0) std::fprintf(stderr, "\rfk: frame %zu / %zu", i + 1, frames.size());
+    if (progress && i % 500 == 0)
+      std::fprintf(stderr, "\rfk: frame %zu / %zu", i + 1, frames.size());
   }
   if (progress) std::fprintf(stderr, "\rfk: %zu frames done        \n", frames.size());
   std::fwrite(out.data(), 1, out.size(), stdout);

@@ -79,7 +79,8 @@ int run_inspect(int argc, char** argv) {
   }
   double fps;
   if (!args.number("fps", 120.0, fps) || fps <= 0) {
-    report("inspect: " + (args.error().empty() ? std::string("--fps must be positive") : args.error()));
+    report("inspect: " +
+           (args.error().empty() ? std::string("--fps must be positive") : args.error()));
     return 2;
   }
   auto skeleton = load_skeleton_or_report(pos[0]);
@@ -111,7 +112,8 @@ int run_inspect(int argc, char** argv) {
   std::string o;
   if (args.has("json")) {
     o += "{\n  \"skeleton\": " + json_string(pos[0]) + ",\n";
-    o += "  \"name\": " + json_string(d.name) + ",\n  \"version\": " + json_string(d.version) + ",\n";
+    o += "  \"name\": " + json_string(d.name) + ",\n  \"version\": " + json_string(d.version) +
+         ",\n";
     o += "  \"units\": {\"mass\": " + (d.units.mass_word.empty() ? mass : json_string(mass)) +
          ", \"length\": " + (d.units.length_word.empty() ? length : json_string(length)) +
          ", \"angle\": " + json_string(angle) + "},\n";
@@ -135,13 +137,15 @@ int run_inspect(int argc, char** argv) {
       o += "  \"first_frame\": " + std::to_string(motion->frame_numbers.front()) + ",\n";
       o += "  \"last_frame\": " + std::to_string(motion->frame_numbers.back()) + ",\n";
       o += "  \"fps\": " + num(fps) + ",\n  \"duration_s\": " + num(duration) + ",\n";
-      o += "  \"angle_unit\": " + json_string(motion->angle_unit == AngleUnit::degrees ? "deg" : "rad") + ",\n";
+      o += "  \"angle_unit\": " +
+           json_string(motion->angle_unit == AngleUnit::degrees ? "deg" : "rad") + ",\n";
       o += "  \"warnings\": [";
-      for (size_t i = 0; i < motion->warnings.size(); ++i) o += (i ? ", " : "") + json_string(motion->warnings[i]);
+      for (size_t i = 0; i < motion->warnings.size(); ++i)
+        o += (i ? ", " : "") + json_string(motion->warnings[i]);
       o += "],\n  \"channels\": [\n";
       for (int c = 0; c < sk.channel_count(); ++c) {
-        o += "    {\"channel\": " + json_string(sk.channel_label(c)) + ", \"min\": " + num(ranges[c].lo) +
-             ", \"max\": " + num(ranges[c].hi) + "}";
+        o += "    {\"channel\": " + json_string(sk.channel_label(c)) +
+             ", \"min\": " + num(ranges[c].lo) + ", \"max\": " + num(ranges[c].hi) + "}";
         o += c + 1 < sk.channel_count() ? ",\n" : "\n";
       }
       o += "  ]";
@@ -152,26 +156,28 @@ int run_inspect(int argc, char** argv) {
     o += "skeleton   " + pos[0] + "\n";
     o += "name       " + d.name + " (version " + d.version + ")\n";
     o += "units      mass " + mass + ", length " + length + ", angle " + angle + "\n";
-    std::snprintf(buf, sizeof buf, "bones      %d (%d with dofs), %d channels, hierarchy depth %d\n",
+    std::snprintf(buf, sizeof buf,
+                  "bones      %d (%d with dofs), %d channels, hierarchy depth %d\n",
                   sk.bone_count(), dof_bones, sk.channel_count(), sk.depth());
     o += buf;
     for (int b = 0; b < sk.bone_count(); ++b) {
-      std::snprintf(buf, sizeof buf, "  %-14s parent %-14s length %-10.6g dof %s\n", sk.name(b).c_str(),
-                    sk.parent(b) < 0 ? "-" : sk.name(sk.parent(b)).c_str(), sk.length(b),
-                    sk.dofs(b).empty() ? "-" : dof_list(sk.dofs(b)).c_str());
+      std::snprintf(buf, sizeof buf, "  %-14s parent %-14s length %-10.6g dof %s\n",
+                    sk.name(b).c_str(), sk.parent(b) < 0 ? "-" : sk.name(sk.parent(b)).c_str(),
+                    sk.length(b), sk.dofs(b).empty() ? "-" : dof_list(sk.dofs(b)).c_str());
       o += buf;
     }
     if (motion) {
       o += "motion     " + pos[1] + "\n";
       std::snprintf(buf, sizeof buf, "frames     %d (%d..%d), %.3f s at %g fps, angles in %s\n",
-                    motion->frame_count(), motion->frame_numbers.front(), motion->frame_numbers.back(), duration,
-                    fps, motion->angle_unit == AngleUnit::degrees ? "degrees" : "radians");
+                    motion->frame_count(), motion->frame_numbers.front(),
+                    motion->frame_numbers.back(), duration, fps,
+                    motion->angle_unit == AngleUnit::degrees ? "degrees" : "radians");
       o += buf;
       for (const std::string& w : motion->warnings) o += "warning    " + w + "\n";
       o += "channel ranges\n";
       for (int c = 0; c < sk.channel_count(); ++c) {
-        std::snprintf(buf, sizeof buf, "  %-18s %12.6f .. %12.6f\n", sk.channel_label(c).c_str(), ranges[c].lo,
-                      ranges[c].hi);
+        std::snprintf(buf, sizeof buf, "  %-18s %12.6f .. %12.6f\n", sk.channel_label(c).c_str(),
+                      ranges[c].lo, ranges[c].hi);
         o += buf;
       }
     }

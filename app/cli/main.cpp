@@ -24,7 +24,8 @@ const Command kCommands[] = {
 };
 
 void usage(FILE* out) {
-  std::fprintf(out, "usage: glance-cli COMMAND [options]   (glance-cli COMMAND --help)\n\ncommands:\n");
+  std::fprintf(out,
+               "usage: glance-cli COMMAND [options]   (glance-cli COMMAND --help)\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-9s %s\n", c.name, c.summary);
 }
 

@@ -13,7 +13,9 @@ namespace glance {
 
 namespace {
 
-[[noreturn]] void fail(int line, std::string message) { throw ParseFailure{line, std::move(message)}; }
+[[noreturn]] void fail(int line, std::string message) {
+  throw ParseFailure{line, std::move(message)};
+}
 
 std::string quoted(std::string_view t) {
   std::string s = "'";
@@ -48,7 +50,8 @@ class AmcParser {
     if (text.find('\0') != std::string::npos) {
       // Name the line the binary data sits on.
       std::size_t z = text.find('\0');
-      int ln = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(z), '\n'));
+      int ln =
+          1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(z), '\n'));
       fail(ln, "binary data (expected AMC text)");
     }
     LineReader reader(text);
@@ -58,7 +61,8 @@ class AmcParser {
     int prev_bone = -1;
     while (reader.next(line)) {
       int ln = reader.line_number();
-      AmcLine rec{static_cast<std::uint32_t>(reader.line_begin()), static_cast<std::uint32_t>(reader.line_end()),
+      AmcLine rec{static_cast<std::uint32_t>(reader.line_begin()),
+                  static_cast<std::uint32_t>(reader.line_end()),
                   static_cast<std::uint32_t>(reader.next_begin()), -1, -1};
       if (first_line) {
         first_line = false;
@@ -78,7 +82,8 @@ class AmcParser {
         continue;
       }
       if (is_int_token(tok)) {
-        if (!next_token(rest).empty()) fail(ln, "frame number line has extra values (expected just the frame number)");
+        if (!next_token(rest).empty())
+          fail(ln, "frame number line has extra values (expected just the frame number)");
         int number;
         if (!parse_int(tok, number)) fail(ln, "frame number " + quoted(tok) + " out of range");
         if (frame_ >= 0) finish_frame();
@@ -88,10 +93,13 @@ class AmcParser {
         prev_bone = -1;
         continue;
       }
-      if (frame_ < 0) fail(ln, "bone line " + quoted(tok) + " before the first frame number (expected a frame number)");
+      if (frame_ < 0)
+        fail(ln, "bone line " + quoted(tok) +
+                     " before the first frame number (expected a frame number)");
       int bone = lookup(tok, prev_bone);
       if (bone < 0) fail(ln, "unknown bone " + quoted(tok) + " (not in the skeleton)");
-      if (seen_[bone] == frame_) fail(ln, "bone '" + s_.name(bone) + "' listed twice in frame " + std::to_string(number_));
+      if (seen_[bone] == frame_)
+        fail(ln, "bone '" + s_.name(bone) + "' listed twice in frame " + std::to_string(number_));
       seen_[bone] = frame_;
       values(bone, rest, ln);
       rec.frame = frame_;
@@ -109,21 +117,27 @@ class AmcParser {
     int before = missing_total_;
     finish_frame();
     if (ends_mid_line && missing_total_ > before)
-      fail(reader.line_number(), "file ends in the middle of frame " + std::to_string(number_) + " (truncated?)");
+      fail(reader.line_number(),
+           "file ends in the middle of frame " + std::to_string(number_) + " (truncated?)");
     for (int b = 0; b < s_.bone_count(); ++b)
       if (missing_[b] > 0)
-        m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " + std::to_string(missing_[b]) +
-                              " frame(s) (first: frame " + std::to_string(first_missing_[b]) +
+        m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " +
+                              std::to_string(missing_[b]) + " frame(s) (first: frame " +
+                              std::to_string(first_missing_[b]) +
                               "); kept at its neutral value there");
     m_.original_values = m_.values;
   }
 
  private:
   void header(std::string_view tok, int ln) {
-    if (tok == ":FULLY-SPECIFIED") m_.fully_specified = true;
-    else if (tok == ":DEGREES") m_.angle_unit = AngleUnit::degrees;
-    else if (tok == ":RADIANS") m_.angle_unit = AngleUnit::radians;
-    else if (tok == ":FORCE-ALL-JOINTS-BE-3DOF") m_.force_3dof = true;
+    if (tok == ":FULLY-SPECIFIED")
+      m_.fully_specified = true;
+    else if (tok == ":DEGREES")
+      m_.angle_unit = AngleUnit::degrees;
+    else if (tok == ":RADIANS")
+      m_.angle_unit = AngleUnit::radians;
+    else if (tok == ":FORCE-ALL-JOINTS-BE-3DOF")
+      m_.force_3dof = true;
     else
       fail(ln, "unknown header keyword " + quoted(tok) +
                    " (expected :FULLY-SPECIFIED :DEGREES :RADIANS :FORCE-ALL-JOINTS-BE-3DOF)");
@@ -162,8 +176,10 @@ class AmcParser {
     }
     auto it = by_name_.find(tok);
     int bone = it == by_name_.end() ? -1 : it->second;
-    if (prev >= 0) predicted_next_[prev] = bone;
-    else first_bone_ = bone;
+    if (prev >= 0)
+      predicted_next_[prev] = bone;
+    else
+      first_bone_ = bone;
     return bone;
   }
 
@@ -175,7 +191,8 @@ class AmcParser {
     for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest)) {
       if (n < ch.count) {
         if (!parse_double(t, out[n]))
-          fail(ln, "bad value " + quoted(t) + " for " + s_.channel_label(ch.first + n) + " (expected a finite number)");
+          fail(ln, "bad value " + quoted(t) + " for " + s_.channel_label(ch.first + n) +
+                       " (expected a finite number)");
       } else {
         double pad;
         if (!m_.force_3dof || n >= padded || !parse_double(t, pad)) {
@@ -196,8 +213,8 @@ class AmcParser {
     for (Dof d : s_.dofs(bone)) dofs += (dofs.empty() ? "" : " ") + std::string(dof_name(d));
     std::string expected = std::to_string(ch.count);
     if (m_.force_3dof && ch.count < 3) expected += " or 3 (padded)";
-    return "bone '" + s_.name(bone) + "' has " + std::to_string(got) + " value(s), expected " + expected +
-           (dofs.empty() ? " (no dofs)" : " (dof " + dofs + ")");
+    return "bone '" + s_.name(bone) + "' has " + std::to_string(got) + " value(s), expected " +
+           expected + (dofs.empty() ? " (no dofs)" : " (dof " + dofs + ")");
   }
 
   Motion& m_;

@@ -21,7 +21,8 @@ bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 // A bone line whose values changed: the original separators and unchanged tokens are kept,
 // changed values are written in their shortest exact form.
-void rewrite_line(std::string& out, std::string_view line, const double* now, const double* was, int count) {
+void rewrite_line(std::string& out, std::string_view line, const double* now, const double* was,
+                  int count) {
   std::size_t i = 0, n = line.size();
   auto copy_space = [&] {
     std::size_t b = i;
@@ -98,7 +99,8 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
       const BoneChannels& ch = s.channels(b);
       if (ch.count == 0 || has_line[b] == f) continue;
       bool changed = false;
-      for (int d = 0; d < ch.count; ++d) changed |= !bit_equal(now[ch.first + d], was[ch.first + d]);
+      for (int d = 0; d < ch.count; ++d)
+        changed |= !bit_equal(now[ch.first + d], was[ch.first + d]);
       if (changed) generated_line(out, s, b, now, m.force_3dof, m.line_ending);
     }
   };

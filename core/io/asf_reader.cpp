@@ -23,12 +23,15 @@ std::string quoted(std::string_view t) {
   return s;
 }
 
-[[noreturn]] void fail(int line, std::string message) { throw ParseFailure{line, std::move(message)}; }
+[[noreturn]] void fail(int line, std::string message) {
+  throw ParseFailure{line, std::move(message)};
+}
 
 double number(std::string_view tok, int line, const char* what) {
   double v;
   if (tok.empty()) fail(line, std::string("missing ") + what + " (expected a number)");
-  if (!parse_double(tok, v)) fail(line, std::string("bad ") + what + " " + quoted(tok) + " (expected a finite number)");
+  if (!parse_double(tok, v))
+    fail(line, std::string("bad ") + what + " " + quoted(tok) + " (expected a finite number)");
   return v;
 }
 
@@ -45,12 +48,14 @@ void expect_end(std::string_view rest, int line, const char* after) {
 
 EulerOrder parse_order(std::string_view tok, int line) {
   EulerOrder o;
-  if (tok.size() != 3) fail(line, "bad axis order " + quoted(tok) + " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
+  if (tok.size() != 3)
+    fail(line, "bad axis order " + quoted(tok) + " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
   bool seen[3] = {false, false, false};
   for (int i = 0; i < 3; ++i) {
     char c = static_cast<char>(tok[i] | 0x20);
     int a = c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1;
-    if (a < 0 || seen[a]) fail(line, "bad axis order " + quoted(tok) + " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
+    if (a < 0 || seen[a])
+      fail(line, "bad axis order " + quoted(tok) + " (expected XYZ, XZY, YXZ, YZX, ZXY or ZYX)");
     seen[a] = true;
     o.axis[i] = a;
   }
@@ -65,10 +70,13 @@ Dof dof(std::string_view tok, int line) {
 
 // A limit bound: a number, or inf / -inf.
 double bound(std::string_view tok, int line) {
-  if (tok == "inf" || tok == "+inf" || tok == "INF" || tok == "Inf") return std::numeric_limits<double>::infinity();
-  if (tok == "-inf" || tok == "-INF" || tok == "-Inf") return -std::numeric_limits<double>::infinity();
+  if (tok == "inf" || tok == "+inf" || tok == "INF" || tok == "Inf")
+    return std::numeric_limits<double>::infinity();
+  if (tok == "-inf" || tok == "-INF" || tok == "-Inf")
+    return -std::numeric_limits<double>::infinity();
   double v;
-  if (!parse_double(tok, v)) fail(line, "bad limit " + quoted(tok) + " (expected a number, inf or -inf)");
+  if (!parse_double(tok, v))
+    fail(line, "bad limit " + quoted(tok) + " (expected a number, inf or -inf)");
   return v;
 }
 
@@ -94,13 +102,16 @@ class AsfParser {
         keyword(first, rest, ln);
         continue;
       }
-      if (!any) fail(ln, "unexpected " + quoted(first) + " (expected an ASF keyword such as :version or :bonedata)");
+      if (!any)
+        fail(ln, "unexpected " + quoted(first) +
+                     " (expected an ASF keyword such as :version or :bonedata)");
       body(first, rest, ln);
     }
     int last = reader_.line_number();
     if (!any) fail(last, "empty file (expected an ASF skeleton)");
     if (in_bone_) fail(last, "file ends inside bone '" + bone_.name + "' (expected 'end')");
-    if (section_ == Section::hierarchy && hierarchy_open_) fail(last, "file ends inside :hierarchy (expected 'end')");
+    if (section_ == Section::hierarchy && hierarchy_open_)
+      fail(last, "file ends inside :hierarchy (expected 'end')");
     if (!seen_root_) fail(last, "no :root section");
     if (!seen_bonedata_) fail(last, "no :bonedata section");
     if (!seen_hierarchy_) fail(last, "no :hierarchy section");
@@ -109,7 +120,8 @@ class AsfParser {
 
  private:
   void keyword(std::string_view kw, std::string_view rest, int ln) {
-    if (in_bone_) fail(ln, "unexpected " + quoted(kw) + " inside bone '" + bone_.name + "' (expected 'end')");
+    if (in_bone_)
+      fail(ln, "unexpected " + quoted(kw) + " inside bone '" + bone_.name + "' (expected 'end')");
     if (kw == ":version") {
       desc_.version = std::string(next_token(rest));
       section_ = Section::none;
@@ -151,8 +163,10 @@ class AsfParser {
     double v;
     bool numeric = parse_double(value, v);
     if (key == "mass") {
-      if (numeric) desc_.units.mass = v;
-      else desc_.units.mass_word = std::string(value);
+      if (numeric)
+        desc_.units.mass = v;
+      else
+        desc_.units.mass_word = std::string(value);
     } else if (key == "length") {
       if (numeric) {
         if (v <= 0) fail(ln, "length unit must be positive");
@@ -161,9 +175,12 @@ class AsfParser {
         desc_.units.length_word = std::string(value);
       }
     } else if (key == "angle") {
-      if (value == "deg" || value == "degree" || value == "degrees") desc_.units.angle = AngleUnit::degrees;
-      else if (value == "rad" || value == "radian" || value == "radians") desc_.units.angle = AngleUnit::radians;
-      else fail(ln, "bad angle unit " + quoted(value) + " (expected deg or rad)");
+      if (value == "deg" || value == "degree" || value == "degrees")
+        desc_.units.angle = AngleUnit::degrees;
+      else if (value == "rad" || value == "radian" || value == "radians")
+        desc_.units.angle = AngleUnit::radians;
+      else
+        fail(ln, "bad angle unit " + quoted(value) + " (expected deg or rad)");
     } else {
       fail(ln, "unknown unit " + quoted(key) + " (expected mass, length or angle)");
     }
@@ -207,7 +224,8 @@ class AsfParser {
     RootDesc& r = desc_.root;
     if (key == "order") {
       r.order.clear();
-      for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest)) r.order.push_back(dof(t, ln));
+      for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest))
+        r.order.push_back(dof(t, ln));
       if (r.order.size() > 6) fail(ln, "root order lists more than 6 dofs");
     } else if (key == "axis") {
       r.axis_order = parse_order(next_token(rest), ln);
@@ -219,7 +237,8 @@ class AsfParser {
       r.orientation = vec3(rest, ln, "root orientation");
       expect_end(rest, ln, "root orientation");
     } else {
-      fail(ln, "unknown root field " + quoted(key) + " (expected order, axis, position or orientation)");
+      fail(ln, "unknown root field " + quoted(key) +
+                   " (expected order, axis, position or orientation)");
     }
   }
 
@@ -232,12 +251,13 @@ class AsfParser {
       pending_limits_ = 0;
       return;
     }
-    if (pending_limits_ > 0 && key.front() == '(') {
+    if (pending_limits_ > 0 && (key.front() == '(' || !limit_text_.empty())) {
       limit_tokens(key, rest, ln);
       return;
     }
     if (pending_limits_ > 0)
-      fail(ln, "bone '" + bone_.name + "': expected " + std::to_string(pending_limits_) + " more limit(s)");
+      fail(ln, "bone '" + bone_.name + "': expected " + std::to_string(pending_limits_) +
+                   " more limit(s) '(lo hi)'");
     if (key == "end") {
       finish_bone(ln);
     } else if (key == "id") {
@@ -274,6 +294,7 @@ class AsfParser {
     } else if (key == "limits") {
       if (bone_.dofs.empty()) fail(ln, "limits before dof");
       bone_.limits.clear();
+      limit_text_.clear();
       pending_limits_ = static_cast<int>(bone_.dofs.size());
       limit_tokens(next_token(rest), rest, ln);
     } else if (key == "bodymass" || key == "cofmass") {
@@ -284,18 +305,20 @@ class AsfParser {
     }
   }
 
-  // Reads "(lo hi)" pairs, however they are spaced, from the rest of a line.
+  // Reads "(lo hi)" pairs, however they are spaced and wherever lines break them.
   void limit_tokens(std::string_view tok, std::string_view rest, int ln) {
-    std::string joined(tok);
-    for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest)) joined.append(" ").append(t);
-    std::string_view s = joined;
-    while (!s.empty()) {
+    if (!limit_text_.empty()) limit_text_.push_back(' ');
+    limit_text_.append(tok);
+    for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest))
+      limit_text_.append(" ").append(t);
+    std::string_view s = limit_text_;
+    while (true) {
       while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
       if (s.empty()) break;
       if (pending_limits_ == 0) fail(ln, "more limits than dofs");
-      if (s.front() != '(') fail(ln, "bad limits (expected '(lo hi)')");
+      if (s.front() != '(') fail(ln, "bad limits " + quoted(s) + " (expected '(lo hi)')");
       std::size_t close = s.find(')');
-      if (close == std::string_view::npos) fail(ln, "limit without ')' (expected '(lo hi)')");
+      if (close == std::string_view::npos) break;  // continues on the next line
       std::string_view inner = s.substr(1, close - 1);
       std::string_view lo = next_token(inner), hi = next_token(inner);
       if (hi.empty() || !next_token(inner).empty()) fail(ln, "bad limit (expected '(lo hi)')");
@@ -305,14 +328,19 @@ class AsfParser {
       --pending_limits_;
       s.remove_prefix(close + 1);
     }
+    limit_text_ = std::string(s);
+    if (limit_text_.size() > 200) fail(ln, "limit without ')' (expected '(lo hi)')");
   }
 
   void finish_bone(int ln) {
+    if (!limit_text_.empty()) fail(ln, "limit without ')' (expected '(lo hi)')");
     if (bone_.name.empty()) fail(ln, "bone without a name");
     if (!saw_direction_) fail(ln, "bone '" + bone_.name + "' has no direction");
     double n = glm::length(bone_.direction);
-    if (n > 0) bone_.direction /= n;
-    else if (bone_.length > 0) fail(ln, "bone '" + bone_.name + "' has a zero direction");
+    if (n > 0)
+      bone_.direction /= n;
+    else if (bone_.length > 0)
+      fail(ln, "bone '" + bone_.name + "' has a zero direction");
     for (const BoneDesc& b : desc_.bones)
       if (b.name == bone_.name) fail(bone_.line, "duplicate bone name '" + bone_.name + "'");
     if (bone_.name == "root") fail(bone_.line, "a bone may not be called 'root'");
@@ -346,6 +374,7 @@ class AsfParser {
   bool in_bone_ = false, saw_direction_ = false, hierarchy_open_ = false;
   bool seen_root_ = false, seen_bonedata_ = false, seen_hierarchy_ = false;
   int pending_limits_ = 0;
+  std::string limit_text_;  // a limit pair cut by a line break
 };
 
 }  // namespace

@@ -8,8 +8,8 @@ bool LineReader::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;
   begin_ = pos_;
   const void* nl = std::memchr(text_.data() + pos_, '\n', text_.size() - pos_);
-  std::size_t stop = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data())
-                        : text_.size();
+  std::size_t stop =
+      nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data()) : text_.size();
   end_ = stop;
   if (end_ > begin_ && text_[end_ - 1] == '\r') --end_;
   pos_ = nl ? stop + 1 : stop;

@@ -25,7 +25,9 @@ class LineReader {
   int line_ = 0;
 };
 
-inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+inline bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 // The next whitespace-separated token of `rest` (which it consumes); empty at the end.
 inline std::string_view next_token(std::string_view& rest) {

@@ -2,22 +2,24 @@
 // sin and cos together, branch-free, accurate to a few ulp for |x| < 1e5 rad: the angles of
 // motion files. Several times faster than two libm calls, and inlined into the FK loop.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace glance {
 
-inline void fast_sincos(double x, double& s, double& c) {
-  if (!(std::fabs(x) < 1e5)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
+// The branch-free core, valid for |x| < 1e5; written so loops over it vectorise.
+inline void fast_sincos_small(double x, double& s, double& c) {
   // x = k * pi/2 + r, |r| <= pi/4, with pi/2 split in three parts (Cody-Waite).
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kP1 = 1.5707963267341256e+00;
   constexpr double kP2 = 6.07710050630396597660e-11;
   constexpr double kP3 = 2.02226624879595063154e-21;
-  double k = std::nearbyint(x * kTwoOverPi);
+  // Round to nearest by the 1.5 * 2^52 trick: no SSE4.1 round instruction, no libm call.
+  constexpr double kRound = 6755399441055744.0;
+  double t = x * kTwoOverPi + kRound;
+  std::uint64_t q = std::bit_cast<std::uint64_t>(t) & 3;  // k mod 4 sits in the low bits
+  double k = t - kRound;
   double r = ((x - k * kP1) - k * kP2) - k * kP3;
   double r2 = r * r;
   // Taylor series to r^17 / r^16: error below 1e-17 on [-pi/4, pi/4].
@@ -39,12 +41,39 @@ inline void fast_sincos(double x, double& s, double& c) {
   cp = cp * r2 + 1.0 / 24.0;
   cp = cp * r2 - 0.5;
   double cr = 1.0 + r2 * cp;
-  long q = static_cast<long>(k) & 3;
   // Quadrant q rotates (sin, cos) by q * 90 degrees.
   double s0 = (q & 1) ? cr : sr;
   double c0 = (q & 1) ? sr : cr;
   s = (q & 2) ? -s0 : s0;
   c = ((q + 1) & 2) ? -c0 : c0;
+}
+
+inline void fast_sincos(double x, double& s, double& c) {
+  if (!(std::fabs(x) < 1e5)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  fast_sincos_small(x, s, c);
+}
+
+// sin and cos of `scale * x[i]` for n values; values outside the fast range are recomputed
+// with libm afterwards, so every result is accurate.
+inline void fast_sincos_batch(const double* x, double scale, int n, double* s, double* c) {
+  bool all_small = true;
+  for (int i = 0; i < n; ++i) {
+    double a = x[i] * scale;
+    all_small &= std::fabs(a) < 1e5;
+    fast_sincos_small(a, s[i], c[i]);
+  }
+  if (all_small) return;
+  for (int i = 0; i < n; ++i) {
+    double a = x[i] * scale;
+    if (!(std::fabs(a) < 1e5)) {
+      s[i] = std::sin(a);
+      c[i] = std::cos(a);
+    }
+  }
 }
 
 }  // namespace glance

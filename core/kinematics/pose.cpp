@@ -6,16 +6,16 @@ namespace glance {
 
 void Pose::resize(int bone_count) {
   rotation.assign(bone_count, glm::dmat3(1.0));
+  frame.assign(bone_count, glm::dmat3(1.0));
   start.assign(bone_count, glm::dvec3(0.0));
   end.assign(bone_count, glm::dvec3(0.0));
 }
 
 namespace {
 
-// x = x * R_axis(angle), touching only the two columns the rotation mixes.
-inline void right_rotate(glm::dmat3& x, int axis, double angle) {
-  double s, c;
-  fast_sincos(angle, s, c);
+// x = x * R_axis, for a rotation with sine s and cosine c, touching only the two columns
+// the rotation mixes.
+inline void right_rotate(glm::dmat3& x, int axis, double s, double c) {
   int a = axis == 0 ? 1 : axis == 1 ? 2 : 0;
   int b = axis == 0 ? 2 : axis == 1 ? 0 : 1;
   glm::dvec3 xa = x[a], xb = x[b];
@@ -24,17 +24,39 @@ inline void right_rotate(glm::dmat3& x, int axis, double angle) {
 }
 
 // M applied on the right of `x`: M = R_last ... R_first, so the last dof multiplies first.
-inline void apply_motion(glm::dmat3& x, const BoneChannels& ch, const double* channels, double scale) {
-  for (int r = ch.rot_count - 1; r >= 0; --r) right_rotate(x, ch.rot_axis[r], channels[ch.rot_channel[r]] * scale);
+// Sines and cosines either precomputed for the whole frame or computed on the spot.
+struct Trig {
+  const double* channels;
+  double scale;
+  const double* sines;  // null: compute on the spot
+  const double* cosines;
+  void at(int channel, double& s, double& c) const {
+    if (sines) {
+      s = sines[channel];
+      c = cosines[channel];
+    } else {
+      fast_sincos(channels[channel] * scale, s, c);
+    }
+  }
+};
+
+inline void apply_motion(glm::dmat3& x, const BoneChannels& ch, const Trig& trig) {
+  for (int r = ch.rot_count - 1; r >= 0; --r) {
+    double s, c;
+    trig.at(ch.rot_channel[r], s, c);
+    right_rotate(x, ch.rot_axis[r], s, c);
+  }
 }
 
-inline void bone_pose(const Skeleton& sk, int b, const double* channels, double scale, Pose& pose) {
+inline void bone_pose(const Skeleton& sk, int b, const double* channels, const Trig& trig,
+                      Pose& pose) {
   const BoneChannels& ch = sk.channels(b);
   const int p = sk.parent(b);
   if (p == kNoParent) {
     glm::dmat3 x = sk.axis(b);
-    apply_motion(x, ch, channels, scale);
-    pose.rotation[b] = x * sk.axis_inverse(b);
+    apply_motion(x, ch, trig);
+    pose.frame[b] = x;
+    pose.rotation[b] = sk.axis_is_identity(b) ? x : x * sk.axis_inverse(b);
     glm::dvec3 t = sk.root_position();
     for (int a = 0; a < 3; ++a)
       if (ch.trans_channel[a] >= 0) t[a] = channels[ch.trans_channel[a]];
@@ -42,45 +64,59 @@ inline void bone_pose(const Skeleton& sk, int b, const double* channels, double 
     pose.end[b] = t;
     return;
   }
-  const glm::dmat3& rp = pose.rotation[p];
-  glm::dvec3 start = pose.end[p];
+  // W = R * C is what propagates: W_child = W_parent * (C_parent^-1 * C_child) * M, and the
+  // parenthesis is precomputed (often the identity: bones of a limb share their axes).
+  const glm::dmat3& wp = pose.frame[p];
+  glm::dmat3 x = sk.parent_to_axis_is_identity(b) ? wp : wp * sk.parent_to_axis(b);
   if (ch.rot_count == 0) {
-    pose.rotation[b] = rp;
+    pose.frame[b] = x;
+    pose.rotation[b] = pose.rotation[p];
   } else {
-    glm::dmat3 x = rp * sk.axis(b);  // R_parent * C
-    apply_motion(x, ch, channels, scale);
-    pose.rotation[b] = x * sk.axis_inverse(b);
+    apply_motion(x, ch, trig);
+    pose.frame[b] = x;
+    pose.rotation[b] = sk.axis_is_identity(b) ? x : x * sk.axis_inverse(b);
   }
+  glm::dvec3 start = pose.end[p];
   const glm::dmat3& r = pose.rotation[b];
-  double len_scale = 1.0;
-  if (ch.length_channel >= 0 && sk.length(b) > 0)
-    len_scale = (sk.length(b) + channels[ch.length_channel]) / sk.length(b);
+  double length = sk.length(b);
+  if (ch.length_channel >= 0) length += channels[ch.length_channel];
   if (ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0) {
     // Translation dofs move the bone's start, along its parent's axis frame.
     glm::dvec3 t(0.0);
     for (int a = 0; a < 3; ++a)
       if (ch.trans_channel[a] >= 0) t[a] = channels[ch.trans_channel[a]];
-    start += rp * (sk.axis(b) * t);
+    start += pose.rotation[p] * (sk.axis(b) * t);
   }
   pose.start[b] = start;
-  pose.end[b] = start + r * (sk.direction(b) * (sk.length(b) * len_scale));
+  pose.end[b] = start + r * (sk.direction(b) * length);
 }
 
 }  // namespace
 
-void compute_pose(const Skeleton& skeleton, const double* channels, double angle_scale, Pose& pose) {
+void compute_pose(const Skeleton& skeleton, const double* channels, double angle_scale,
+                  Pose& pose) {
   const int n = skeleton.bone_count();
-  for (int b = 0; b < n; ++b) bone_pose(skeleton, b, channels, angle_scale, pose);
+  const int cc = skeleton.channel_count();
+  if (static_cast<int>(pose.sines.size()) < cc) {
+    pose.sines.resize(cc);
+    pose.cosines.resize(cc);
+  }
+  // All sines and cosines in one vectorisable pass (translations too: cheaper than a gather).
+  fast_sincos_batch(channels, angle_scale, cc, pose.sines.data(), pose.cosines.data());
+  Trig trig{channels, angle_scale, pose.sines.data(), pose.cosines.data()};
+  for (int b = 0; b < n; ++b) bone_pose(skeleton, b, channels, trig, pose);
 }
 
-void compute_chain_pose(const Skeleton& skeleton, const std::vector<int>& chain, const double* channels,
-                        double angle_scale, Pose& pose) {
-  for (int b : chain) bone_pose(skeleton, b, channels, angle_scale, pose);
+void compute_chain_pose(const Skeleton& skeleton, const std::vector<int>& chain,
+                        const double* channels, double angle_scale, Pose& pose) {
+  Trig trig{channels, angle_scale, nullptr, nullptr};
+  for (int b : chain) bone_pose(skeleton, b, channels, trig, pose);
 }
 
-glm::dmat3 bone_motion_rotation(const Skeleton& skeleton, int bone, const double* channels, double angle_scale) {
+glm::dmat3 bone_motion_rotation(const Skeleton& skeleton, int bone, const double* channels,
+                                double angle_scale) {
   glm::dmat3 m(1.0);
-  apply_motion(m, skeleton.channels(bone), channels, angle_scale);
+  apply_motion(m, skeleton.channels(bone), Trig{channels, angle_scale, nullptr, nullptr});
   return m;
 }
 

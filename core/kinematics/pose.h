@@ -14,8 +14,11 @@ namespace glance {
 // Caller-owned result buffers; sized once with resize(), then reused every frame.
 struct Pose {
   std::vector<glm::dmat3> rotation;  // world rotation R of each bone
+  std::vector<glm::dmat3> frame;     // world axis frame W = R * C of each bone
   std::vector<glm::dvec3> start;     // world start of each bone (root: its position)
   std::vector<glm::dvec3> end;       // world end (root: its position)
+  // Scratch: sin and cos of every channel of the frame, sized on first use.
+  std::vector<double> sines, cosines;
 
   void resize(int bone_count);
 };
@@ -23,8 +26,7 @@ struct Pose {
 // Computes the pose of every bone from one frame of channel values. `angle_scale` turns a
 // stored angle into radians (Motion::angle_scale()). `pose` must be sized for the skeleton;
 // nothing is allocated.
-void compute_pose(const Skeleton& skeleton, const double* channels, double angle_scale,
-                  Pose& pose);
+void compute_pose(const Skeleton& skeleton, const double* channels, double angle_scale, Pose& pose);
 
 // Same, for the bones of `chain` only (a root-first list from Skeleton::chain_to); other
 // entries of `pose` are left as they are.

@@ -61,20 +61,24 @@ Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
   const double to_rad = desc.units.angle == AngleUnit::degrees ? std::numbers::pi / 180.0 : 1.0;
   std::unordered_map<std::string, int> index;  // desc bone index + 1; root = 0
   index["root"] = 0;
-  for (size_t i = 0; i < desc.bones.size(); ++i) index[desc.bones[i].name] = static_cast<int>(i) + 1;
+  for (size_t i = 0; i < desc.bones.size(); ++i)
+    index[desc.bones[i].name] = static_cast<int>(i) + 1;
 
   const int n = static_cast<int>(desc.bones.size()) + 1;
   std::vector<int> parent_of(n, -2);
   std::vector<std::vector<int>> children(n);
   for (const HierarchyLink& link : desc.hierarchy) {
     auto p = index.find(link.parent);
-    if (p == index.end()) return Error{desc.file, link.line, "unknown bone '" + link.parent + "' in :hierarchy"};
+    if (p == index.end())
+      return Error{desc.file, link.line, "unknown bone '" + link.parent + "' in :hierarchy"};
     auto c = index.find(link.child);
-    if (c == index.end()) return Error{desc.file, link.line, "unknown bone '" + link.child + "' in :hierarchy"};
+    if (c == index.end())
+      return Error{desc.file, link.line, "unknown bone '" + link.child + "' in :hierarchy"};
     if (c->second == 0) return Error{desc.file, link.line, "the root cannot be a child"};
     if (parent_of[c->second] != -2)
       return Error{desc.file, link.line, "bone '" + link.child + "' has two parents in :hierarchy"};
-    if (p->second == c->second) return Error{desc.file, link.line, "bone '" + link.child + "' is its own parent"};
+    if (p->second == c->second)
+      return Error{desc.file, link.line, "bone '" + link.child + "' is its own parent"};
     parent_of[c->second] = p->second;
     children[p->second].push_back(c->second);
   }
@@ -96,7 +100,8 @@ Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
     int line = b.line;
     for (const HierarchyLink& link : desc.hierarchy)
       if (link.child == b.name) line = link.line;
-    if (parent_of[i] == -2) return Error{desc.file, line, "bone '" + b.name + "' is not attached in :hierarchy"};
+    if (parent_of[i] == -2)
+      return Error{desc.file, line, "bone '" + b.name + "' is not attached in :hierarchy"};
     return Error{desc.file, line, "cycle in :hierarchy through bone '" + b.name + "'"};
   }
 
@@ -152,6 +157,20 @@ Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
     s.channels_.push_back(ch);
     s.dofs_.push_back(std::move(dofs));
     s.limits_.push_back(std::move(limits));
+  }
+  // C_parent^-1 * C of two equal axes is the identity up to rounding (1e-17); skipping the
+  // product then changes results by less than 1e-12 of a bone length.
+  auto is_identity = [](const glm::dmat3& m) {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r)
+        if (std::fabs(m[c][r] - (c == r ? 1.0 : 0.0)) > 1e-13) return false;
+    return true;
+  };
+  for (int b = 0; b < n; ++b) {
+    glm::dmat3 k = s.parent_[b] == kNoParent ? s.c_[b] : s.cinv_[s.parent_[b]] * s.c_[b];
+    s.k_.push_back(k);
+    s.k_identity_.push_back(is_identity(k) ? 1 : 0);
+    s.c_identity_.push_back(is_identity(s.c_[b]) ? 1 : 0);
   }
   return s;
 }

@@ -21,8 +21,8 @@ inline constexpr int kNoParent = -1;
 
 // Where one bone's AMC values live in a frame's channel array.
 struct BoneChannels {
-  int first = 0;     // index of the bone's first channel in the frame
-  int count = 0;     // number of dofs (0 for bones without dofs)
+  int first = 0;  // index of the bone's first channel in the frame
+  int count = 0;  // number of dofs (0 for bones without dofs)
   // Rotation channels, in application order: channel index and axis (0 x, 1 y, 2 z).
   int rot_count = 0;
   std::array<int, 3> rot_channel{-1, -1, -1};
@@ -44,10 +44,14 @@ class Skeleton {
 
   const glm::dvec3& direction(int bone) const { return direction_[bone]; }  // unit, world
   double length(int bone) const { return length_[bone]; }
-  const glm::dmat3& axis(int bone) const { return c_[bone]; }          // C
+  const glm::dmat3& axis(int bone) const { return c_[bone]; }             // C
   const glm::dmat3& axis_inverse(int bone) const { return cinv_[bone]; }  // C^-1
   // length * C^-1 * direction: the bone vector in its own axis frame.
   const glm::dvec3& local_offset(int bone) const { return local_offset_[bone]; }
+  // C_parent^-1 * C: the bone's axis frame in its parent's (C for the root).
+  const glm::dmat3& parent_to_axis(int bone) const { return k_[bone]; }
+  bool parent_to_axis_is_identity(int bone) const { return k_identity_[bone] != 0; }
+  bool axis_is_identity(int bone) const { return c_identity_[bone] != 0; }
   const BoneChannels& channels(int bone) const { return channels_[bone]; }
   const std::vector<Dof>& dofs(int bone) const { return dofs_[bone]; }
   const std::vector<DofLimit>& limits(int bone) const { return limits_[bone]; }
@@ -73,7 +77,8 @@ class Skeleton {
   std::vector<int> parent_;
   std::vector<glm::dvec3> direction_;
   std::vector<double> length_;
-  std::vector<glm::dmat3> c_, cinv_;
+  std::vector<glm::dmat3> c_, cinv_, k_;
+  std::vector<unsigned char> k_identity_, c_identity_;
   std::vector<glm::dvec3> local_offset_;
   std::vector<BoneChannels> channels_;
   std::vector<std::vector<Dof>> dofs_;

@@ -22,11 +22,11 @@ struct EulerOrder {
 };
 
 struct AsfUnits {
-  double mass = 1.0;             // numeric value, or 1 when the file gives a word
-  double length = 1.0;           // scale the CMU files write as "length 0.45"
+  double mass = 1.0;    // numeric value, or 1 when the file gives a word
+  double length = 1.0;  // scale the CMU files write as "length 0.45"
   AngleUnit angle = AngleUnit::degrees;
-  std::string mass_word;         // "kg" when written as a word, else empty
-  std::string length_word;       // "m", "mm", "in" ... when written as a word, else empty
+  std::string mass_word;    // "kg" when written as a word, else empty
+  std::string length_word;  // "m", "mm", "in" ... when written as a word, else empty
 };
 
 struct DofLimit {
@@ -39,16 +39,16 @@ struct BoneDesc {
   std::string name;
   glm::dvec3 direction{0.0, 0.0, 0.0};  // normalised on read
   double length = 0.0;
-  glm::dvec3 axis{0.0, 0.0, 0.0};       // x, y, z angles of the bone's axis frame
+  glm::dvec3 axis{0.0, 0.0, 0.0};  // x, y, z angles of the bone's axis frame
   EulerOrder axis_order;
-  std::vector<Dof> dofs;                // in the order AMC lines carry them
-  std::vector<DofLimit> limits;         // one per dof, or empty
-  int line = 0;                         // where "begin" was, for messages
+  std::vector<Dof> dofs;         // in the order AMC lines carry them
+  std::vector<DofLimit> limits;  // one per dof, or empty
+  int line = 0;                  // where "begin" was, for messages
 };
 
 struct RootDesc {
-  std::vector<Dof> order;               // the AMC channel order of the root
-  EulerOrder axis_order;                // order of the orientation angles
+  std::vector<Dof> order;  // the AMC channel order of the root
+  EulerOrder axis_order;   // order of the orientation angles
   glm::dvec3 position{0.0, 0.0, 0.0};
   glm::dvec3 orientation{0.0, 0.0, 0.0};  // x, y, z angles
 };

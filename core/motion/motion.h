@@ -37,7 +37,9 @@ struct Motion {
   std::vector<std::string> warnings;  // e.g. a bone missing from a frame
 
   int frame_count() const { return static_cast<int>(frame_numbers.size()); }
-  const double* frame(int f) const { return values.data() + static_cast<size_t>(f) * channel_count; }
+  const double* frame(int f) const {
+    return values.data() + static_cast<size_t>(f) * channel_count;
+  }
   double* frame(int f) { return values.data() + static_cast<size_t>(f) * channel_count; }
   // Radians per stored angle unit.
   double angle_scale() const;

@@ -22,7 +22,8 @@ struct Clip {
 
 const Clip& clip() {
   static Clip c = [] {
-    Clip c{*load_asf(kDir + "135-martialArts.asf"), *read_file(kDir + "135_06-martialArts.amc"), {}};
+    Clip c{
+        *load_asf(kDir + "135-martialArts.asf"), *read_file(kDir + "135_06-martialArts.amc"), {}};
     c.motion = *parse_amc(c.text, c.skeleton, "135_06");
     return c;
   }();
@@ -36,7 +37,8 @@ void BM_AmcParse(benchmark::State& state) {
     auto m = parse_amc(std::move(text), c.skeleton, "135_06");
     benchmark::DoNotOptimize(m);
   }
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.text.size()));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(c.text.size()));
 }
 BENCHMARK(BM_AmcParse)->Unit(benchmark::kMillisecond);
 
@@ -46,7 +48,8 @@ void BM_AmcCopyOnly(benchmark::State& state) {
     std::string text = c.text;
     benchmark::DoNotOptimize(text);
   }
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.text.size()));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(c.text.size()));
 }
 BENCHMARK(BM_AmcCopyOnly)->Unit(benchmark::kMillisecond);
 

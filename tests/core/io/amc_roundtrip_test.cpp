@@ -39,9 +39,9 @@ TEST_P(AmcRoundTrip, UnchangedClipIsByteIdentical) {
   EXPECT_EQ(motion->frame_count(), clip.frames);
   std::string written = format_amc(*motion, *skeleton);
   EXPECT_EQ(written.size(), original->size());
-  EXPECT_TRUE(written == *original) << "first difference at byte "
-                                    << std::mismatch(written.begin(), written.end(), original->begin()).first -
-                                           written.begin();
+  EXPECT_TRUE(written == *original)
+      << "first difference at byte "
+      << std::mismatch(written.begin(), written.end(), original->begin()).first - written.begin();
 }
 
 TEST_P(AmcRoundTrip, ChangedValuesReadBackExactlyAndOnlyTheirLinesChange) {
@@ -67,7 +67,8 @@ TEST_P(AmcRoundTrip, ChangedValuesReadBackExactlyAndOnlyTheirLinesChange) {
   auto reread = parse_amc(written, *skeleton, "rewritten.amc");
   ASSERT_TRUE(reread) << reread.error().str();
   ASSERT_EQ(reread->values.size(), motion->values.size());
-  for (size_t i = 0; i < motion->values.size(); ++i) ASSERT_EQ(reread->values[i], motion->values[i]) << i;
+  for (size_t i = 0; i < motion->values.size(); ++i)
+    ASSERT_EQ(reread->values[i], motion->values[i]) << i;
   auto a = split_lines(*original), b = split_lines(written);
   ASSERT_EQ(a.size(), b.size());
   int differing = 0;

@@ -7,7 +7,9 @@
 
 namespace glance::test {
 
-inline std::string shared_path(const std::string& rel) { return std::string(GLANCE_SHARED_DIR) + "/" + rel; }
+inline std::string shared_path(const std::string& rel) {
+  return std::string(GLANCE_SHARED_DIR) + "/" + rel;
+}
 
 struct Clip {
   std::string amc;  // file name in mocap/

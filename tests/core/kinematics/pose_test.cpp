@@ -1,0 +1,136 @@
+// Forward kinematics against poses worked out by hand.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/io/amc_reader.h"
+#include "core/io/asf_reader.h"
+#include "core/kinematics/fast_sincos.h"
+#include "core/kinematics/pose.h"
+
+namespace glance {
+namespace {
+
+constexpr double kTol = 1e-12;
+
+// root -> upper (along +Y, length 2, axis Rz(90)) -> lower (along +X, length 1).
+const char* kArm =
+    ":version 1.10\n:name arm\n:units\n  mass 1.0\n  length 1.0\n  angle deg\n"
+    ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n"
+    ":bonedata\n"
+    "  begin\n    id 1\n    name upper\n    direction 0 1 0\n    length 2\n    axis 0 0 90 XYZ\n"
+    "    dof rx\n  end\n"
+    "  begin\n    id 2\n    name lower\n    direction 1 0 0\n    length 1\n    axis 0 0 0 XYZ\n"
+    "    dof rz ry\n  end\n"
+    ":hierarchy\n  begin\n    root upper\n    upper lower\n  end\n";
+
+Skeleton arm() {
+  auto d = parse_asf(kArm, "arm.asf");
+  EXPECT_TRUE(d) << d.error().str();
+  auto s = build_skeleton(*d);
+  EXPECT_TRUE(s) << s.error().str();
+  return *s;
+}
+
+void expect_vec(const glm::dvec3& a, const glm::dvec3& b) {
+  EXPECT_NEAR(a.x, b.x, kTol);
+  EXPECT_NEAR(a.y, b.y, kTol);
+  EXPECT_NEAR(a.z, b.z, kTol);
+}
+
+TEST(Pose, NeutralPoseFollowsDirections) {
+  Skeleton s = arm();
+  Pose p;
+  p.resize(s.bone_count());
+  std::vector<double> ch(s.channel_count(), 0.0);
+  ch[0] = 10;  // root tx
+  compute_pose(s, ch.data(), M_PI / 180, p);
+  expect_vec(p.end[0], {10, 0, 0});
+  expect_vec(p.end[1], {10, 2, 0});
+  expect_vec(p.end[2], {11, 2, 0});
+}
+
+TEST(Pose, RotationAboutTheBonesOwnAxisFrame) {
+  Skeleton s = arm();
+  Pose p;
+  p.resize(s.bone_count());
+  std::vector<double> ch(s.channel_count(), 0.0);
+  // upper rx = 90 deg in its axis frame C = Rz(90): the local x axis is world +Y, so the
+  // world rotation is 90 deg about +Y: R = C Rx C^-1 = Ry(90). +Y stays, +X goes to -Z.
+  ch[6] = 90;
+  compute_pose(s, ch.data(), M_PI / 180, p);
+  expect_vec(p.end[1], {0, 2, 0});
+  expect_vec(p.end[2], {0, 2, -1});
+  // lower rz = 90 then ry = 0: R_lower = Ry(90) * Rz(90); Rz(90) takes +X to +Y.
+  ch[7] = 90;
+  compute_pose(s, ch.data(), M_PI / 180, p);
+  expect_vec(p.end[2], {0, 3, 0});
+  // Dof order rz ry: M = Ry * Rz (rz applied first). With rz = 90, ry = 90:
+  // Rz takes +X to +Y, Ry leaves +Y: lower ends at +Y whatever the parent does about Y.
+  ch[6] = 0;
+  ch[8] = 90;
+  compute_pose(s, ch.data(), M_PI / 180, p);
+  expect_vec(p.end[2], {0, 3, 0});
+  // rz = 0, ry = 90: +X goes to -Z.
+  ch[7] = 0;
+  compute_pose(s, ch.data(), M_PI / 180, p);
+  expect_vec(p.end[2], {0, 2, -1});
+}
+
+TEST(Pose, RootRotationAndRadians) {
+  Skeleton s = arm();
+  Pose p;
+  p.resize(s.bone_count());
+  std::vector<double> ch(s.channel_count(), 0.0);
+  ch[5] = M_PI / 2;  // root rz, already radians: +Y goes to -X
+  compute_pose(s, ch.data(), 1.0, p);
+  expect_vec(p.end[1], {-2, 0, 0});
+  expect_vec(p.end[2], {-2, 1, 0});
+  // World rotation of every bone is the root's here.
+  for (int b = 0; b < 3; ++b) expect_vec(p.rotation[b] * glm::dvec3(0, 1, 0), {-1, 0, 0});
+}
+
+TEST(Pose, ChainPoseEqualsFullPoseOnTheChain) {
+  auto s = load_asf(std::string(GLANCE_SHARED_DIR) + "/mocap/131-dance.asf");
+  ASSERT_TRUE(s);
+  auto m = load_amc(std::string(GLANCE_SHARED_DIR) + "/mocap/131_04-dance.amc", *s);
+  ASSERT_TRUE(m);
+  Pose full, chain;
+  full.resize(s->bone_count());
+  chain.resize(s->bone_count());
+  std::vector<int> to_head = s->chain_to(s->find("head"));
+  ASSERT_EQ(to_head.size(), 7u);  // root lowerback upperback thorax lowerneck upperneck head
+  for (int f = 0; f < m->frame_count(); f += 97) {
+    compute_pose(*s, m->frame(f), m->angle_scale(), full);
+    compute_chain_pose(*s, to_head, m->frame(f), m->angle_scale(), chain);
+    for (int b : to_head) {
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(glm::length(full.rotation[b][c] - chain.rotation[b][c]), 0, 1e-12);
+      EXPECT_NEAR(glm::length(full.end[b] - chain.end[b]), 0, 1e-10);
+    }
+  }
+}
+
+TEST(FastSincos, MatchesLibmAcrossMotionAngles) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-4000.0, 4000.0);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    double x = i < 1000 ? (i - 500) * (M_PI / 4) : u(rng);
+    double s, c;
+    fast_sincos(x, s, c);
+    worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x))});
+  }
+  EXPECT_LT(worst, 4e-16 * 4000);
+  double s[4], c[4];
+  double x[4] = {0.0, 90.0, 1e7, -180.0};
+  fast_sincos_batch(x, M_PI / 180, 4, s, c);
+  EXPECT_NEAR(s[1], 1.0, 1e-15);
+  EXPECT_NEAR(c[3], -1.0, 1e-15);
+  EXPECT_NEAR(s[2], std::sin(1e7 * M_PI / 180), 1e-15);  // the libm fallback
+}
+
+}  // namespace
+}  // namespace glance
