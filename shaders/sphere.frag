@@ -1,27 +1,35 @@
 #version 330 core
-// lit.frag's lighting, plus for eyes a dark iris and a black pupil centred on the gaze
-// (iris ~30 degrees around the gaze, as on a human eyeball, pupil ~13 degrees).
+// Ray-sphere intersection in view space; for eyes, a dark iris (~30 degrees around the gaze, as
+// on a human eyeball) and a black pupil (~13 degrees) painted around the gaze direction.
 
-in vec3 v_normal;
-in vec3 v_world_normal;
-in vec4 v_color;
+in vec3 v_position;
+flat in vec3 v_center;
+flat in float v_radius;
+flat in vec4 v_color;
 flat in vec3 v_gaze;
+
+uniform mat4 u_projection;
 
 out vec4 frag_color;
 
+vec3 shade(vec3 base, vec3 normal);
+float view_depth(mat4 projection, vec3 view_position);
+
 void main() {
+  vec3 rd = normalize(v_position);
+  float b = dot(rd, v_center);
+  float h = b * b - dot(v_center, v_center) + v_radius * v_radius;
+  if (h < 0.0) discard;
+  vec3 p = rd * (b - sqrt(h));
+  vec3 normal = (p - v_center) / v_radius;
   vec3 base = v_color.rgb;
   if (dot(v_gaze, v_gaze) > 0.5) {
-    float c = dot(normalize(v_world_normal), v_gaze);
+    float c = dot(normal, v_gaze);
     float iris = smoothstep(0.855, 0.875, c);   // cos 31 / cos 29 degrees
     float pupil = smoothstep(0.970, 0.978, c);  // cos 14 / cos 12 degrees
     base = mix(base, vec3(0.22, 0.13, 0.06), iris);
     base = mix(base, vec3(0.02, 0.02, 0.02), pupil);
   }
-  vec3 n = normalize(v_normal);
-  vec3 key = normalize(vec3(-0.35, 0.6, 0.75));
-  vec3 fill = normalize(vec3(0.5, -0.4, 0.6));
-  float diffuse = max(dot(n, key), 0.0) * 0.7 + max(dot(n, fill), 0.0) * 0.15;
-  float highlight = pow(max(dot(n, normalize(key + vec3(0.0, 0.0, 1.0))), 0.0), 32.0) * 0.2;
-  frag_color = vec4(base * (0.25 + diffuse) + vec3(highlight), v_color.a);
+  frag_color = vec4(shade(base, normal), v_color.a);
+  gl_FragDepth = view_depth(u_projection, p);
 }

@@ -20,10 +20,12 @@ add_library(glance_glad STATIC ${GLANCE_GLAD_DIR}/src/gl.c)
 target_include_directories(glance_glad PUBLIC ${GLANCE_GLAD_DIR}/include)
 set_target_properties(glance_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Shaders: every shaders/*.vert|*.frag becomes a string constant in a generated .cpp/.h pair,
+# Shaders: every shaders/*.vert, *.frag and *.glsl (shared functions, compiled as a second
+# source string) becomes a string constant in a generated .cpp/.h pair,
 # regenerated whenever a shader (or the embedding script) changes.
 file(GLOB GLANCE_SHADER_FILES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+     ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(GLANCE_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_command(
   OUTPUT ${GLANCE_SHADER_OUT}/shader_sources.cpp ${GLANCE_SHADER_OUT}/shader_sources.h

@@ -1,4 +1,5 @@
-# Turns shader files into C++ string constants: shaders/bone.vert -> glance::render::shaders::bone_vert.
+# Turns shader files into C++ string constants: shaders/bone.vert -> glance::render::shaders::bone_vert,
+# shaders/lighting.glsl -> lighting_glsl.
 # Run as: cmake -DOUT_DIR=<dir> -DSHADERS=<a;b;...> -P embed_shaders.cmake
 set(header "#pragma once\n// Generated from shaders/ by embed_shaders.cmake; do not edit.\n\nnamespace glance::render::shaders {\n")
 set(source "// Generated from shaders/ by embed_shaders.cmake; do not edit.\n#include \"shader_sources.h\"\n\nnamespace glance::render::shaders {\n")

@@ -66,13 +66,14 @@ std::string info_log(GLuint object, bool is_program) {
 
 }  // namespace
 
-bool Shader::compile(GLenum stage, const char* source, const char* name, std::string& error) {
+bool Shader::compile(GLenum stage, const char* const* sources, int count, const char* name,
+                     std::string& error) {
   handle_ = GlHandle<delete_shader>(glCreateShader(stage));
   if (!handle_) {
     error = std::string("glCreateShader failed for ") + name;
     return false;
   }
-  glShaderSource(id(), 1, &source, nullptr);
+  glShaderSource(id(), count, sources, nullptr);
   glCompileShader(id());
   GLint ok = GL_FALSE;
   glGetShaderiv(id(), GL_COMPILE_STATUS, &ok);
@@ -84,15 +85,20 @@ bool Shader::compile(GLenum stage, const char* source, const char* name, std::st
   return true;
 }
 
-bool Program::link(const char* vertex_source, const char* fragment_source, const char* name,
+bool Program::link(const char* vertex_source, const char* fragment_source,
+                   const char* fragment_library, const char* name,
                    const AttributeBinding* attributes, std::size_t attribute_count,
                    std::string& error) {
   Shader vertex;
   Shader fragment;
   const std::string vertex_name = std::string(name) + ".vert";
   const std::string fragment_name = std::string(name) + ".frag";
-  if (!vertex.compile(GL_VERTEX_SHADER, vertex_source, vertex_name.c_str(), error)) return false;
-  if (!fragment.compile(GL_FRAGMENT_SHADER, fragment_source, fragment_name.c_str(), error)) {
+  if (!vertex.compile(GL_VERTEX_SHADER, &vertex_source, 1, vertex_name.c_str(), error)) {
+    return false;
+  }
+  const char* fragment_sources[] = {fragment_source, fragment_library};
+  if (!fragment.compile(GL_FRAGMENT_SHADER, fragment_sources, fragment_library ? 2 : 1,
+                        fragment_name.c_str(), error)) {
     return false;
   }
   handle_ = GlHandle<delete_program>(glCreateProgram());

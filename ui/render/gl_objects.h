@@ -96,8 +96,10 @@ class VertexArray {
 class Shader {
  public:
   Shader() = default;
-  // Compiles `source` as `stage` (GL_VERTEX_SHADER, ...); false with the GL info log in `error`.
-  bool compile(GLenum stage, const char* source, const char* name, std::string& error);
+  // Compiles the concatenation of `count` source strings as `stage` (GL_VERTEX_SHADER, ...);
+  // false with the GL info log in `error`.
+  bool compile(GLenum stage, const char* const* sources, int count, const char* name,
+               std::string& error);
   GLuint id() const { return handle_.id(); }
 
  private:
@@ -114,10 +116,12 @@ struct AttributeBinding {
 class Program {
  public:
   Program() = default;
-  // Compiles both stages, binds the attributes to their locations and links; false with the
-  // GL info log in `error`.
-  bool link(const char* vertex_source, const char* fragment_source, const char* name,
-            const AttributeBinding* attributes, std::size_t attribute_count, std::string& error);
+  // Compiles both stages (the fragment stage from `fragment_source` followed by
+  // `fragment_library`, when not null), binds the attributes to their locations and links;
+  // false with the GL info log in `error`.
+  bool link(const char* vertex_source, const char* fragment_source, const char* fragment_library,
+            const char* name, const AttributeBinding* attributes, std::size_t attribute_count,
+            std::string& error);
   GLuint id() const { return handle_.id(); }
   explicit operator bool() const { return bool(handle_); }
   void use() const;

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include <glm/vec2.hpp>
 
 #include "ui/render/gl.h"
 #include "ui/render/gl_objects.h"
-#include "ui/render/meshes.h"
 #include "ui/render/shader_programs.h"
 
 namespace glance::render {
@@ -28,42 +28,14 @@ static_assert(sizeof(DrawEye) == 7 * sizeof(float) && offsetof(DrawEye, gaze) ==
 
 namespace {
 
-// Mesh detail: low enough for hundreds of instances on llvmpipe, round enough at close range.
-constexpr int kSphereSubdivisions = 2;  // 320 triangles
-constexpr int kCapsuleSegments = 12;
-constexpr int kCapsuleCapRings = 3;
 constexpr int kMaxGridLines = 1000;
-
-// A unit mesh in GPU buffers.
-struct GpuMesh {
-  Buffer vertices;
-  Buffer indices;
-  GLsizei index_count = 0;
-
-  void create(const Mesh& mesh) {
-    vertices = Buffer::create();
-    indices = Buffer::create();
-    vertices.upload(GL_ARRAY_BUFFER, mesh.vertices.data(),
-                    mesh.vertices.size() * sizeof(mesh.vertices[0]));
-    indices.upload(GL_ARRAY_BUFFER, mesh.indices.data(),
-                   mesh.indices.size() * sizeof(mesh.indices[0]));
-    index_count = static_cast<GLsizei>(mesh.indices.size());
-  }
-  void release() {
-    vertices.release();
-    indices.release();
-  }
-};
-
-// Makes a vertex array reading the unit mesh's vec4 vertices at `location`, with its indices.
-VertexArray mesh_vertex_array(const GpuMesh& mesh, GLuint location) {
-  VertexArray vao = VertexArray::create();
-  vao.bind();
-  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.id());
-  vao.float_attribute(location, 4, sizeof(float) * 4, 0, 0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.id());
-  return vao;
-}
+// bone.vert's bounding box: unit cube corners (index bits x, y, z) as triangles wound
+// counter-clockwise from outside. Indexed, so each corner is shaded once per bone.
+constexpr std::uint8_t kBoxIndices[36] = {1, 3, 7, 1, 7, 5, 4, 6, 2, 4, 2, 0, 2, 6, 7, 2, 7, 3,
+                                          1, 5, 4, 1, 4, 0, 4, 5, 7, 4, 7, 6, 2, 3, 1, 2, 1, 0};
+constexpr GLsizei kQuadVertices = 4;  // sphere.vert's and line.vert's quads, as strips
+// A divisor no instance count reaches: the attribute reads element 0 for every instance.
+constexpr GLuint kConstantDivisor = 0x7fffffff;
 
 glm::vec3 lighten(const glm::vec4& color, float amount) {
   return glm::min(glm::vec3(color) + glm::vec3(amount), glm::vec3(1.0f));
@@ -81,12 +53,12 @@ struct Renderer::Impl {
   LineProgram line_program;
   GridProgram grid_program;
 
-  GpuMesh capsule;
-  GpuMesh sphere;
   Buffer bone_instances;
   Buffer sphere_instances;
   Buffer eye_instances;
   Buffer line_instances;
+  Buffer zeros;  // a constant (0, 0, 0, 0) for attributes a kind does not have
+  Buffer box_indices;
   VertexArray bone_vao;
   VertexArray sphere_vao;
   VertexArray eye_vao;
@@ -103,14 +75,18 @@ bool Renderer::Impl::build(std::string& error) {
       !grid_program.create(error)) {
     return false;
   }
-  capsule.create(make_unit_capsule(kCapsuleSegments, kCapsuleCapRings));
-  sphere.create(make_unit_sphere(kSphereSubdivisions));
   bone_instances = Buffer::create();
   sphere_instances = Buffer::create();
   eye_instances = Buffer::create();
   line_instances = Buffer::create();
+  zeros = Buffer::create();
+  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  zeros.upload(GL_ARRAY_BUFFER, zero, sizeof zero);
 
-  bone_vao = mesh_vertex_array(capsule, BoneProgram::kOffsetEnd);
+  box_indices = Buffer::create();
+  bone_vao = VertexArray::create();
+  bone_vao.bind();
+  box_indices.upload(GL_ELEMENT_ARRAY_BUFFER, kBoxIndices, sizeof kBoxIndices);
   glBindBuffer(GL_ARRAY_BUFFER, bone_instances.id());
   bone_vao.float_attribute(BoneProgram::kA, 3, sizeof(DrawBone), offsetof(DrawBone, a), 1);
   bone_vao.float_attribute(BoneProgram::kB, 3, sizeof(DrawBone), offsetof(DrawBone, b), 1);
@@ -118,7 +94,8 @@ bool Renderer::Impl::build(std::string& error) {
                            1);
   bone_vao.float_attribute(BoneProgram::kColor, 4, sizeof(DrawBone), offsetof(DrawBone, color), 1);
 
-  sphere_vao = mesh_vertex_array(sphere, SphereProgram::kPosition);
+  sphere_vao = VertexArray::create();
+  sphere_vao.bind();
   glBindBuffer(GL_ARRAY_BUFFER, sphere_instances.id());
   sphere_vao.float_attribute(SphereProgram::kCenter, 3, sizeof(DrawSphere),
                              offsetof(DrawSphere, center), 1);
@@ -126,14 +103,17 @@ bool Renderer::Impl::build(std::string& error) {
                              offsetof(DrawSphere, radius), 1);
   sphere_vao.float_attribute(SphereProgram::kColor, 4, sizeof(DrawSphere),
                              offsetof(DrawSphere, color), 1);
-  // kGaze stays disabled: plain spheres read the constant (0, 0, 0), i.e. no pupil.
+  glBindBuffer(GL_ARRAY_BUFFER, zeros.id());  // plain spheres: zero gaze, no pupil
+  sphere_vao.float_attribute(SphereProgram::kGaze, 3, 0, 0, kConstantDivisor);
 
-  eye_vao = mesh_vertex_array(sphere, SphereProgram::kPosition);
+  eye_vao = VertexArray::create();
+  eye_vao.bind();
   glBindBuffer(GL_ARRAY_BUFFER, eye_instances.id());
   eye_vao.float_attribute(SphereProgram::kCenter, 3, sizeof(DrawEye), offsetof(DrawEye, center), 1);
   eye_vao.float_attribute(SphereProgram::kRadius, 1, sizeof(DrawEye), offsetof(DrawEye, radius), 1);
   eye_vao.float_attribute(SphereProgram::kGaze, 3, sizeof(DrawEye), offsetof(DrawEye, gaze), 1);
-  // kColor stays disabled: the shader paints eyes white when u_eyes is set.
+  glBindBuffer(GL_ARRAY_BUFFER, zeros.id());  // eyes: the shader paints them white
+  eye_vao.float_attribute(SphereProgram::kColor, 4, 0, 0, kConstantDivisor);
 
   line_vao = VertexArray::create();
   line_vao.bind();
@@ -169,50 +149,50 @@ void Renderer::Impl::draw(const DrawList& list, const OrbitCamera& camera, int w
   glDepthFunc(GL_LESS);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable(GL_CULL_FACE);
 
   const int grid_lines = std::min(list.grid_lines, kMaxGridLines);
   if (list.show_grid && grid_lines >= 0 && list.grid_spacing > 0.0f) {
-    glDisable(GL_CULL_FACE);
     grid_program.use(projection * view, grid_lines, list.grid_spacing, list.grid_center,
                      lighten(list.background, 0.07f), lighten(list.background, 0.16f));
     grid_vao.bind();
     glDrawArrays(GL_LINES, 0, 4 * (2 * grid_lines + 1));
   }
-
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
   if (!list.bones.empty()) {
     bone_instances.upload(GL_ARRAY_BUFFER, list.bones.data(), list.bones.size() * sizeof(DrawBone));
     bone_program.use(view, projection);
     bone_vao.bind();
-    glDrawElementsInstanced(GL_TRIANGLES, capsule.index_count, GL_UNSIGNED_SHORT, nullptr,
+    // Back faces of each bounding box: they cover the capsule even with the camera inside.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT);
+    glFrontFace(GL_CCW);
+    glDrawElementsInstanced(GL_TRIANGLES, 36, GL_UNSIGNED_BYTE, nullptr,
                             static_cast<GLsizei>(list.bones.size()));
+    glDisable(GL_CULL_FACE);
   }
   if (!list.spheres.empty()) {
     sphere_instances.upload(GL_ARRAY_BUFFER, list.spheres.data(),
                             list.spheres.size() * sizeof(DrawSphere));
     sphere_program.use(view, projection, false);
     sphere_vao.bind();
-    glVertexAttrib3f(SphereProgram::kGaze, 0.0f, 0.0f, 0.0f);
-    glDrawElementsInstanced(GL_TRIANGLES, sphere.index_count, GL_UNSIGNED_SHORT, nullptr,
-                            static_cast<GLsizei>(list.spheres.size()));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, kQuadVertices,
+                          static_cast<GLsizei>(list.spheres.size()));
   }
   if (!list.eyes.empty()) {
     eye_instances.upload(GL_ARRAY_BUFFER, list.eyes.data(), list.eyes.size() * sizeof(DrawEye));
     sphere_program.use(view, projection, true);
     eye_vao.bind();
-    glDrawElementsInstanced(GL_TRIANGLES, sphere.index_count, GL_UNSIGNED_SHORT, nullptr,
-                            static_cast<GLsizei>(list.eyes.size()));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, kQuadVertices,
+                          static_cast<GLsizei>(list.eyes.size()));
   }
-  glDisable(GL_CULL_FACE);
   if (!list.lines.empty()) {
     line_instances.upload(GL_ARRAY_BUFFER, list.lines.data(), list.lines.size() * sizeof(DrawLine));
     line_program.use(view, projection, glm::vec2(float(width), float(height)), line_width,
                      camera.near_plane);
     line_vao.bind();
     glDepthFunc(GL_LEQUAL);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(list.lines.size()));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, kQuadVertices,
+                          static_cast<GLsizei>(list.lines.size()));
   }
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -224,9 +204,8 @@ void Renderer::Impl::abandon() {
   sphere_program.release();
   line_program.release();
   grid_program.release();
-  capsule.release();
-  sphere.release();
-  for (Buffer* buffer : {&bone_instances, &sphere_instances, &eye_instances, &line_instances}) {
+  for (Buffer* buffer : {&bone_instances, &sphere_instances, &eye_instances, &line_instances,
+                         &zeros, &box_indices}) {
     buffer->release();
   }
   for (VertexArray* vao : {&bone_vao, &sphere_vao, &eye_vao, &line_vao, &grid_vao}) {

@@ -7,12 +7,10 @@
 namespace glance::render {
 
 bool BoneProgram::create(std::string& error) {
-  const AttributeBinding attributes[] = {{kOffsetEnd, "a_offset_end"},
-                                         {kA, "i_a"},
-                                         {kB, "i_b"},
-                                         {kRadius, "i_radius"},
-                                         {kColor, "i_color"}};
-  if (!program_.link(shaders::bone_vert, shaders::lit_frag, "bone", attributes, 5, error)) {
+  const AttributeBinding attributes[] = {
+      {kA, "i_a"}, {kB, "i_b"}, {kRadius, "i_radius"}, {kColor, "i_color"}};
+  if (!program_.link(shaders::bone_vert, shaders::bone_frag, shaders::lighting_glsl, "bone",
+                     attributes, 4, error)) {
     return false;
   }
   view_ = program_.uniform("u_view");
@@ -27,12 +25,10 @@ void BoneProgram::use(const glm::mat4& view, const glm::mat4& projection) const 
 }
 
 bool SphereProgram::create(std::string& error) {
-  const AttributeBinding attributes[] = {{kPosition, "a_position"},
-                                         {kCenter, "i_center"},
-                                         {kRadius, "i_radius"},
-                                         {kColor, "i_color"},
-                                         {kGaze, "i_gaze"}};
-  if (!program_.link(shaders::sphere_vert, shaders::sphere_frag, "sphere", attributes, 5, error)) {
+  const AttributeBinding attributes[] = {
+      {kCenter, "i_center"}, {kRadius, "i_radius"}, {kColor, "i_color"}, {kGaze, "i_gaze"}};
+  if (!program_.link(shaders::sphere_vert, shaders::sphere_frag, shaders::lighting_glsl, "sphere",
+                     attributes, 4, error)) {
     return false;
   }
   view_ = program_.uniform("u_view");
@@ -50,7 +46,8 @@ void SphereProgram::use(const glm::mat4& view, const glm::mat4& projection, bool
 
 bool LineProgram::create(std::string& error) {
   const AttributeBinding attributes[] = {{kA, "i_a"}, {kB, "i_b"}, {kColor, "i_color"}};
-  if (!program_.link(shaders::line_vert, shaders::flat_frag, "line", attributes, 3, error)) {
+  if (!program_.link(shaders::line_vert, shaders::flat_frag, nullptr, "line", attributes, 3,
+                     error)) {
     return false;
   }
   view_ = program_.uniform("u_view");
@@ -72,7 +69,7 @@ void LineProgram::use(const glm::mat4& view, const glm::mat4& projection, glm::v
 }
 
 bool GridProgram::create(std::string& error) {
-  if (!program_.link(shaders::grid_vert, shaders::flat_frag, "grid", nullptr, 0, error)) {
+  if (!program_.link(shaders::grid_vert, shaders::flat_frag, nullptr, "grid", nullptr, 0, error)) {
     return false;
   }
   view_projection_ = program_.uniform("u_view_projection");

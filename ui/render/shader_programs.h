@@ -12,14 +12,14 @@
 
 namespace glance::render {
 
-// Instanced capsules: bone.vert + lit.frag.
+// Instanced ray-traced capsules: bone.vert + bone.frag (+ lighting.glsl). No vertex buffer:
+// draw 36 vertices (GL_TRIANGLES) per instance, front faces culled.
 class BoneProgram {
  public:
-  static constexpr GLuint kOffsetEnd = 0;  // per vertex: unit capsule offset, end selector
-  static constexpr GLuint kA = 1;          // per instance, from DrawBone
-  static constexpr GLuint kB = 2;
-  static constexpr GLuint kRadius = 3;
-  static constexpr GLuint kColor = 4;
+  static constexpr GLuint kA = 0;  // per instance, from DrawBone
+  static constexpr GLuint kB = 1;
+  static constexpr GLuint kRadius = 2;
+  static constexpr GLuint kColor = 3;
 
   // Compiles and links; false with the GL log in `error`.
   bool create(std::string& error);
@@ -32,14 +32,14 @@ class BoneProgram {
   GLint view_ = -1, projection_ = -1;
 };
 
-// Instanced lit spheres and eyeballs: sphere.vert + sphere.frag.
+// Instanced ray-traced spheres and eyeballs: sphere.vert + sphere.frag (+ lighting.glsl). No
+// vertex buffer: draw 4 vertices (GL_TRIANGLE_STRIP) per instance.
 class SphereProgram {
  public:
-  static constexpr GLuint kPosition = 0;  // per vertex: unit sphere point
-  static constexpr GLuint kCenter = 1;    // per instance, from DrawSphere / DrawEye
-  static constexpr GLuint kRadius = 2;
-  static constexpr GLuint kColor = 3;
-  static constexpr GLuint kGaze = 4;
+  static constexpr GLuint kCenter = 0;  // per instance, from DrawSphere / DrawEye
+  static constexpr GLuint kRadius = 1;
+  static constexpr GLuint kColor = 2;
+  static constexpr GLuint kGaze = 3;
 
   // Compiles and links; false with the GL log in `error`.
   bool create(std::string& error);
@@ -53,7 +53,8 @@ class SphereProgram {
   GLint view_ = -1, projection_ = -1, eyes_ = -1;
 };
 
-// Instanced screen-space-width lines: line.vert + flat.frag.
+// Instanced screen-space-width lines: line.vert + flat.frag. No vertex buffer: draw 4 vertices
+// (GL_TRIANGLE_STRIP) per instance.
 class LineProgram {
  public:
   static constexpr GLuint kA = 0;  // per instance, from DrawLine

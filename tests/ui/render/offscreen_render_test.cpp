@@ -164,9 +164,9 @@ TEST_F(OffscreenRenderTest, EyePupilIsDarkWhereTheGazePointsAtTheCamera) {
   std::vector<std::uint8_t> rgba = render(list, camera);
   const glm::ivec4 pupil = at(rgba, camera, centre);
   EXPECT_LT(std::max({pupil.r, pupil.g, pupil.b}), 40);
-  // Well outside the iris (60% of the radius, about 37 degrees off the gaze; the iris spans 30),
-  // toward the light: white.
-  const glm::ivec4 white = at(rgba, camera, centre, glm::vec2(-0.42f, -0.42f) * radius_px);
+  // Outside the iris, toward the light: white. The iris rim (30 degrees off the gaze) projects
+  // r sin 30 / (d - r cos 30) * d = 0.58 r from the centre here; this spot is 0.71 r out.
+  const glm::ivec4 white = at(rgba, camera, centre, glm::vec2(-0.5f, -0.5f) * radius_px);
   EXPECT_GT(std::min({white.r, white.g, white.b}), 140);
   // Looking away from the camera: the centre is white eyeball.
   list.eyes[0].gaze = -to_camera;
