@@ -35,15 +35,16 @@ void stand(DemoFrame& f) {
   f.add("rfingers", -15.0);
 }
 
-// Breathing at 15 breaths a minute: the chest lifts, the shoulders rise a little and the
-// lower neck takes the chest's tilt back so the head stays level.
-void breathe(double t, DemoFrame& f) {
+// Breathing at 15 breaths a minute: the chest lifts and the shoulders rise a little. With
+// `level_head` the lower neck takes the chest's tilt back so the head stays level; without,
+// the head rides on the chest.
+void breathe(double t, DemoFrame& f, bool level_head) {
   const double b = wave(t, 4.0);
   f.root[1] += 0.03 * b;
   f.add("lowerback", 0.6 * b);
   f.add("upperback", -0.5 * b);
   f.add("thorax", -0.7 * b);
-  f.add("lowerneck", 0.6 * b);
+  if (level_head) f.add("lowerneck", 0.6 * b);
   f.add("lclavicle", 0.0, 0.8 * b);
   f.add("rclavicle", 0.0, -0.8 * b);
 }
@@ -60,7 +61,7 @@ void DemoFrame::add(std::string_view name, double a, double b, double c) {
 
 void stick_swing(double t, DemoFrame& f) {
   stand(f);
-  breathe(t, f);
+  breathe(t, f, false);
   // One figure eight every 2.5 s: a side-to-side sweep with an up-down at twice the rate.
   // The swing grows in over the first 0.75 s from the held pose.
   const double e = ramp(t, 0.0, 0.75);
@@ -85,7 +86,7 @@ void stick_swing(double t, DemoFrame& f) {
 
 void still_standing(double t, DemoFrame& f) {
   stand(f);
-  breathe(t, f);
+  breathe(t, f, true);
   const double sway = wave(t, 11.0, 0.7);
   f.root[0] += 0.12 * sway;
   f.root[2] += 0.10 * wave(t, 14.0);
@@ -95,7 +96,7 @@ void still_standing(double t, DemoFrame& f) {
 
 void idle_shift(double t, DemoFrame& f) {
   stand(f);
-  breathe(t, f);
+  breathe(t, f, true);
   // The weight moves to the left foot and back every 6 s; the legs lean against the pelvis
   // so the feet stay where they are, the spine leans back so the shoulders stay level.
   const double w = wave(t, 6.0);
@@ -118,7 +119,7 @@ void idle_shift(double t, DemoFrame& f) {
 
 void walk_in_place(double t, DemoFrame& f) {
   stand(f);
-  breathe(t, f);
+  breathe(t, f, true);
   // A 1.1 s stride: the left knee rises while s > 0, the right one while s < 0.
   const double s = wave(t, 1.1);
   const double left = s > 0.0 ? s * s : 0.0;

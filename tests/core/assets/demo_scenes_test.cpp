@@ -83,7 +83,7 @@ TEST(DemoScenes, StickSwingKeepsTheHeadFixedOnTheTorso) {
     const BoneChannels& ch = clip.skeleton.channels(clip.skeleton.find(bone));
     for (int f = 0; f < clip.motion.frame_count(); ++f)
       for (int k = 0; k < ch.count; ++k)
-        ASSERT_NEAR(clip.motion.frame(f)[ch.first + k], 0.0, 1.0) << bone << " frame " << f + 1;
+        ASSERT_EQ(clip.motion.frame(f)[ch.first + k], 0.0) << bone << " frame " << f + 1;
   }
 }
 
