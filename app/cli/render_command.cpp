@@ -1,0 +1,215 @@
+// glance-cli render: draws frames of a scene to PNG offscreen (OSMesa), with the viewer's
+// renderer, scene builder and default camera.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "clip_loader.h"
+#include "commands.h"
+#include "core/gaze/gaze_params.h"
+#include "ui/render/offscreen/offscreen_renderer.h"
+#include "ui/render/offscreen/png_writer.h"
+#include "ui/scene/frame_evaluator.h"
+#include "ui/scene/scene.h"
+#include "ui/scene/scene_draw.h"
+
+namespace glance::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: glance-cli render --asf A.asf --amc M.amc [--env E.environment]\n"
+    "                         (--frame N --out shot.png | --frames A:B --out-dir DIR) [options]\n"
+    "\n"
+    "Renders frames of the clip with the gaze model applied, as the viewer shows them, to PNG\n"
+    "files through OSMesa (no display needed). Frames are AMC frame numbers; --frames A:B\n"
+    "writes DIR/frame_NNNNN.png for every frame from A to B inclusive. The camera is the\n"
+    "viewer's default framing of the first frame.\n"
+    "\n"
+    "  --width 1280 --height 720   image size in pixels\n"
+    "  --k --k1 --k2 --k3 --fov-h --fov-v --eye-limit --fps --model   as in glance-cli augment\n"
+    "  --ghost            also draw the original, unmodified motion\n"
+    "  --fov              draw the field-of-view outline\n"
+    "  --copies C         C copies of the character side by side (as glance --copies)\n"
+    "  --benchmark-frames N   render N frames (gaze recomputed each frame), print frames/s\n"
+    "\n"
+    "Exit status: 0 done, 1 rendering or writing failed, 2 bad usage or bad input.\n";
+
+int usage_error(const std::string& message) {
+  report("render: " + message);
+  std::fputs("(glance-cli render --help for usage)\n", stderr);
+  return 2;
+}
+
+bool parse_range(const std::string& text, long& a, long& b) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return false;
+  char* end = nullptr;
+  const std::string first = text.substr(0, colon), second = text.substr(colon + 1);
+  a = std::strtol(first.c_str(), &end, 10);
+  if (first.empty() || *end) return false;
+  b = std::strtol(second.c_str(), &end, 10);
+  if (second.empty() || *end) return false;
+  return a <= b;
+}
+
+// Offsets of side-by-side copies: the same grid as the viewer's.
+glm::dvec3 copy_offset(int c, int n, double height) {
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const double gap = 1.1 * height;
+  return {(c % cols - (cols - 1) * 0.5) * gap, 0.0, -(c / cols) * gap};
+}
+
+}  // namespace
+
+int run_render(int argc, char** argv) {
+  Args args({"asf",       "amc",     "env",   "frame",  "out",
+             "frames",    "out-dir", "width", "height", "k",
+             "k1",        "k2",      "k3",    "fov-h",  "fov-v",
+             "eye-limit", "fps",     "model", "copies", "benchmark-frames"},
+            {"help", "ghost", "fov"});
+  if (!args.parse(argc, argv, 2)) return usage_error(args.error());
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!args.positional().empty())
+    return usage_error("unexpected argument '" + args.positional().front() + "'");
+  for (const char* required : {"asf", "amc"})
+    if (!args.get(required)) return usage_error(std::string("needs --") + required);
+  const bool bench = args.has("benchmark-frames");
+  const bool one = args.has("frame") || args.has("out");
+  const bool many = args.has("frames") || args.has("out-dir");
+  if (!bench && one == many)
+    return usage_error("needs either --frame N --out FILE or --frames A:B --out-dir DIR");
+  if (one && (!args.get("frame") || !args.get("out")))
+    return usage_error("--frame and --out go together");
+  if (many && (!args.get("frames") || !args.get("out-dir")))
+    return usage_error("--frames and --out-dir go together");
+
+  GazeParams p;
+  const GazeParams d;
+  long width = 0, height = 0, copies = 1, bench_frames = 0;
+  if (!args.number("k", d.k, p.k) || !args.number("k1", d.k1, p.k1) ||
+      !args.number("k2", d.k2, p.k2) || !args.number("k3", d.k3, p.k3) ||
+      !args.number("fov-h", d.fov_h, p.fov_h) || !args.number("fov-v", d.fov_v, p.fov_v) ||
+      !args.number("eye-limit", d.eye_limit, p.eye_limit) || !args.number("fps", d.fps, p.fps) ||
+      !args.integer("width", 1280, width) || !args.integer("height", 720, height) ||
+      !args.integer("copies", 1, copies) || !args.integer("benchmark-frames", 0, bench_frames))
+    return usage_error(args.error());
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    return usage_error("--width and --height must lie in [1, 16384]");
+  if (copies < 1 || copies > 1024) return usage_error("--copies must lie in [1, 1024]");
+  if (bench && bench_frames < 1) return usage_error("--benchmark-frames must be >= 1");
+  const std::string model_name = args.get_or("model", "thesis");
+  auto model = parse_gaze_model(model_name);
+  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis)");
+  p.model = *model;
+  if (std::string bad = validate_params(p); !bad.empty()) return usage_error(bad);
+
+  auto loaded =
+      scene::load_scene({*args.get("asf"), *args.get("amc"), args.get_or("env", "")}, p.fps);
+  if (!loaded) {
+    report(loaded.error().str());
+    return 2;
+  }
+  const scene::Scene& sc = *loaded;
+  const int n = sc.frame_count();
+
+  // Which clip frames to draw, and where.
+  std::vector<int> frames;
+  std::vector<std::string> outputs;
+  if (one || many) {
+    long a = 0, b = 0;
+    if (one) {
+      if (!args.integer("frame", 0, a)) return usage_error(args.error());
+      b = a;
+    } else if (!parse_range(*args.get("frames"), a, b)) {
+      return usage_error("--frames: expected A:B with A <= B, got '" + *args.get("frames") + "'");
+    }
+    for (long f = a; f <= b; ++f) {
+      const int index = sc.motion.find_frame(static_cast<int>(f));
+      if (index < 0) return usage_error("no frame numbered " + std::to_string(f) + " in the clip");
+      frames.push_back(index);
+      if (one) {
+        outputs.push_back(*args.get("out"));
+      } else {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%05ld.png", f);
+        outputs.push_back(*args.get("out-dir") + name);
+      }
+    }
+  }
+
+  scene::FrameEvaluator evaluator;
+  evaluator.prepare(sc, p);
+  if (!evaluator.gaze_error().empty())
+    report("render: no gaze (" + evaluator.gaze_error() + "); drawing the motion only");
+  scene::Layers layers;
+  layers.ghost = args.has("ghost");
+  layers.field_of_view = args.has("fov");
+  const scene::DrawScale scale = scene::draw_scale(sc);
+  std::vector<scene::FrameView> views(static_cast<size_t>(copies));
+
+  // The viewer's default camera: framed on the first frame (all copies, when several).
+  evaluator.evaluate(sc, 0, views[0]);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  render::OrbitCamera camera = scene::default_camera(views[0], aspect);
+  if (glm::vec3 lo0, hi0; copies > 1 && scene::frame_bounds(views[0], true, lo0, hi0)) {
+    glm::vec3 lo = lo0, hi = hi0;
+    for (int c = 0; c < copies; ++c) {
+      const glm::vec3 off(copy_offset(c, static_cast<int>(copies), scale.height));
+      lo = glm::min(lo, lo0 + off);
+      hi = glm::max(hi, hi0 + off);
+    }
+    camera.frame(lo, hi, aspect);
+  }
+
+  render::OffscreenRenderer renderer;
+  std::string error;
+  if (!renderer.init(static_cast<int>(width), static_cast<int>(height), error)) {
+    report("render: " + error);
+    return 1;
+  }
+  render::DrawList list;
+  auto build = [&](int frame) {
+    scene::begin_draw_list(sc, scale, layers, list);
+    for (int c = 0; c < copies; ++c) {
+      evaluator.evaluate(sc, (frame + c * 37) % n, views[static_cast<size_t>(c)]);
+      scene::append_frame(sc, views[static_cast<size_t>(c)], scale, layers, p.fov_h, p.fov_v,
+                          copy_offset(c, static_cast<int>(copies), scale.height), list);
+    }
+  };
+
+  std::vector<std::uint8_t> rgba;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    build(frames[i]);
+    renderer.render(list, camera);
+    renderer.read_pixels(rgba);
+    if (!render::write_png(outputs[i], rgba.data(), renderer.width(), renderer.height(), error)) {
+      report("render: " + error);
+      return 1;
+    }
+  }
+
+  if (bench) {
+    build(0);
+    renderer.render(list, camera);  // warm up
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long i = 0; i < bench_frames; ++i) {
+      build(static_cast<int>(i % n));
+      renderer.render(list, camera);
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("benchmark: %ld frames, %ld copies, %ldx%ld, %s: %.1f frames/s\n", bench_frames,
+                copies, width, height, renderer.renderer().context_description().c_str(),
+                bench_frames / s);
+  }
+  return 0;
+}
+
+}  // namespace glance::cli

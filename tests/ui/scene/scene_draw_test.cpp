@@ -1,0 +1,242 @@
+// The scene builder: what a frame's DrawList holds for each layer, and the default camera.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "core/augment/augment.h"
+#include "tests/ui/scene/scene_test_paths.h"
+#include "ui/scene/frame_evaluator.h"
+#include "ui/scene/scene_draw.h"
+
+namespace glance::scene {
+namespace {
+
+class SceneDraw : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto s = load_scene({test::demo_asf(), test::demo_amc(), test::demo_env()}, 120.0);
+    ASSERT_TRUE(s) << s.error().str();
+    scene = std::move(s.value());
+    evaluator.prepare(scene, params);
+    ASSERT_EQ(evaluator.gaze_error(), "");
+    scale = draw_scale(scene);
+  }
+  // The first frame in [from, to) whose gaze is fixated on some object.
+  int fixated_frame(int from = 0) {
+    for (int f = from; f < scene.frame_count(); ++f) {
+      evaluator.evaluate(scene, f, view);
+      if (view.gaze.fixated) return f;
+    }
+    return -1;
+  }
+  void build(const Layers& layers) {
+    begin_draw_list(scene, scale, layers, list);
+    append_frame(scene, view, scale, layers, params.fov_h, params.fov_v, glm::dvec3(0.0), list);
+  }
+  int bones_with_length() const {
+    int n = 0;
+    for (int b = 1; b < scene.skeleton.bone_count(); ++b) n += scene.skeleton.length(b) > 0.0;
+    return n;
+  }
+  static int count_color(const std::vector<render::DrawSphere>& v, const glm::vec4& c) {
+    int n = 0;
+    for (const auto& s : v) n += s.color == c;
+    return n;
+  }
+
+  Scene scene;
+  GazeParams params;
+  FrameEvaluator evaluator;
+  FrameView view;
+  DrawScale scale;
+  render::DrawList list;
+};
+
+TEST_F(SceneDraw, ScaleFollowsTheSkeletonHeight) {
+  // The demo character stands about 35 ASF units tall (root at y = 17.67 in the rest pose).
+  EXPECT_GT(scale.height, 25.0);
+  EXPECT_LT(scale.height, 45.0);
+  EXPECT_DOUBLE_EQ(scale.bone_radius, 0.012 * scale.height);
+}
+
+TEST_F(SceneDraw, DefaultLayersDrawBonesJointsEyesRaysAndTheFixationBall) {
+  const int f = fixated_frame();
+  ASSERT_GE(f, 0) << "the demo never fixates";
+  Layers layers;
+  build(layers);
+  const int bones = scene.skeleton.bone_count();
+  EXPECT_EQ(static_cast<int>(list.bones.size()), bones_with_length());
+  EXPECT_EQ(count_color(list.spheres, colors::joint), bones);
+  ASSERT_EQ(list.eyes.size(), 2u);
+  // One fixation ball, at the fixation point; the attended object highlighted.
+  ASSERT_EQ(count_color(list.spheres, colors::fixation), 1);
+  for (const auto& s : list.spheres)
+    if (s.color == colors::fixation) {
+      EXPECT_NEAR(glm::distance(glm::dvec3(s.center), view.gaze.fixation), 0.0, 1e-4);
+    }
+  EXPECT_EQ(count_color(list.spheres, colors::attended), 1);
+  EXPECT_EQ(count_color(list.spheres, colors::object) + 1, static_cast<int>(view.objects.size()));
+  // Two gaze rays from the eye centres to the fixation point, three head axes.
+  int rays = 0, axes = 0;
+  for (const auto& l : list.lines) {
+    if (l.color == colors::gaze_ray) {
+      ++rays;
+      EXPECT_NEAR(glm::distance(glm::dvec3(l.b), view.gaze.fixation), 0.0, 1e-4);
+    }
+    axes += l.color == colors::axis_left || l.color == colors::axis_up ||
+            l.color == colors::axis_forward;
+  }
+  EXPECT_EQ(rays, 2);
+  EXPECT_EQ(axes, 3);
+  EXPECT_TRUE(list.show_grid);
+}
+
+TEST_F(SceneDraw, EachLayerToggleRemovesExactlyItsPrimitives) {
+  ASSERT_GE(fixated_frame(), 0);
+  Layers all;
+  all.ghost = true;
+  all.field_of_view = true;
+  build(all);
+  const size_t bones = list.bones.size(), spheres = list.spheres.size(), lines = list.lines.size(),
+               eyes = list.eyes.size();
+  EXPECT_EQ(bones, 2u * static_cast<size_t>(bones_with_length()));  // modified + ghost
+
+  Layers l = all;
+  l.ghost = false;
+  build(l);
+  EXPECT_EQ(list.bones.size(), bones / 2);
+  EXPECT_EQ(list.spheres.size(), spheres - static_cast<size_t>(scene.skeleton.bone_count()));
+
+  l = all;
+  l.gaze_rays = false;
+  build(l);
+  EXPECT_EQ(list.lines.size(), lines - 2);
+
+  l = all;
+  l.head_axes = false;
+  build(l);
+  EXPECT_EQ(list.lines.size(), lines - 3);
+
+  l = all;
+  l.field_of_view = false;
+  build(l);
+  EXPECT_EQ(list.lines.size(), lines - 4 - 4 * 12);  // 4 corner rays, 4 edges of 12 segments
+
+  l = all;
+  l.eyes = false;
+  build(l);
+  EXPECT_EQ(list.eyes.size(), eyes - 2);
+
+  l = all;
+  l.fixation = false;
+  build(l);
+  EXPECT_EQ(list.spheres.size(), spheres - 1);
+
+  l = all;
+  l.objects = false;
+  build(l);
+  EXPECT_EQ(list.spheres.size(), spheres - view.objects.size());
+
+  l = all;
+  l.grid = false;
+  build(l);
+  EXPECT_FALSE(list.show_grid);
+}
+
+TEST_F(SceneDraw, FieldOfViewCornersLieAtTheConfiguredAngles) {
+  evaluator.evaluate(scene, 0, view);
+  Layers l;
+  l.field_of_view = true;
+  build(l);
+  // The four corner rays start at the eye midpoint; each makes the angle whose cosine is
+  // cos(h)cos(v) with the head's forward axis (the direction of azimuth h, elevation v).
+  const double expect = std::cos(glm::radians(params.fov_h)) * std::cos(glm::radians(params.fov_v));
+  int corners = 0;
+  for (const auto& line : list.lines) {
+    if (line.color != colors::fov) continue;
+    if (glm::distance(glm::dvec3(line.a), view.gaze.head_origin) > 1e-4) continue;
+    ++corners;
+    const glm::dvec3 d = glm::normalize(glm::dvec3(line.b) - glm::dvec3(line.a));
+    EXPECT_NEAR(glm::dot(d, view.gaze.head_forward), expect, 1e-5);
+  }
+  EXPECT_EQ(corners, 4);
+}
+
+TEST_F(SceneDraw, CopiesAreShiftedByTheirOffset) {
+  evaluator.evaluate(scene, 10, view);
+  Layers l;
+  begin_draw_list(scene, scale, l, list);
+  append_frame(scene, view, scale, l, 100, 60, glm::dvec3(0.0), list);
+  const size_t n = list.bones.size();
+  append_frame(scene, view, scale, l, 100, 60, glm::dvec3(50.0, 0.0, -7.0), list);
+  ASSERT_EQ(list.bones.size(), 2 * n);
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_NEAR(list.bones[n + i].a.x - list.bones[i].a.x, 50.0f, 1e-4f);
+    EXPECT_NEAR(list.bones[n + i].a.z - list.bones[i].a.z, -7.0f, 1e-4f);
+  }
+}
+
+TEST_F(SceneDraw, DefaultCameraSeesTheWholeCharacterFromTheFront) {
+  evaluator.evaluate(scene, 0, view);
+  const float aspect = 16.0f / 9.0f;
+  const render::OrbitCamera cam = default_camera(view, aspect);
+  const glm::mat4 vp = cam.projection(aspect) * cam.view();
+  for (size_t b = 0; b < view.pose.end.size(); ++b) {
+    const glm::vec4 c = vp * glm::vec4(glm::vec3(view.pose.end[b]), 1.0f);
+    ASSERT_GT(c.w, 0.0f);
+    EXPECT_LE(std::abs(c.x / c.w), 1.0f) << "bone " << b;
+    EXPECT_LE(std::abs(c.y / c.w), 1.0f) << "bone " << b;
+  }
+  // In front: the camera sits on the side the head faces.
+  const glm::dvec3 to_camera = glm::dvec3(cam.eye_position()) - view.gaze.head_origin;
+  EXPECT_GT(glm::dot(to_camera, view.gaze.head_forward), 0.0);
+}
+
+TEST_F(SceneDraw, EvaluatorMatchesAugmentFrameForFrame) {
+  // The viewer shows exactly what it exports: per-frame gaze equals augment_motion's track
+  // and the drawn pose is the forward kinematics of the augmented motion.
+  params.k = 0.8;
+  params.eye_limit = 30.0;
+  evaluator.prepare(scene, params);
+  Motion modified = scene.motion;
+  auto track = augment_motion(scene.skeleton, scene.track, params, modified);
+  ASSERT_TRUE(track) << track.error().str();
+  Pose expect;
+  expect.resize(scene.skeleton.bone_count());
+  int fixated = 0;
+  for (int f = 0; f < scene.frame_count(); f += 7) {
+    evaluator.evaluate(scene, f, view);
+    const GazeFrame g = track->get(f);
+    ASSERT_EQ(view.gaze.fixated, g.state == GazeState::fixated) << f;
+    fixated += view.gaze.fixated;
+    EXPECT_EQ(view.gaze.target, g.target);
+    EXPECT_EQ(view.gaze.fixation, g.fix);
+    for (int e = 0; e < 2; ++e) {
+      EXPECT_EQ(view.gaze.eye_center[e], g.eye_centre[e]);
+      EXPECT_EQ(view.gaze.eye_dir[e], g.eye_dir[e]);
+    }
+    compute_pose(scene.skeleton, modified.frame(f), modified.angle_scale(), expect);
+    for (int b = 0; b < scene.skeleton.bone_count(); ++b)
+      EXPECT_NEAR(glm::distance(view.pose.end[b], expect.end[b]), 0.0, 1e-9) << f << " " << b;
+  }
+  EXPECT_GT(fixated, 0);
+}
+
+TEST_F(SceneDraw, EyesLookAtTheFixationPointWhenNotClamped) {
+  params.eye_limit = 90.0;
+  evaluator.prepare(scene, params);
+  const int f = fixated_frame();
+  ASSERT_GE(f, 0);
+  for (int e = 0; e < 2; ++e) {
+    const glm::dvec3 want = glm::normalize(view.gaze.fixation - view.gaze.eye_center[e]);
+    EXPECT_LT(glm::degrees(std::acos(std::min(1.0, glm::dot(want, view.gaze.eye_dir[e])))), 0.1);
+  }
+  EXPECT_EQ(view.gaze.target_name, scene.track.names[static_cast<size_t>(view.gaze.target)]);
+}
+
+}  // namespace
+}  // namespace glance::scene

@@ -1,0 +1,35 @@
+# The viewer's tests.
+#  - glance_scene_tests: the scene builder and loader, no GL and no display.
+#  - glance_ui_tests: the ViewerModel and the main window in-process; they need an X display,
+#    so every test runs through with_display.sh (the current $DISPLAY, or a private Xvfb).
+#  - glance_window_xdotool: the real `glance` window driven from outside with xdotool.
+file(GLOB GLANCE_SCENE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../scene/*.cpp)
+add_executable(glance_scene_tests ${GLANCE_SCENE_TEST_SOURCES})
+target_link_libraries(glance_scene_tests PRIVATE glance_scene_draw glance_warnings
+                      GTest::gtest_main)
+target_compile_definitions(glance_scene_tests PRIVATE GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(glance_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+if(TARGET glance_ui)
+  set(GLANCE_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh)
+  file(GLOB GLANCE_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_executable(glance_ui_tests ${GLANCE_UI_TEST_SOURCES})
+  target_link_libraries(glance_ui_tests PRIVATE glance_ui glance_warnings GTest::gtest_main)
+  target_compile_definitions(glance_ui_tests PRIVATE
+    GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GLANCE_CLI="$<TARGET_FILE:glance-cli>")
+  add_dependencies(glance_ui_tests glance-cli)
+  # gtest_discover_tests runs the test binary (listing and each test) through the emulator.
+  set_target_properties(glance_ui_tests PROPERTIES CROSSCOMPILING_EMULATOR ${GLANCE_WITH_DISPLAY})
+  gtest_discover_tests(glance_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+  if(TARGET glance)
+    find_program(GLANCE_XDOTOOL xdotool)
+    if(GLANCE_XDOTOOL)
+      add_test(NAME glance_window_xdotool
+               COMMAND ${GLANCE_WITH_DISPLAY} ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_playback.sh
+                       $<TARGET_FILE:glance>)
+      set_tests_properties(glance_window_xdotool PROPERTIES TIMEOUT 120)
+    endif()
+  endif()
+endif()

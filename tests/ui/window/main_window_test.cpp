@@ -1,0 +1,254 @@
+// The main window in-process (under Xvfb): widgets driven through their API, callbacks
+// fired as FLTK would, and the model and the drawn DrawList checked afterwards.
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include <FL/Fl.H>
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "tests/ui/scene/scene_test_paths.h"
+#include "tests/ui/window/recording_dialogs.h"
+#include "ui/scene/scene_draw.h"
+#include "ui/window/main_window.h"
+#include "ui/window/theme.h"
+
+namespace glance::ui {
+namespace {
+
+using test::demo;
+using test::demo_amc;
+using test::demo_asf;
+using test::demo_env;
+
+class Window : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    theme::apply();
+    Fl::visible_focus(0);
+    ASSERT_TRUE(model.open_files({demo_asf(), demo_amc(), demo_env()}));
+    win = std::make_unique<MainWindow>(1280 + 300, 720 + 94, model);
+    model.reset_camera(win->viewport()->aspect());
+    win->show();
+    // Until the viewport's GL context exists and it has drawn once.
+    for (int i = 0; i < 500 && win->viewport()->draw_count() == 0; ++i) Fl::wait(0.01);
+    ASSERT_EQ(win->viewport()->gl_error(), "");
+    ASSERT_GT(win->viewport()->draw_count(), 0);
+  }
+  void TearDown() override {
+    if (win) win->hide();
+    win.reset();
+    Fl::wait(0.0);
+  }
+  // Lets FLTK redraw what changed; returns the list the viewport drew.
+  const render::DrawList& drawn() {
+    const long before = win->viewport()->draw_count();
+    win->viewport()->redraw();
+    for (int i = 0; i < 200 && win->viewport()->draw_count() == before; ++i) Fl::wait(0.01);
+    EXPECT_GT(win->viewport()->draw_count(), before);
+    return win->viewport()->last_draw_list();
+  }
+  std::vector<render::DrawLine> lines_of(const glm::vec4& color) {
+    std::vector<render::DrawLine> out;
+    for (const auto& l : drawn().lines)
+      if (l.color == color) out.push_back(l);
+    return out;
+  }
+  // Moves the timeline slider to the first frame where the character fixates something.
+  int go_to_fixated_frame() {
+    for (int f = 0; f < model.frame_count(); ++f) {
+      model.set_frame(f);
+      if (model.view().gaze.fixated) {
+        Fl_Slider* s = win->timeline()->frame_slider();
+        s->value(f);
+        s->do_callback();
+        return f;
+      }
+    }
+    return -1;
+  }
+
+  test::RecordingDialogs rec;
+  ViewerModel model{rec.make()};
+  std::unique_ptr<MainWindow> win;
+};
+
+TEST_F(Window, TitleAndStatusShowTheScene) {
+  EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 stick-swing.amc");
+  EXPECT_NE(std::string(win->status_text()).find("Frame 1 / 600"), std::string::npos)
+      << win->status_text();
+  EXPECT_NE(win->viewport()->renderer().context_description().find("3."), std::string::npos);
+}
+
+TEST_F(Window, TimelineSliderSetsTheFrame) {
+  Fl_Slider* s = win->timeline()->frame_slider();
+  EXPECT_EQ(s->maximum(), 599.0);
+  s->value(250);
+  s->do_callback();
+  EXPECT_EQ(model.frame(), 250);
+  EXPECT_NE(std::string(win->status_text()).find("Frame 251 / 600"), std::string::npos);
+}
+
+TEST_F(Window, HeadShareSliderTurnsTheDrawnHeadAtOnce) {
+  ASSERT_GE(go_to_fixated_frame(), 0);
+  const auto forward_before = lines_of(scene::colors::axis_forward);
+  ASSERT_EQ(forward_before.size(), 1u);
+  // k is the first parameter; move its slider to 1 as a drag would, then fire the callback.
+  ASSERT_STREQ(kParamSpecs[0].label, "k  head share");
+  Fl_Slider* k = win->panel()->slider(0);
+  k->value(1.0);
+  k->do_callback();
+  EXPECT_EQ(model.params().k, 1.0);
+  EXPECT_EQ(win->panel()->input(0)->value(), 1.0);
+  EXPECT_TRUE(model.unexported_changes());
+  // With k = 1 the drawn forward axis points straight at the fixation point (eq. 3.2).
+  const auto forward = lines_of(scene::colors::axis_forward);
+  ASSERT_EQ(forward.size(), 1u);
+  EXPECT_GT(glm::distance(forward[0].b, forward_before[0].b), 1e-3f);
+  const glm::vec3 axis = glm::normalize(forward[0].b - forward[0].a);
+  const glm::vec3 to_target = glm::normalize(glm::vec3(model.view().gaze.fixation) - forward[0].a);
+  EXPECT_GT(glm::dot(axis, to_target), std::cos(glm::radians(0.5f)));
+}
+
+TEST_F(Window, EyeLimitEntryClampsTheDrawnEyes) {
+  ASSERT_GE(go_to_fixated_frame(), 0);
+  // Typed into the numeric field: the eyes may not leave the head's forward axis.
+  Fl_Value_Input* in = win->panel()->input(6);
+  ASSERT_EQ(kParamSpecs[6].field, &GazeParams::eye_limit);
+  in->value(0.0);
+  in->do_callback();
+  EXPECT_EQ(model.params().eye_limit, 0.0);
+  EXPECT_EQ(win->panel()->slider(6)->value(), 0.0);
+  const render::DrawList& list = drawn();
+  const glm::vec3 forward(model.view().gaze.head_forward);
+  ASSERT_EQ(list.eyes.size(), 2u);
+  for (const auto& e : list.eyes) EXPECT_GT(glm::dot(e.gaze, forward), 1.0f - 1e-5f);
+  // Reset brings back the defaults, in the widgets too.
+  win->panel()->reset_button()->do_callback();
+  EXPECT_EQ(model.params().eye_limit, GazeParams{}.eye_limit);
+  EXPECT_EQ(win->panel()->slider(6)->value(), GazeParams{}.eye_limit);
+}
+
+TEST_F(Window, OpenFromTheMenuUsesTheChooserAndTheModel) {
+  rec.next_file = demo("still.amc");
+  ASSERT_TRUE(win->pick("File/Open Motion (AMC)..."));
+  EXPECT_EQ(rec.file_saves, std::vector<bool>{false});
+  EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 still.amc");
+  EXPECT_EQ(model.scene().files.amc, demo("still.amc"));
+  rec.next_file = demo("bee.environment");
+  ASSERT_TRUE(win->pick("&File/Open &Environment..."));
+  EXPECT_EQ(model.scene().files.environment, demo("bee.environment"));
+  EXPECT_TRUE(rec.alerts.empty());
+}
+
+TEST_F(Window, BadFileFromTheMenuAlertsAndKeepsTheScene) {
+  const std::string dir = test::temp_dir("menu_bad");
+  rec.next_file = dir + "/broken.amc";
+  std::ofstream(rec.next_file) << ":DEGREES\n1\nroot 0 0 zero 0 0 0\n";
+  ASSERT_TRUE(win->pick("File/Open Motion (AMC)..."));
+  ASSERT_EQ(rec.alerts.size(), 1u);
+  EXPECT_NE(rec.alerts[0].find("broken.amc"), std::string::npos) << rec.alerts[0];
+  EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 stick-swing.amc");
+  EXPECT_EQ(model.frame_count(), 600);
+  EXPECT_FALSE(drawn().bones.empty());
+}
+
+TEST_F(Window, ExportFromTheMenuWritesWhatGlanceCliWrites) {
+  // Parameters set through the widgets, files written through the File menu.
+  win->panel()->input(0)->value(0.9);
+  win->panel()->input(0)->do_callback();
+  win->panel()->slider(3)->value(2.0);  // k3
+  win->panel()->slider(3)->do_callback();
+  const std::string dir = test::temp_dir("menu_export");
+  rec.next_file = dir + "/viewer.amc";
+  ASSERT_TRUE(win->pick("File/Export Modified AMC..."));
+  rec.next_file = dir + "/viewer.csv";
+  ASSERT_TRUE(win->pick("File/Export Eye File..."));
+  EXPECT_EQ(rec.file_saves, (std::vector<bool>{true, true}));
+  EXPECT_TRUE(rec.alerts.empty());
+  EXPECT_FALSE(model.unexported_changes());
+  const std::string cmd = std::string(GLANCE_CLI) + " augment --asf '" + demo_asf() + "' --amc '" +
+                          demo_amc() + "' --env '" + demo_env() + "' --k 0.9 --k3 2 --out-amc '" +
+                          dir + "/cli.amc' --out-eyes '" + dir + "/cli.csv'";
+  ASSERT_EQ(test::run(cmd), 0) << cmd;
+  EXPECT_TRUE(test::slurp(dir + "/cli.amc") == test::slurp(dir + "/viewer.amc"));
+  EXPECT_TRUE(test::slurp(dir + "/cli.csv") == test::slurp(dir + "/viewer.csv"));
+  EXPECT_GT(test::slurp(dir + "/viewer.csv").size(), 600u * 24u);
+}
+
+TEST_F(Window, ViewMenuTogglesLayers) {
+  ASSERT_GE(go_to_fixated_frame(), 0);
+  EXPECT_EQ(lines_of(scene::colors::gaze_ray).size(), 2u);
+  ASSERT_TRUE(win->pick("View/Gaze rays"));
+  EXPECT_FALSE(model.layers.gaze_rays);
+  EXPECT_EQ(lines_of(scene::colors::gaze_ray).size(), 0u);
+  const size_t bones = drawn().bones.size();
+  ASSERT_TRUE(win->pick("View/Ghost of original motion"));
+  EXPECT_TRUE(model.layers.ghost);
+  EXPECT_EQ(drawn().bones.size(), 2 * bones);
+  ASSERT_TRUE(win->pick("View/Grid"));
+  EXPECT_FALSE(drawn().show_grid);
+  EXPECT_FALSE(win->pick("View/No such layer"));
+}
+
+TEST_F(Window, PlayFromThePlaybackMenuAdvancesInRealTime) {
+  ASSERT_TRUE(win->pick("Playback/Play or Pause"));
+  EXPECT_TRUE(model.playing());
+  const auto t0 = std::chrono::steady_clock::now();
+  double s = 0;
+  while (s < 0.5) {
+    Fl::wait(0.01);
+    s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  ASSERT_TRUE(win->pick("Playback/Play or Pause"));
+  EXPECT_FALSE(model.playing());
+  // 120 frames per second of real time (a slow draw skips frames, it does not slow down).
+  EXPECT_NEAR(model.frame(), 120.0 * s, 20.0);
+  EXPECT_NE(std::string(win->status_text()).find("paused"), std::string::npos);
+  ASSERT_TRUE(win->pick("Playback/First frame"));
+  EXPECT_EQ(model.frame(), 0);
+  ASSERT_TRUE(win->pick("Playback/Last frame"));
+  EXPECT_EQ(model.frame(), 599);
+  ASSERT_TRUE(win->pick("Playback/Step forward"));
+  EXPECT_EQ(model.frame(), 0);  // loops by default
+}
+
+TEST_F(Window, MouseOrbitsAndWheelZooms) {
+  Viewport* vp = win->viewport();
+  const render::OrbitCamera before = model.camera;
+  Fl::e_keysym = FL_Button + FL_LEFT_MOUSE;
+  Fl::e_state = 0;
+  Fl::e_x = 100;
+  Fl::e_y = 100;
+  vp->handle(FL_PUSH);
+  Fl::e_x = 160;
+  vp->handle(FL_DRAG);
+  vp->handle(FL_RELEASE);
+  EXPECT_NEAR(model.camera.yaw, before.yaw - 60 * 0.005f, 1e-5f);  // 0.005 rad per pixel
+  Fl::e_dy = -1;
+  vp->handle(FL_MOUSEWHEEL);
+  EXPECT_NEAR(model.camera.distance, before.distance / 1.15f, 1e-3f);
+  ASSERT_TRUE(win->pick("View/Reset camera"));
+  EXPECT_NEAR(model.camera.yaw, before.yaw, 1e-6f);
+  EXPECT_NEAR(model.camera.distance, before.distance, 1e-3f);
+}
+
+TEST_F(Window, DroppedFilesOpenThroughTheSamePath) {
+  std::string uri = "file://" + demo("still.amc") + "\r\n";
+  Fl::e_text = uri.data();
+  Fl::e_length = static_cast<int>(uri.size());
+  win->viewport()->handle(FL_PASTE);
+  EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 still.amc");
+}
+
+TEST(DroppedPaths, UrisAndPlainPaths) {
+  EXPECT_EQ(dropped_paths("file:///a/b%20c.amc\r\nfile://host/x.asf\n/plain/e.environment\n"),
+            (std::vector<std::string>{"/a/b c.amc", "/x.asf", "/plain/e.environment"}));
+  EXPECT_TRUE(dropped_paths("# comment\n\n").empty());
+}
+
+}  // namespace
+}  // namespace glance::ui

@@ -1,0 +1,178 @@
+#include "ui/scene/scene_draw.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "core/kinematics/pose.h"
+
+namespace glance::scene {
+
+namespace {
+
+glm::vec3 to_f(const glm::dvec3& v) { return glm::vec3(v); }
+
+// A unit direction at azimuth `az` (toward left) and elevation `el` (up) from `fwd`.
+glm::dvec3 view_direction(const GazeView& g, double az, double el) {
+  return std::cos(el) * (std::cos(az) * g.head_forward + std::sin(az) * g.head_left) +
+         std::sin(el) * g.head_up;
+}
+
+double nice_spacing(double height) {
+  // 1, 2 or 5 times a power of ten, about a third of the character's height.
+  const double raw = std::max(height / 3.0, 1e-6);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return p * (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : 5.0);
+}
+
+void append_skeleton(const Skeleton& skeleton, const Pose& pose, const DrawScale& s,
+                     const glm::vec4& bone_color, const glm::vec4& joint_color,
+                     const glm::dvec3& offset, render::DrawList& out) {
+  const int n = skeleton.bone_count();
+  for (int b = 0; b < n; ++b) {
+    const glm::dvec3 a = pose.start[b] + offset;
+    const glm::dvec3 e = pose.end[b] + offset;
+    if (b != 0 && skeleton.length(b) > 0.0)
+      out.bones.push_back({to_f(a), to_f(e), static_cast<float>(s.bone_radius), bone_color});
+    out.spheres.push_back({to_f(e), static_cast<float>(s.joint_radius), joint_color});
+  }
+}
+
+void append_fov(const GazeView& g, const DrawScale& s, double h_deg, double v_deg,
+                const glm::dvec3& origin, render::DrawList& out) {
+  constexpr int kSegments = 12;
+  const double h = glm::radians(std::clamp(h_deg, 0.0, 180.0));
+  const double v = glm::radians(std::clamp(v_deg, 0.0, 89.9));
+  const double len = 0.6 * s.height;
+  const glm::vec4 c = colors::fov;
+  auto at = [&](double az, double el) { return to_f(origin + len * view_direction(g, az, el)); };
+  // Four corner rays, then the outline's four edges as polylines.
+  for (double az : {-h, h})
+    for (double el : {-v, v}) out.lines.push_back({to_f(origin), at(az, el), c});
+  for (int i = 0; i < kSegments; ++i) {
+    const double t0 = -1.0 + 2.0 * i / kSegments, t1 = -1.0 + 2.0 * (i + 1) / kSegments;
+    for (double el : {-v, v}) out.lines.push_back({at(t0 * h, el), at(t1 * h, el), c});
+    for (double az : {-h, h}) out.lines.push_back({at(az, t0 * v), at(az, t1 * v), c});
+  }
+}
+
+}  // namespace
+
+DrawScale draw_scale(const Scene& scene) {
+  DrawScale s;
+  if (scene.has_skeleton && scene.skeleton.bone_count() > 0) {
+    // The rest pose: all channels zero.
+    const Skeleton& sk = scene.skeleton;
+    Pose rest;
+    rest.resize(sk.bone_count());
+    std::vector<double> zeros(static_cast<size_t>(std::max(sk.channel_count(), 1)), 0.0);
+    compute_pose(sk, zeros.data(), 1.0, rest);
+    double lo = rest.end[0].y, hi = rest.end[0].y;
+    for (int b = 0; b < sk.bone_count(); ++b) {
+      lo = std::min({lo, rest.start[b].y, rest.end[b].y});
+      hi = std::max({hi, rest.start[b].y, rest.end[b].y});
+    }
+    if (hi - lo > 1e-9) s.height = hi - lo;
+  }
+  s.bone_radius = 0.012 * s.height;
+  s.joint_radius = 0.018 * s.height;
+  s.eye_radius = 0.012 * s.height;
+  s.axis_length = 0.09 * s.height;
+  s.ray_overshoot = 0.8 * s.height;
+  return s;
+}
+
+void begin_draw_list(const Scene& scene, const DrawScale& scale, const Layers& layers,
+                     render::DrawList& out) {
+  (void)scene;
+  out.clear();
+  out.show_grid = layers.grid;
+  out.grid_spacing = static_cast<float>(nice_spacing(scale.height));
+  out.grid_lines = 20;
+  out.grid_center = glm::vec3(0.0f);
+}
+
+void append_frame(const Scene& scene, const FrameView& view, const DrawScale& scale,
+                  const Layers& layers, double fov_h_deg, double fov_v_deg,
+                  const glm::dvec3& offset, render::DrawList& out) {
+  if (scene.has_skeleton) {
+    if (layers.ghost)
+      append_skeleton(scene.skeleton, view.original_pose, scale, colors::ghost, colors::ghost,
+                      offset, out);
+    if (layers.skeleton)
+      append_skeleton(scene.skeleton, view.pose, scale, colors::bone, colors::joint, offset, out);
+  }
+  if (layers.objects) {
+    for (const ObjectView& o : view.objects) {
+      const bool attended = view.gaze.fixated && o.index == view.gaze.target;
+      out.spheres.push_back({to_f(o.center + offset), static_cast<float>(o.radius),
+                             attended ? colors::attended : colors::object});
+    }
+  }
+  const GazeView& g = view.gaze;
+  if (!g.valid) return;
+  const glm::dvec3 head = g.head_origin + offset;
+  if (layers.head_axes) {
+    const double l = scale.axis_length;
+    out.lines.push_back({to_f(head), to_f(head + l * g.head_left), colors::axis_left});
+    out.lines.push_back({to_f(head), to_f(head + l * g.head_up), colors::axis_up});
+    out.lines.push_back({to_f(head), to_f(head + l * g.head_forward), colors::axis_forward});
+  }
+  if (layers.eyes) {
+    for (int e = 0; e < 2; ++e)
+      out.eyes.push_back({to_f(g.eye_center[e] + offset), glm::vec3(g.eye_dir[e]),
+                          static_cast<float>(scale.eye_radius)});
+  }
+  if (layers.gaze_rays) {
+    for (int e = 0; e < 2; ++e) {
+      const glm::dvec3 from = g.eye_center[e] + offset;
+      // Fixated: the ray ends at the fixation point; idle: a short ray straight ahead.
+      const glm::dvec3 to =
+          g.fixated ? g.fixation + offset : from + scale.ray_overshoot * g.eye_dir[e];
+      out.lines.push_back({to_f(from), to_f(to), colors::gaze_ray});
+    }
+  }
+  if (layers.fixation && g.fixated)
+    out.spheres.push_back({to_f(g.fixation + offset),
+                           static_cast<float>(0.6 * scale.eye_radius + 0.004 * scale.height),
+                           colors::fixation});
+  if (layers.field_of_view) append_fov(g, scale, fov_h_deg, fov_v_deg, head, out);
+}
+
+bool frame_bounds(const FrameView& view, bool with_objects, glm::vec3& lo, glm::vec3& hi) {
+  bool any = false;
+  auto add = [&](const glm::dvec3& p, double r) {
+    const glm::vec3 a = to_f(p - glm::dvec3(r)), b = to_f(p + glm::dvec3(r));
+    lo = any ? glm::min(lo, a) : a;
+    hi = any ? glm::max(hi, b) : b;
+    any = true;
+  };
+  for (size_t b = 0; b < view.pose.end.size(); ++b) {
+    add(view.pose.start[b], 0.0);
+    add(view.pose.end[b], 0.0);
+  }
+  if (with_objects)
+    for (const ObjectView& o : view.objects) add(o.center, o.radius);
+  return any;
+}
+
+render::OrbitCamera default_camera(const FrameView& view, float aspect) {
+  render::OrbitCamera cam;
+  glm::vec3 lo, hi;
+  if (!frame_bounds(view, true, lo, hi)) return cam;
+  // Face the character: yaw 0 looks along -Z, so a character facing +Z is seen from the
+  // front; a quarter turn off-axis shows the head's turn and the eyes together.
+  if (view.gaze.valid) {
+    const glm::dvec3 f = view.gaze.head_forward;
+    if (std::abs(f.x) + std::abs(f.z) > 1e-6)
+      cam.yaw = static_cast<float>(std::atan2(f.x, f.z)) + 0.55f;
+  }
+  cam.pitch = -0.22f;
+  cam.frame(lo, hi, aspect);
+  return cam;
+}
+
+}  // namespace glance::scene

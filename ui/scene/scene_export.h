@@ -1,0 +1,18 @@
+#pragma once
+// The viewer's exports: the modified AMC and the eye CSV of a whole scene, produced by the
+// same core augment run and writers as `glance-cli augment`, so both give the same bytes.
+
+#include <string>
+
+#include "core/gaze/gaze_params.h"
+#include "core/util/error.h"
+#include "ui/scene/scene.h"
+
+namespace glance::scene {
+
+// The AMC text of the scene's motion with the gaze applied; fails without a motion.
+Expected<std::string> modified_amc_text(const Scene& scene, const GazeParams& params);
+// The eye CSV text for the scene's motion; fails without a motion.
+Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params);
+
+}  // namespace glance::scene

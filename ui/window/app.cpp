@@ -1,0 +1,184 @@
+#include "ui/window/app.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include <FL/Fl.H>
+#include <FL/gl.h>
+
+#include "ui/window/main_window.h"
+#include "ui/window/theme.h"
+
+namespace glance::ui {
+
+namespace {
+
+constexpr const char* kDemoFiles[] = {"glance-demo.asf", "stick-swing.amc",
+                                      "stick-ball.environment"};
+
+bool readable(const std::string& path) { return ::access(path.c_str(), R_OK) == 0; }
+
+std::string executable_dir() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return {};
+  std::string exe(buf, static_cast<size_t>(n));
+  const auto slash = exe.rfind('/');
+  return slash == std::string::npos ? std::string(".") : exe.substr(0, slash);
+}
+
+void usage(FILE* out) {
+  std::fprintf(out,
+               "usage: glance [SKELETON.asf] [MOTION.amc] [SCENE.environment] [options]\n"
+               "  With no files, opens the bundled demo scene.\n"
+               "  --benchmark-frames N  draw N frames as fast as possible (gaze recomputed\n"
+               "                        every frame), print frames/s and exit\n"
+               "  --copies C            show C copies of the character side by side\n"
+               "  --width W --height H  viewport size in pixels (default 1280x720)\n"
+               "  --print-status        print the status bar to stdout whenever it changes\n");
+}
+
+struct Options {
+  std::vector<std::string> files;
+  long benchmark_frames = 0;
+  long copies = 1;
+  long width = 1280, height = 720;
+  bool print_status = false;
+};
+
+bool parse_long(const char* text, long lo, long& out) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (!text[0] || *end || v < lo) return false;
+  out = v;
+  return true;
+}
+
+// Returns 0 to run, otherwise the exit status (after printing why).
+int parse_options(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](long lo, long& out) {
+      if (i + 1 >= argc || !parse_long(argv[i + 1], lo, out)) {
+        std::fprintf(stderr, "glance: %s needs an integer >= %ld\n", a.c_str(), lo);
+        return false;
+      }
+      ++i;
+      return true;
+    };
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      return -1;
+    } else if (a == "--benchmark-frames") {
+      if (!value(1, o.benchmark_frames)) return 2;
+    } else if (a == "--copies") {
+      if (!value(1, o.copies)) return 2;
+    } else if (a == "--width") {
+      if (!value(64, o.width)) return 2;
+    } else if (a == "--height") {
+      if (!value(64, o.height)) return 2;
+    } else if (a == "--print-status") {
+      o.print_status = true;
+    } else if (a.rfind("--", 0) == 0) {
+      std::fprintf(stderr, "glance: unknown option %s\n", a.c_str());
+      usage(stderr);
+      return 2;
+    } else {
+      o.files.push_back(a);
+    }
+  }
+  return 0;
+}
+
+int run_benchmark(MainWindow& win, ViewerModel& model, long frames) {
+  Viewport* vp = win.viewport();
+  // Wait until the viewport has drawn once: its GL context exists and the renderer is up.
+  for (int i = 0; i < 200 && vp->draw_count() == 0 && vp->gl_error().empty(); ++i) Fl::wait(0.02);
+  if (!vp->gl_error().empty() || vp->draw_count() == 0) {
+    std::fprintf(stderr, "glance: no OpenGL 3.3 core context: %s\n", vp->gl_error().c_str());
+    return 1;
+  }
+  model.frame_all(vp->aspect());
+  const int n = std::max(model.frame_count(), 1);
+  const long before = vp->draw_count();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < frames; ++i) {
+    model.set_frame(static_cast<int>(i % n));
+    model.recompute();  // gaze for every copy, every frame
+    win.refresh();
+    Fl::flush();
+  }
+  vp->make_current();
+  glFinish();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const long drawn = vp->draw_count() - before;
+  std::printf("benchmark: %ld frames, %d copies, %dx%d, %s: %.1f frames/s\n", drawn, model.copies(),
+              vp->pixel_w(), vp->pixel_h(), vp->renderer().context_description().c_str(),
+              drawn / s);
+  return drawn == frames ? 0 : 1;
+}
+
+}  // namespace
+
+std::vector<std::string> demo_scene_files() {
+  std::vector<std::string> dirs;
+  const std::string exe = executable_dir();
+  if (!exe.empty()) {
+    dirs.push_back(exe + "/../../assets/demo");
+    dirs.push_back(exe + "/../share/glance/demo");
+  }
+#ifdef GLANCE_SOURCE_DIR
+  dirs.push_back(std::string(GLANCE_SOURCE_DIR) + "/assets/demo");
+#endif
+  for (const std::string& d : dirs) {
+    std::vector<std::string> files;
+    for (const char* f : kDemoFiles) files.push_back(d + "/" + f);
+    bool all = true;
+    for (const std::string& f : files) all = all && readable(f);
+    if (all) return files;
+  }
+  return {};
+}
+
+int run_app(int argc, char** argv) {
+  Options opt;
+  if (int rc = parse_options(argc, argv, opt); rc != 0) return rc < 0 ? 0 : rc;
+  theme::apply();
+  Fl::visible_focus(0);  // buttons and sliders leave the keyboard to the shortcuts
+
+  ViewerModel model(fltk_dialogs());
+  model.set_copies(static_cast<int>(opt.copies));
+  // Window = viewport + panel, menu, timeline and status bar.
+  MainWindow win(static_cast<int>(opt.width) + 300, static_cast<int>(opt.height) + 94, model);
+  if (opt.print_status)
+    win.on_status = [](const std::string& s) {
+      std::printf("%s\n", s.c_str());
+      std::fflush(stdout);
+    };
+  std::vector<std::string> files = opt.files.empty() ? demo_scene_files() : opt.files;
+  if (opt.files.empty() && files.empty())
+    std::fprintf(stderr, "glance: the demo scene (assets/demo) was not found\n");
+  if (opt.benchmark_frames > 0)
+    model.dialogs().alert = [](const std::string& m) {
+      std::fprintf(stderr, "glance: %s\n", m.c_str());
+    };
+  win.show();
+  if (!files.empty()) {
+    if (model.open_files(files)) {
+      model.reset_camera(win.viewport()->aspect());
+      win.panel()->sync_from_model();
+    } else if (opt.benchmark_frames > 0) {
+      return 2;
+    }
+  }
+  win.refresh();
+  if (opt.benchmark_frames > 0) return run_benchmark(win, model, opt.benchmark_frames);
+  return Fl::run();
+}
+
+}  // namespace glance::ui

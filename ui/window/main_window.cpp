@@ -1,0 +1,350 @@
+#include "ui/window/main_window.h"
+
+#include <cstring>
+
+#include <FL/Fl.H>
+
+#include "ui/window/theme.h"
+
+namespace glance::ui {
+
+namespace {
+
+constexpr int kMenuH = 26, kTimelineH = 44, kStatusH = 24, kPanelW = 300;
+
+enum Action : long {
+  kOpenSkeleton,
+  kOpenMotion,
+  kOpenEnvironment,
+  kExportAmc,
+  kExportEyes,
+  kQuit,
+  kLayerSkeleton,
+  kLayerGhost,
+  kLayerHeadAxes,
+  kLayerEyes,
+  kLayerRays,
+  kLayerFixation,
+  kLayerObjects,
+  kLayerFov,
+  kLayerGrid,
+  kFollow,
+  kFrameCharacter,
+  kResetCamera,
+  kPlayPause,
+  kStepBack,
+  kStepForward,
+  kFirst,
+  kLast,
+  kLoop,
+};
+
+struct MenuEntry {
+  const char* path;
+  int shortcut;
+  Action action;
+  int flags;
+};
+
+const MenuEntry kMenu[] = {
+    {"&File/&Open Skeleton (ASF)...", FL_COMMAND + FL_SHIFT + 'o', kOpenSkeleton, 0},
+    {"&File/Open &Motion (AMC)...", FL_COMMAND + 'o', kOpenMotion, 0},
+    {"&File/Open &Environment...", FL_COMMAND + 'e', kOpenEnvironment, FL_MENU_DIVIDER},
+    {"&File/E&xport Modified AMC...", FL_COMMAND + 's', kExportAmc, 0},
+    {"&File/Export E&ye File...", FL_COMMAND + FL_SHIFT + 's', kExportEyes, FL_MENU_DIVIDER},
+    {"&File/&Quit", FL_COMMAND + 'q', kQuit, 0},
+    {"&View/&Skeleton", '1', kLayerSkeleton, FL_MENU_TOGGLE},
+    {"&View/&Ghost of original motion", '2', kLayerGhost, FL_MENU_TOGGLE},
+    {"&View/&Head axes", '3', kLayerHeadAxes, FL_MENU_TOGGLE},
+    {"&View/&Eyes", '4', kLayerEyes, FL_MENU_TOGGLE},
+    {"&View/Gaze &rays", '5', kLayerRays, FL_MENU_TOGGLE},
+    {"&View/&Fixation point", '6', kLayerFixation, FL_MENU_TOGGLE},
+    {"&View/&Objects", '7', kLayerObjects, FL_MENU_TOGGLE},
+    {"&View/Field of &view", '8', kLayerFov, FL_MENU_TOGGLE},
+    {"&View/Gr&id", '9', kLayerGrid, FL_MENU_TOGGLE | FL_MENU_DIVIDER},
+    {"&View/Fo&llow character", 'l', kFollow, FL_MENU_TOGGLE},
+    {"&View/Frame &character", 'f', kFrameCharacter, 0},
+    {"&View/Reset &camera", 'r', kResetCamera, 0},
+    {"&Playback/&Play or Pause", ' ', kPlayPause, FL_MENU_DIVIDER},
+    {"&Playback/Step &back", FL_Left, kStepBack, 0},
+    {"&Playback/Step &forward", FL_Right, kStepForward, 0},
+    {"&Playback/F&irst frame", FL_Home, kFirst, 0},
+    {"&Playback/&Last frame", FL_End, kLast, FL_MENU_DIVIDER},
+    {"&Playback/L&oop", 'o', kLoop, FL_MENU_TOGGLE},
+};
+
+bool* layer_flag(scene::Layers& l, Action a) {
+  switch (a) {
+    case kLayerSkeleton:
+      return &l.skeleton;
+    case kLayerGhost:
+      return &l.ghost;
+    case kLayerHeadAxes:
+      return &l.head_axes;
+    case kLayerEyes:
+      return &l.eyes;
+    case kLayerRays:
+      return &l.gaze_rays;
+    case kLayerFixation:
+      return &l.fixation;
+    case kLayerObjects:
+      return &l.objects;
+    case kLayerFov:
+      return &l.field_of_view;
+    case kLayerGrid:
+      return &l.grid;
+    default:
+      return nullptr;
+  }
+}
+
+// "&File/&Quit" -> "File/Quit", so callers may name items with or without the &s.
+std::string strip_ampersands(const char* s) {
+  std::string out;
+  for (; *s; ++s)
+    if (*s != '&') out += *s;
+  return out;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(int w, int h, ViewerModel& model)
+    : Fl_Double_Window(w, h, "Glance"), model_(model) {
+  color(theme::panel);
+  menu_ = new Fl_Menu_Bar(0, 0, w, kMenuH);
+  menu_->box(FL_FLAT_BOX);
+  menu_->color(theme::panel);
+  menu_->textcolor(theme::text);
+  menu_->textsize(13);
+  build_menu();
+  const int body_h = h - kMenuH - kTimelineH - kStatusH;
+  viewport_ = new Viewport(0, kMenuH, w - kPanelW, body_h, model_);
+  viewport_->end();
+  panel_ = new ParamPanel(w - kPanelW, kMenuH, kPanelW, body_h, model_);
+  timeline_ = new Timeline(0, kMenuH + body_h, w, kTimelineH, model_);
+  status_ = new Fl_Box(0, h - kStatusH, w, kStatusH);
+  status_->box(FL_FLAT_BOX);
+  status_->color(fl_darker(theme::panel));
+  status_->labelcolor(theme::dim_text);
+  status_->labelsize(12);
+  status_->labelfont(FL_COURIER);
+  status_->align(FL_ALIGN_LEFT | FL_ALIGN_INSIDE | FL_ALIGN_CLIP);
+  end();
+  resizable(viewport_);
+  size_range(900, 560);
+  callback(close_cb, this);
+
+  panel_->on_change = [this] { refresh(); };
+  timeline_->on_change = [this] {
+    start_or_stop_timer();
+    refresh();
+  };
+  viewport_->on_drop = [this](const std::vector<std::string>& paths) { open_paths(paths); };
+  viewport_->on_camera = [this] { sync_menu(); };
+  refresh();
+}
+
+MainWindow::~MainWindow() { Fl::remove_timeout(tick, this); }
+
+void MainWindow::build_menu() {
+  for (const MenuEntry& e : kMenu)
+    menu_->add(e.path, e.shortcut, menu_cb, reinterpret_cast<void*>(static_cast<long>(e.action)),
+               e.flags);
+  sync_menu();
+}
+
+void MainWindow::sync_menu() {
+  for (const MenuEntry& e : kMenu) {
+    if (!(e.flags & FL_MENU_TOGGLE)) continue;
+    auto* item = const_cast<Fl_Menu_Item*>(menu_->find_item(e.path));
+    if (!item) continue;
+    bool on = false;
+    if (bool* flag = layer_flag(model_.layers, e.action)) on = *flag;
+    if (e.action == kFollow) on = model_.follow;
+    if (e.action == kLoop) on = model_.loop();
+    on ? item->set() : item->clear();
+  }
+}
+
+bool MainWindow::pick(const char* path) {
+  const std::string want = strip_ampersands(path);
+  for (const MenuEntry& e : kMenu) {
+    if (strip_ampersands(e.path) != want) continue;
+    const Fl_Menu_Item* item = menu_->find_item(e.path);
+    if (!item) return false;
+    // picked() flips a toggle item's check mark and runs its callback, as a click does.
+    menu_->picked(item);
+    return true;
+  }
+  return false;
+}
+
+void MainWindow::menu_cb(Fl_Widget* w, void* data) {
+  auto* win = static_cast<MainWindow*>(w->window());
+  ViewerModel& m = win->model_;
+  const auto action = static_cast<Action>(reinterpret_cast<long>(data));
+  const Fl_Menu_Item* item = static_cast<Fl_Menu_Bar*>(w)->mvalue();
+  const bool checked = item && item->value();
+  if (bool* flag = layer_flag(m.layers, action)) *flag = checked;
+  switch (action) {
+    case kOpenSkeleton:
+      win->open_dialog("Open Skeleton (ASF)", "Acclaim skeleton\t*.{asf,ASF}");
+      break;
+    case kOpenMotion:
+      win->open_dialog("Open Motion (AMC)", "Acclaim motion\t*.{amc,AMC}");
+      break;
+    case kOpenEnvironment:
+      win->open_dialog("Open Environment", "Environment\t*.{environment,env}");
+      break;
+    case kExportAmc:
+      win->export_dialog(true);
+      break;
+    case kExportEyes:
+      win->export_dialog(false);
+      break;
+    case kQuit:
+      if (m.may_quit()) win->hide();
+      return;
+    case kFollow:
+      m.follow = checked;
+      break;
+    case kFrameCharacter:
+      m.frame_character(win->viewport_->aspect());
+      break;
+    case kResetCamera:
+      m.reset_camera(win->viewport_->aspect());
+      break;
+    case kPlayPause:
+      m.toggle_playing();
+      break;
+    case kStepBack:
+      m.step(-1);
+      break;
+    case kStepForward:
+      m.step(1);
+      break;
+    case kFirst:
+      m.first();
+      break;
+    case kLast:
+      m.last();
+      break;
+    case kLoop:
+      m.set_loop(checked);
+      break;
+    default:
+      break;
+  }
+  win->start_or_stop_timer();
+  win->refresh();
+}
+
+void MainWindow::open_dialog(const char* title, const char* pattern) {
+  if (!model_.dialogs().choose_file) return;
+  const std::string path = model_.dialogs().choose_file(title, pattern, false);
+  if (!path.empty()) open_paths({path});
+}
+
+void MainWindow::open_paths(const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  model_.set_playing(false);
+  if (model_.open_files(paths)) {
+    model_.reset_camera(viewport_->aspect());
+    panel_->sync_from_model();
+  }
+  start_or_stop_timer();
+  refresh();
+}
+
+void MainWindow::export_dialog(bool amc) {
+  if (!model_.dialogs().choose_file) return;
+  const std::string path =
+      amc ? model_.dialogs().choose_file("Export Modified AMC", "Acclaim motion\t*.amc", true)
+          : model_.dialogs().choose_file("Export Eye File", "Eye CSV\t*.csv", true);
+  if (path.empty()) return;
+  amc ? model_.export_amc(path) : model_.export_eyes(path);
+}
+
+void MainWindow::close_cb(Fl_Widget*, void* data) {
+  auto* win = static_cast<MainWindow*>(data);
+  // Escape would close an FLTK window; only the window manager's close button (or Quit) does.
+  if (Fl::event() == FL_SHORTCUT && Fl::event_key() == FL_Escape) return;
+  if (win->model_.may_quit()) win->hide();
+}
+
+int MainWindow::handle(int event) {
+  const int used = Fl_Double_Window::handle(event);
+  if (used) return used;
+  switch (event) {
+    case FL_DND_ENTER:
+    case FL_DND_DRAG:
+    case FL_DND_LEAVE:
+    case FL_DND_RELEASE:
+      return 1;
+    case FL_PASTE:
+      open_paths(dropped_paths(Fl::event_text() ? Fl::event_text() : ""));
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+double MainWindow::timer_period() const {
+  return 1.0 / (model_.fps() * std::max(model_.speed(), 0.01));
+}
+
+void MainWindow::start_or_stop_timer() {
+  if (model_.playing() && !timer_on_) {
+    last_tick_ = fps_window_start_ = std::chrono::steady_clock::now();
+    fps_window_draws_ = viewport_->draw_count();
+    model_.set_playback_fps(0.0);
+    // At most 240 ticks a second: faster clips skip frames to stay in real time.
+    Fl::add_timeout(std::max(timer_period(), 1.0 / 240.0), tick, this);
+    timer_on_ = true;
+  } else if (!model_.playing() && timer_on_) {
+    Fl::remove_timeout(tick, this);
+    timer_on_ = false;
+  }
+}
+
+void MainWindow::tick(void* data) {
+  auto* win = static_cast<MainWindow*>(data);
+  ViewerModel& m = win->model_;
+  const auto now = std::chrono::steady_clock::now();
+  const double dt = std::chrono::duration<double>(now - win->last_tick_).count();
+  win->last_tick_ = now;
+  // Real time: advance by the time that passed, whatever the timer's jitter.
+  if (m.advance(dt)) m.update_follow();
+  const double window_s = std::chrono::duration<double>(now - win->fps_window_start_).count();
+  if (window_s >= 0.5) {
+    m.set_playback_fps((win->viewport_->draw_count() - win->fps_window_draws_) / window_s);
+    win->fps_window_start_ = now;
+    win->fps_window_draws_ = win->viewport_->draw_count();
+  }
+  if (m.playing()) {
+    Fl::repeat_timeout(std::max(win->timer_period(), 1.0 / 240.0), tick, data);
+  } else {
+    win->timer_on_ = false;
+  }
+  win->refresh();
+}
+
+void MainWindow::refresh() {
+  const std::string title = model_.title();
+  if (title != title_) {
+    title_ = title;
+    copy_label(title_.c_str());
+  }
+  model_.view();  // the status reads the evaluated gaze
+  timeline_->sync_from_model();
+  sync_menu();
+  const std::string status = model_.status();
+  if (status != status_cache_) {
+    status_cache_ = status;
+    status_->copy_label((" " + status).c_str());
+    if (on_status) on_status(status);
+  }
+  viewport_->redraw();
+}
+
+}  // namespace glance::ui

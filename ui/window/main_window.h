@@ -1,0 +1,70 @@
+#pragma once
+// Glance's main window: menu bar, OpenGL viewport, gaze parameter panel, timeline and status
+// bar around one ViewerModel. Every callback changes the model and then refresh()es.
+
+#include <chrono>
+#include <functional>
+#include <string>
+
+#include <FL/Fl_Box.H>
+#include <FL/Fl_Double_Window.H>
+#include <FL/Fl_Menu_Bar.H>
+
+#include "ui/window/param_panel.h"
+#include "ui/window/timeline.h"
+#include "ui/window/viewer_model.h"
+#include "ui/window/viewport.h"
+
+namespace glance::ui {
+
+class MainWindow : public Fl_Double_Window {
+ public:
+  // The model must outlive the window.
+  MainWindow(int w, int h, ViewerModel& model);
+  ~MainWindow() override;
+
+  // Shows the model's state everywhere: title, panel, timeline, status, viewport.
+  void refresh();
+  int handle(int event) override;
+
+  Fl_Menu_Bar* menu() { return menu_; }
+  Viewport* viewport() { return viewport_; }
+  ParamPanel* panel() { return panel_; }
+  Timeline* timeline() { return timeline_; }
+  const char* status_text() const { return status_->label(); }
+
+  // Runs the menu item at `path` ("&File/&Open Skeleton (ASF)..." with or without the &s)
+  // exactly as a click would; false when there is no such item.
+  bool pick(const char* path);
+
+  // Called with the new status text whenever it changes (glance --print-status).
+  std::function<void(const std::string&)> on_status;
+
+  // Playback timer period in seconds (the clip's frame interval at the current speed).
+  double timer_period() const;
+
+ private:
+  static void menu_cb(Fl_Widget* w, void* data);
+  static void close_cb(Fl_Widget* w, void* data);
+  static void tick(void* data);
+  void build_menu();
+  void sync_menu();
+  void start_or_stop_timer();
+  void open_dialog(const char* title, const char* pattern);
+  void export_dialog(bool amc);
+  void open_paths(const std::vector<std::string>& paths);
+
+  ViewerModel& model_;
+  Fl_Menu_Bar* menu_ = nullptr;
+  Viewport* viewport_ = nullptr;
+  ParamPanel* panel_ = nullptr;
+  Timeline* timeline_ = nullptr;
+  Fl_Box* status_ = nullptr;
+  std::string title_, status_cache_;
+  bool timer_on_ = false;
+  std::chrono::steady_clock::time_point last_tick_;
+  std::chrono::steady_clock::time_point fps_window_start_;
+  long fps_window_draws_ = 0;
+};
+
+}  // namespace glance::ui

@@ -1,0 +1,280 @@
+#include "ui/window/viewer_model.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/io/file_io.h"
+#include "ui/scene/scene_export.h"
+
+namespace glance::ui {
+
+namespace {
+
+bool file_exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+}  // namespace
+
+ViewerModel::ViewerModel(Dialogs dialogs) : dialogs_(std::move(dialogs)) {
+  evaluator_.prepare(scene_, params_);
+}
+
+bool ViewerModel::open(const std::string& path) { return open_files({path}); }
+
+bool ViewerModel::open_files(const std::vector<std::string>& paths) {
+  scene::SceneFiles files = scene_.files;
+  bool new_motion = false;
+  for (const std::string& p : paths) {
+    switch (scene::file_kind(p)) {
+      case scene::FileKind::skeleton:
+        files.asf = p;
+        break;
+      case scene::FileKind::motion:
+        files.amc = p;
+        new_motion = true;
+        break;
+      case scene::FileKind::environment:
+        files.environment = p;
+        break;
+      case scene::FileKind::unknown:
+        if (dialogs_.alert)
+          dialogs_.alert(p + ": not a Glance file (expected .asf, .amc or .environment)");
+        return false;
+    }
+  }
+  const bool ok = adopt(scene::load_scene(files, params_.fps));
+  if (ok && new_motion) set_frame(0);
+  return ok;
+}
+
+bool ViewerModel::adopt(Expected<scene::Scene> loaded) {
+  if (!loaded) {
+    if (dialogs_.alert) dialogs_.alert(loaded.error().str());
+    return false;
+  }
+  const bool first_motion = !scene_.has_motion && loaded->has_motion;
+  scene_ = std::move(loaded.value());
+  evaluator_.prepare(scene_, params_);
+  scale_ = scene::draw_scale(scene_);
+  for (scene::FrameView& v : views_) v = scene::FrameView{};
+  frame_ = std::clamp(frame_, 0, std::max(frame_count() - 1, 0));
+  clock_ = 0.0;
+  dirty_ = false;
+  stale_ = true;
+  if (first_motion) reset_camera(16.0f / 9.0f);
+  return true;
+}
+
+bool ViewerModel::set_params(const GazeParams& params) {
+  if (std::string why = validate_params(params); !why.empty()) {
+    if (dialogs_.alert) dialogs_.alert(why);
+    return false;
+  }
+  const bool fps_changed = params.fps != params_.fps;
+  params_ = params;
+  if (fps_changed) scene::resample_environment(scene_, params_.fps);
+  evaluator_.prepare(scene_, params_);
+  dirty_ = true;
+  stale_ = true;
+  return true;
+}
+
+void ViewerModel::reset_params() { set_params(GazeParams{}); }
+
+void ViewerModel::set_frame(int frame) {
+  const int n = frame_count();
+  const int f = n > 0 ? std::clamp(frame, 0, n - 1) : 0;
+  if (f != frame_) stale_ = true;
+  frame_ = f;
+}
+
+void ViewerModel::step(int delta) {
+  const int n = frame_count();
+  if (n == 0) return;
+  int f = frame_ + delta;
+  if (loop_)
+    f = ((f % n) + n) % n;
+  else
+    f = std::clamp(f, 0, n - 1);
+  set_frame(f);
+}
+
+void ViewerModel::set_playing(bool on) {
+  playing_ = on && frame_count() > 1;
+  clock_ = 0.0;
+  // Playing from the last frame of a clip that does not loop starts it over.
+  if (playing_ && !loop_ && frame_ == frame_count() - 1) set_frame(0);
+}
+
+void ViewerModel::set_speed(double s) { speed_ = std::clamp(s, 0.01, 100.0); }
+
+bool ViewerModel::advance(double seconds) {
+  if (!playing_) return false;
+  clock_ += seconds * params_.fps * speed_;
+  // The epsilon keeps summed tick lengths (0.01 s x 50) from landing just short of a frame.
+  const int whole = static_cast<int>(std::floor(clock_ + 1e-9));
+  if (whole <= 0) return false;
+  clock_ -= whole;
+  const int n = frame_count();
+  const int target = frame_ + whole;
+  if (target >= n && !loop_) {
+    set_frame(n - 1);
+    playing_ = false;
+    return true;
+  }
+  set_frame(target % n);
+  return true;
+}
+
+void ViewerModel::frame_character(float aspect) {
+  glm::vec3 lo, hi;
+  if (scene::frame_bounds(view(), false, lo, hi)) camera.frame(lo, hi, aspect);
+  follow_anchor_ = glm::dvec3(camera.target);
+}
+
+void ViewerModel::reset_camera(float aspect) {
+  camera = scene::default_camera(view(), aspect);
+  follow_anchor_ = views_[0].pose.start.empty() ? glm::dvec3(0.0) : views_[0].pose.start[0];
+}
+
+void ViewerModel::update_follow() {
+  if (!follow) return;
+  const scene::FrameView& v = view();
+  if (v.pose.start.empty()) return;
+  const glm::dvec3 root = v.pose.start[0];
+  // Keep the target's offset from the root; only the horizontal motion is followed, so a
+  // jump does not bob the whole view.
+  glm::dvec3 d = root - follow_anchor_;
+  d.y = 0.0;
+  camera.target += glm::vec3(d);
+  follow_anchor_ = root;
+}
+
+const scene::FrameView& ViewerModel::view() {
+  if (stale_) {
+    const int n = std::max(frame_count(), 1);
+    for (size_t c = 0; c < views_.size(); ++c)
+      evaluator_.evaluate(scene_, (frame_ + static_cast<int>(c) * 37) % n, views_[c]);
+    stale_ = false;
+  }
+  return views_[0];
+}
+
+void ViewerModel::set_copies(int n) {
+  views_.resize(static_cast<size_t>(std::clamp(n, 1, 1024)));
+  stale_ = true;
+}
+
+const scene::FrameView& ViewerModel::copy_view(int c) {
+  view();
+  return views_[static_cast<size_t>(c)];
+}
+
+glm::dvec3 ViewerModel::copy_offset(int c) const {
+  // A square grid on the ground, about one character height apart.
+  const int n = copies();
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const double gap = 1.1 * scale_.height;
+  const int row = c / cols, col = c % cols;
+  return {(col - (cols - 1) * 0.5) * gap, 0.0, -row * gap};
+}
+
+void ViewerModel::frame_all(float aspect) {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+  bool any = false;
+  for (int c = 0; c < copies(); ++c) {
+    glm::vec3 a, b;
+    if (!scene::frame_bounds(copy_view(c), true, a, b)) continue;
+    const glm::vec3 off(copy_offset(c));
+    lo = any ? glm::min(lo, a + off) : a + off;
+    hi = any ? glm::max(hi, b + off) : b + off;
+    any = true;
+  }
+  if (any) camera.frame(lo, hi, aspect);
+}
+
+bool ViewerModel::check_output(const std::string& path) {
+  if (path.empty()) return false;
+  if (!scene_.has_motion) {
+    if (dialogs_.alert) dialogs_.alert("Nothing to export: open a skeleton and a motion first.");
+    return false;
+  }
+  const scene::SceneFiles& in = scene_.files;
+  for (const std::string* input : {&in.asf, &in.amc, &in.environment}) {
+    if (!input->empty() && same_file(path, *input)) {
+      if (dialogs_.alert)
+        dialogs_.alert(path + ": is an input of this scene; choose another file name.");
+      return false;
+    }
+  }
+  if (file_exists(path)) {
+    if (!dialogs_.confirm || !dialogs_.confirm(path + " exists. Replace it?")) return false;
+  }
+  return true;
+}
+
+bool ViewerModel::write_output(const std::string& path, const std::string& data) {
+  auto written = write_file_atomic(path, data);
+  if (!written) {
+    if (dialogs_.alert) dialogs_.alert(written.error().str());
+    return false;
+  }
+  dirty_ = false;
+  return true;
+}
+
+bool ViewerModel::export_amc(const std::string& path) {
+  if (!check_output(path)) return false;
+  auto text = scene::modified_amc_text(scene_, params_);
+  if (!text) {
+    if (dialogs_.alert) dialogs_.alert(text.error().str());
+    return false;
+  }
+  return write_output(path, *text);
+}
+
+bool ViewerModel::export_eyes(const std::string& path) {
+  if (!check_output(path)) return false;
+  auto text = scene::eye_csv_text(scene_, params_);
+  if (!text) {
+    if (dialogs_.alert) dialogs_.alert(text.error().str());
+    return false;
+  }
+  return write_output(path, *text);
+}
+
+bool ViewerModel::may_quit() {
+  if (!dirty_) return true;
+  return dialogs_.confirm &&
+         dialogs_.confirm("The gaze parameters changed since the last export. Quit anyway?");
+}
+
+std::string ViewerModel::title() const {
+  if (!scene_.has_motion) return "Glance";
+  return "Glance \xe2\x80\x94 " + scene::base_name(scene_.files.amc);
+}
+
+std::string ViewerModel::status() const {
+  char buf[256];
+  const int n = frame_count();
+  const double t = n > 0 ? frame_ / params_.fps : 0.0;
+  int len =
+      std::snprintf(buf, sizeof buf, "Frame %d / %d   %.3f s   %s %.0f fps", n ? frame_ + 1 : 0, n,
+                    t, playing_ ? "playing" : "paused", playing_ ? playback_fps_ : 0.0);
+  std::string s(buf, static_cast<size_t>(std::max(len, 0)));
+  if (!views_[0].gaze.valid) {
+    s += "   gaze: -";
+  } else if (views_[0].gaze.fixated) {
+    s += "   gaze: fixated on " + views_[0].gaze.target_name;
+  } else {
+    s += "   gaze: idle";
+  }
+  return s;
+}
+
+}  // namespace glance::ui
