@@ -103,7 +103,7 @@ void idle_shift(double t, DemoFrame& f) {
   const double left = w > 0.0 ? w * w : 0.0;
   const double right = w < 0.0 ? w * w : 0.0;
   f.root[0] += 0.9 * w;
-  f.root[1] -= 0.1 * std::abs(w);
+  f.root[1] += 0.1 * std::abs(w);
   f.root[5] += 1.2 * w;
   f.add("lfemur", -3.0 * right, 0.0, -4.5 * w);
   f.add("rfemur", -3.0 * left, 0.0, -4.5 * w);
@@ -128,10 +128,12 @@ void walk_in_place(double t, DemoFrame& f) {
   f.add("rfemur", -3.0 - 38.0 * right);
   f.add("ltibia", 6.0 + 65.0 * left);
   f.add("rtibia", 6.0 + 65.0 * right);
-  f.add("lfoot", -3.0 + 20.0 * left);
-  f.add("rfoot", -3.0 + 20.0 * right);
+  // The foot takes back the shin's tilt early in the lift so the toes clear the ground,
+  // and hangs 30 degrees toes-down at the top.
+  f.add("lfoot", -3.0 - 27.0 * left + 30.0 * left * left);
+  f.add("rfoot", -3.0 - 27.0 * right + 30.0 * right * right);
   f.root[0] -= 0.35 * s;
-  f.root[1] += -0.1 - 0.08 * std::cos(2.0 * kTwoPi * t / 1.1);
+  f.root[1] -= 0.02 * std::cos(2.0 * kTwoPi * t / 1.1);
   f.root[4] -= 3.0 * s;
   f.root[5] += 1.5 * s;
   // Arms swing against the legs and the shoulders turn with the arms.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
 #include <cstdlib>
@@ -148,6 +149,25 @@ TEST(DemoAssets, EveryMotionLoadsWithinTheSkeletonsLimits) {
         ASSERT_LE(values[c], limit.hi)
             << name << " frame " << f + 1 << " " << skeleton->channel_label(c);
       }
+    }
+  }
+}
+
+TEST(DemoAssets, FeetStayOnTheGroundInEveryFrame) {
+  Expected<Skeleton> skeleton = load_asf(kDemoDir + "/glance-demo.asf");
+  ASSERT_TRUE(skeleton.ok()) << skeleton.error().str();
+  Pose pose;
+  pose.resize(skeleton->bone_count());
+  for (const char* name : {"stick-swing.amc", "still.amc", "idle-shift.amc", "walk-in-place.amc"}) {
+    Expected<Motion> motion = load_amc(kDemoDir + "/" + name, *skeleton);
+    ASSERT_TRUE(motion.ok()) << motion.error().str();
+    for (int f = 0; f < motion->frame_count(); ++f) {
+      compute_pose(*skeleton, motion->frame(f), motion->angle_scale(), pose);
+      double lowest = 1e9;
+      for (int b = 0; b < skeleton->bone_count(); ++b) lowest = std::min(lowest, pose.end[b].y);
+      // The lowest joint (a toe) sits one sole, 0.35 units (2 cm), above the ground at y = 0;
+      // within 0.1 units (6 mm) the feet neither float nor sink.
+      ASSERT_NEAR(lowest, 0.35, 0.1) << name << " frame " << f + 1;
     }
   }
 }
