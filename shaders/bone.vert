@@ -11,6 +11,7 @@ in vec4 i_color;
 
 uniform mat4 u_view;
 uniform mat4 u_projection;
+uniform vec3 u_eye;  // world position of the camera
 
 out vec3 v_position;  // view space, on the box
 flat out vec3 v_a;    // view space
@@ -22,8 +23,14 @@ void main() {
   vec3 axis = i_b - i_a;
   float len = length(axis);
   vec3 w = len > 1e-6 ? axis / len : vec3(0.0, 1.0, 0.0);
+  // Turn the box about the bone so a face looks at the camera: its outline is then about 2r
+  // wide instead of up to 2.8r, and llvmpipe shades fewer discarded pixels.
+  vec3 to_bone = 0.5 * (i_a + i_b) - u_eye;
+  vec3 across = cross(to_bone, w);
+  float across_length = length(across);
   vec3 helper = abs(w.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
-  vec3 u = normalize(cross(helper, w));
+  vec3 u = across_length > 1e-6 * length(to_bone) ? across / across_length
+                                                  : normalize(cross(helper, w));
   vec3 v = cross(w, u);  // (u, v, w) right-handed, so the winding survives
   int corner = gl_VertexID;  // bits: x, y, z of the unit cube corner
   vec3 c = vec3(float(corner & 1), float((corner >> 1) & 1), float((corner >> 2) & 1)) * 2.0 - 1.0;

@@ -160,7 +160,7 @@ void Renderer::Impl::draw(const DrawList& list, const OrbitCamera& camera, int w
   }
   if (!list.bones.empty()) {
     bone_instances.upload(GL_ARRAY_BUFFER, list.bones.data(), list.bones.size() * sizeof(DrawBone));
-    bone_program.use(view, projection);
+    bone_program.use(view, projection, camera.eye_position());
     bone_vao.bind();
     // Back faces of each bounding box: they cover the capsule even with the camera inside.
     glEnable(GL_CULL_FACE);

@@ -15,13 +15,16 @@ bool BoneProgram::create(std::string& error) {
   }
   view_ = program_.uniform("u_view");
   projection_ = program_.uniform("u_projection");
+  eye_ = program_.uniform("u_eye");
   return true;
 }
 
-void BoneProgram::use(const glm::mat4& view, const glm::mat4& projection) const {
+void BoneProgram::use(const glm::mat4& view, const glm::mat4& projection,
+                      const glm::vec3& eye) const {
   program_.use();
   glUniformMatrix4fv(view_, 1, GL_FALSE, glm::value_ptr(view));
   glUniformMatrix4fv(projection_, 1, GL_FALSE, glm::value_ptr(projection));
+  glUniform3f(eye_, eye.x, eye.y, eye.z);
 }
 
 bool SphereProgram::create(std::string& error) {

@@ -23,13 +23,13 @@ class BoneProgram {
 
   // Compiles and links; false with the GL log in `error`.
   bool create(std::string& error);
-  // Makes the program current and sets the camera.
-  void use(const glm::mat4& view, const glm::mat4& projection) const;
+  // Makes the program current and sets the camera (`eye`: its world position).
+  void use(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye) const;
   void release() { program_.release(); }
 
  private:
   Program program_;
-  GLint view_ = -1, projection_ = -1;
+  GLint view_ = -1, projection_ = -1, eye_ = -1;
 };
 
 // Instanced ray-traced spheres and eyeballs: sphere.vert + sphere.frag (+ lighting.glsl). No
