@@ -1,8 +1,9 @@
 #include "assets/generator/demo_motion.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <sstream>
 
@@ -53,7 +54,13 @@ void breathe(double t, DemoFrame& f, bool level_head) {
 
 void DemoFrame::add(std::string_view name, double a, double b, double c) {
   const int index = demo_bone_index(name);
-  assert(index >= 0);
+  // A misspelt bone in a motion above; stop even in release builds rather than write past
+  // the array.
+  if (index < 0) {
+    std::fprintf(stderr, "glance-make-demo: no bone '%.*s'\n", static_cast<int>(name.size()),
+                 name.data());
+    std::abort();
+  }
   bone[index][0] += a;
   bone[index][1] += b;
   bone[index][2] += c;
