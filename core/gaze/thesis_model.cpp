@@ -7,6 +7,7 @@
 #include <glm/matrix.hpp>
 
 #include "core/gaze/dof_rotation.h"
+#include "core/kinematics/fast_sincos.h"
 
 namespace glance {
 
@@ -45,12 +46,18 @@ void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h
   const double phi = std::atan2(eu, sp);
   theta_v = std::asin(std::clamp(tu / r, -1.0, 1.0)) - phi;
   const double fp = std::sqrt(std::max(r2 - tu * tu, 0.0));
-  theta_h = wrap_pi(std::atan2(tl, tf) - std::atan2(el, fp));
+  theta_h = std::atan2(tl, tf);
+  if (el != 0.0) theta_h = wrap_pi(theta_h - std::atan2(el, fp));
 }
 
 glm::dmat3 head_turn(const HeadFrame& h, double yaw, double pitch) {
+  double sy, cy, sp, cp;
+  fast_sincos(yaw, sy, cy);
+  fast_sincos(pitch, sp, cp);
+  // Rot(up, yaw) * Rot(left, -pitch) in (left, up, forward) coordinates, columns.
+  const glm::dmat3 q(glm::dvec3(cy, 0.0, -sy), glm::dvec3(-sy * sp, cp, -cy * sp),
+                     glm::dvec3(sy * cp, sp, cy * cp));
   const glm::dmat3 basis(h.left, h.up, h.forward);  // columns
-  const glm::dmat3 q = rotation_about_axis(1, yaw) * rotation_about_axis(0, -pitch);
   return basis * q * glm::transpose(basis);
 }
 
@@ -103,16 +110,16 @@ void ThesisSolver::step(double* channels, const EnvironmentFrame& objects, GazeF
 
   glm::dmat3 turned = r;
   if (yaw != 0.0 || pitch != 0.0) {
-    const glm::dmat3 q = head_turn(head_, yaw, pitch);
+    turned = r * head_turn(head_, yaw, pitch);
+    // R' = R_parent * C * M' * C^-1, so M' = C^-1 * R_parent^T * R' * C (= M * C^-1 * Q * C).
     const glm::dmat3& c = skeleton_.axis(hb);
     const glm::dmat3& cinv = skeleton_.axis_inverse(hb);
-    const glm::dmat3 m = bone_motion_rotation(skeleton_, hb, channels, angle_scale_);
-    write_bone_rotation(skeleton_, hb, m * cinv * q * c, angle_scale_, channels);
-    if (exact_dofs_) {
-      turned = r * q;
-    } else {  // best effort: the head as its dofs could take it
+    const glm::dmat3& parent = pose_.rotation[skeleton_.parent(hb)];
+    write_bone_rotation(skeleton_, hb, cinv * glm::transpose(parent) * turned * c, angle_scale_,
+                        channels);
+    if (!exact_dofs_) {  // best effort: the head as its dofs could take it
       const glm::dmat3 m2 = bone_motion_rotation(skeleton_, hb, channels, angle_scale_);
-      turned = pose_.rotation[skeleton_.parent(hb)] * c * m2 * cinv;
+      turned = parent * c * m2 * cinv;
     }
   }
 

@@ -1,6 +1,6 @@
 #include "core/io/environment_track.h"
 
-#include <algorithm>
+#include <limits>
 
 namespace glance {
 
@@ -27,19 +27,23 @@ EnvironmentTrack sample_environment(const Environment& env, const std::vector<in
     t.names.push_back(obj.name);
     const auto& keys = obj.keys;
     if (keys.empty()) continue;
+    // Clip frame numbers normally ascend: walk the keys with a cursor, and search again only
+    // when a number goes backwards.
+    size_t k = 0;
+    int last = std::numeric_limits<int>::min();
     for (int f = 0; f < nf; ++f) {
       const int num = frame_numbers[f];
       if (num < keys.front().frame || num > keys.back().frame) continue;
-      // First key at or after `num`.
-      auto it = std::lower_bound(keys.begin(), keys.end(), num,
-                                 [](const EnvironmentKey& k, int n) { return k.frame < n; });
+      if (num < last) k = 0;
+      last = num;
+      while (keys[k].frame < num) ++k;  // first key at or after `num`; exists as num <= last key
       const size_t at = static_cast<size_t>(f) * no + o;
-      if (it->frame == num) {
-        t.position[at] = it->position;
-        t.radius[at] = it->radius;
+      if (keys[k].frame == num) {
+        t.position[at] = keys[k].position;
+        t.radius[at] = keys[k].radius;
       } else {
-        const EnvironmentKey& b = *it;
-        const EnvironmentKey& a = *(it - 1);
+        const EnvironmentKey& b = keys[k];
+        const EnvironmentKey& a = keys[k - 1];
         const double s = double(num - a.frame) / double(b.frame - a.frame);
         t.position[at] = a.position + s * (b.position - a.position);
         t.radius[at] = a.radius + s * (b.radius - a.radius);

@@ -12,11 +12,32 @@ const char* const kEyeCsvHeader =
 
 namespace {
 
+// Appends v with 6 decimals. Fast path: v * 1e6 rounded to an integer, printed digit by digit.
+// For |v| < 1e6 the product is off by less than 2.3e-4, so away from a rounding tie it rounds as
+// the exact value does; within 1e-3 of a tie, for larger |v| or non-finite v, the exactly
+// rounded std::to_chars is used. Either way the text equals to_chars' own (minus "-0.000000").
 void put_number(std::string& out, double v) {
-  if (std::abs(v) < 5e-7) v = 0.0;  // no "-0.000000"
-  char buf[64];
-  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
   out.push_back(',');
+  const double scaled = v * 1e6;
+  const double r = std::nearbyint(scaled);
+  if (std::abs(scaled) < 1e12 && std::abs(std::abs(scaled - r) - 0.5) > 1e-3) {
+    long long n = static_cast<long long>(r);
+    if (n < 0) {
+      out.push_back('-');
+      n = -n;
+    }
+    char digits[24];
+    int len = 0;
+    for (; len < 6 || n > 0; n /= 10) digits[len++] = static_cast<char>('0' + n % 10);
+    if (len == 6) digits[len++] = '0';
+    for (int i = len - 1; i >= 0; --i) {
+      out.push_back(digits[i]);
+      if (i == 6) out.push_back('.');
+    }
+    return;  // a negative v that rounds to 0 gives r = -0, n = 0: "0.000000", no minus
+  }
+  char buf[400];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
   std::string_view text(buf, ec == std::errc() ? p - buf : 0);
   if (text == "-0.000000") text = "0.000000";
   if (ec == std::errc())

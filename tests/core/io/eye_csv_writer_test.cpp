@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <random>
 
 #include "core/io/eye_csv_writer.h"
 
@@ -67,6 +69,45 @@ TEST(GazeTrack, SetAndGetRoundTrip) {
   EXPECT_EQ(r.eye_centre[0].z, 3.0);
   EXPECT_EQ(t.get(0).state, GazeState::idle);
   EXPECT_EQ(t.get(0).target, -1);
+}
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+// The writer's fast number path must print exactly what std::to_chars prints.
+TEST(EyeCsvWriter, NumbersMatchExactlyRoundedToChars) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> mag(-7.0, 7.0);
+  std::vector<double> values = {0.0000005, -0.0000005, 0.0000015,      2.5e-7,
+                                -2.5e-7,   0.1234565,  999999.9999995, -1e9,
+                                1.25e12,   1e-300,     123.0000004999};
+  for (int i = 0; i < 20000; ++i) {
+    double v = std::pow(10.0, mag(rng)) * (rng() & 1 ? 1.0 : -1.0);
+    if (i % 7 == 0) v = std::round(v * 2e6) / 2e6;  // many exact ties in decimal
+    values.push_back(v);
+  }
+  GazeTrack t;
+  t.resize(static_cast<int>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i) {
+    GazeFrame g;
+    g.fix = {values[i], 0.0, 0.0};
+    t.set(static_cast<int>(i), g);
+  }
+  const std::string csv = format_eye_csv(t, {}, {});
+  size_t pos = csv.find('\n') + 1;
+  for (size_t i = 0; i < values.size(); ++i) {
+    const size_t a = csv.find(",-,", pos) + 3;
+    const size_t b = csv.find(',', a);
+    char buf[400];
+    auto r = std::to_chars(buf, buf + sizeof buf, values[i], std::chars_format::fixed, 6);
+    std::string want(buf, r.ptr);
+    if (want == "-0.000000") want = "0.000000";
+    ASSERT_EQ(csv.substr(a, b - a), want) << values[i];
+    pos = csv.find('\n', b) + 1;
+  }
 }
 
 }  // namespace
