@@ -37,6 +37,10 @@ constexpr GLsizei kQuadVertices = 4;  // sphere.vert's and line.vert's quads, as
 // A divisor no instance count reaches: the attribute reads element 0 for every instance.
 constexpr GLuint kConstantDivisor = 0x7fffffff;
 
+// glad's function pointers are process-wide; this is the lookup they came from. A window and an
+// OSMesa context in one process need different pointers, so draw() reloads when they differ.
+GlProcLoader g_loaded_with = nullptr;
+
 glm::vec3 lighten(const glm::vec4& color, float amount) {
   return glm::min(glm::vec3(color) + glm::vec3(amount), glm::vec3(1.0f));
 }
@@ -45,6 +49,7 @@ glm::vec3 lighten(const glm::vec4& color, float amount) {
 
 struct Renderer::Impl {
   bool ready = false;
+  GlProcLoader loader = nullptr;
   std::string description;
   float line_width = 2.0f;
 
@@ -66,6 +71,13 @@ struct Renderer::Impl {
   VertexArray grid_vao;  // core profile draws need a vertex array, even with no attributes
 
   bool build(std::string& error);
+  // Reloads glad's pointers through `loader` when another renderer replaced them.
+  void use_own_pointers() {
+    if (loader != nullptr && g_loaded_with != loader) {
+      gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
+      g_loaded_with = loader;
+    }
+  }
   void draw(const DrawList& list, const OrbitCamera& camera, int width, int height);
   void abandon();
 };
@@ -215,7 +227,10 @@ void Renderer::Impl::abandon() {
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+  // The members of *impl_ delete their GL objects right after this body.
+  if (impl_ && impl_->ready) impl_->use_own_pointers();
+}
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
@@ -228,6 +243,8 @@ bool Renderer::init(GlProcLoader loader, std::string& error) {
     return false;
   }
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
+  g_loaded_with = loader;
+  impl_->loader = loader;
   if (version == 0) {
     error = "could not load OpenGL functions (is a GL context current?)";
     return false;
@@ -256,7 +273,9 @@ const std::string& Renderer::context_description() const {
 }
 
 void Renderer::draw(const DrawList& list, const OrbitCamera& camera, int width, int height) {
-  if (impl_) impl_->draw(list, camera, width, height);
+  if (!impl_ || !impl_->ready) return;
+  impl_->use_own_pointers();
+  impl_->draw(list, camera, width, height);
 }
 
 void Renderer::set_line_width(float pixels) {
@@ -265,6 +284,7 @@ void Renderer::set_line_width(float pixels) {
 
 void Renderer::shutdown() {
   if (!impl_) return;
+  if (impl_->ready) impl_->use_own_pointers();
   const float line_width = impl_->line_width;
   impl_ = std::make_unique<Impl>();  // the old Impl's members delete their GL objects
   impl_->line_width = line_width;

@@ -39,12 +39,15 @@ class Renderer {
 
   // Clears the current framebuffer and draws the list into its (0, 0, width, height) viewport,
   // seen through `camera`. Does nothing when not ready, only clears when the size is not positive.
+  // GL function pointers are process-wide: when another Renderer loaded them through a different
+  // lookup (OSMesa's in a process with a GLX window), draw() first reloads them through its own.
   void draw(const DrawList& list, const OrbitCamera& camera, int width, int height);
 
   // Width of DrawList lines in pixels (default 2).
   void set_line_width(float pixels);
 
-  // Deletes the GL objects now (context current); ready() is false afterwards.
+  // Deletes the GL objects now (their context current, pointers reloaded as in draw()); ready()
+  // is false afterwards.
   void shutdown();
 
   // Forgets the GL objects without deleting them, for when their context is already gone.

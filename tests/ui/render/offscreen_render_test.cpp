@@ -216,6 +216,45 @@ TEST_F(OffscreenRenderTest, GridLinesLieOnTheGroundBetweenEmptyCells) {
             background);
 }
 
+TEST_F(OffscreenRenderTest, LinesEndingAtOrBehindTheCameraDrawTheirVisiblePart) {
+  OrbitCamera camera = front_camera();
+  camera.yaw = 0.0f;
+  camera.pitch = 0.0f;  // the eye at (0, 0, 12), looking along -Z
+  DrawList list = empty_list();
+  const glm::vec4 green{0.1f, 1.0f, 0.2f, 1.0f};
+  // From in front of the camera to well behind it (z = 30 > 12), and one ending in the camera's
+  // own plane (z = 12, clip w = 0: unclipped, its screen position would be infinite).
+  list.lines.push_back({{1.0f, -0.5f, 0.0f}, {1.0f, -0.5f, 30.0f}, green});
+  list.lines.push_back({{-1.0f, -0.5f, 0.0f}, {-1.0f, -0.5f, 12.0f}, green});
+  const std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::ivec4 background = to_bytes(list.background);
+  auto green_near = [&](const glm::vec3& world) {
+    const glm::vec2 p = project(camera, kWidth, kHeight, world);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const glm::ivec4 c = pixel(rgba, kWidth, int(p.x) + dx, int(p.y) + dy);
+        if (c.g > 200 && c.r < 80) return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_TRUE(green_near({1.0f, -0.5f, 0.5f}));
+  EXPECT_TRUE(green_near({1.0f, -0.5f, 6.0f}));
+  EXPECT_TRUE(green_near({-1.0f, -0.5f, 0.5f}));
+  EXPECT_TRUE(green_near({-1.0f, -0.5f, 6.0f}));
+  // Nothing folds back across the image: the upper half stays empty (both visible parts run
+  // from the centre down to the lower corners).
+  int stray = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      if (y < kHeight / 2 - 2 && pixel(rgba, kWidth, x, y) != background) {
+        ++stray;
+      }
+    }
+  }
+  EXPECT_EQ(stray, 0);
+}
+
 TEST_F(OffscreenRenderTest, NearerObjectsHideFartherOnes) {
   OrbitCamera camera = front_camera();
   camera.yaw = 0.0f;
