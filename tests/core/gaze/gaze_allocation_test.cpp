@@ -1,0 +1,73 @@
+// The per-frame gaze path allocates nothing: global operator new is counted while a solver
+// steps through a real clip with eight moving objects. (This file replaces the global
+// operator new/delete of the test executable; they forward to malloc/free.)
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "core/gaze/solver_factory.h"
+#include "core/io/amc_reader.h"
+#include "core/io/asf_reader.h"
+#include "core/io/environment_track.h"
+#include "tests/core/support/shared_data.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace glance {
+namespace {
+
+TEST(GazeAllocation, SteppingTheThesisModelAllocatesNothing) {
+  auto s = load_asf(test::shared_path("mocap/135-martialArts.asf"));
+  ASSERT_TRUE(s);
+  auto m = load_amc(test::shared_path("mocap/135_06-martialArts.amc"), *s);
+  ASSERT_TRUE(m);
+  auto head = build_head_frame(*s, GazeParams{});
+  ASSERT_TRUE(head);
+  Environment env;
+  for (int o = 0; o < 8; ++o) {
+    EnvironmentObject obj{"o" + std::to_string(o), {}};
+    for (int f = 0; f < m->frame_count(); f += 25) {
+      const double a = 0.02 * f + o;
+      obj.keys.push_back(
+          {m->frame_numbers[f], {25 * std::cos(a), 10.0 + 2 * o, 25 * std::sin(a)}, 1.0 + o});
+    }
+    env.objects.push_back(obj);
+  }
+  const EnvironmentTrack objects = sample_environment(env, m->frame_numbers, 120.0);
+  auto solver = make_gaze_solver(*s, *head, GazeParams{}, m->angle_scale());
+  ASSERT_TRUE(solver);
+  GazeFrame g;
+  int fixated = 0;
+  const long before = g_allocations.load();
+  (*solver)->reset();
+  for (int f = 0; f < m->frame_count(); ++f) {
+    (*solver)->step(m->frame(f), objects.frame(f), g);
+    fixated += g.state == GazeState::fixated;
+  }
+  const long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0);
+  {
+    std::vector<int> probe(3);  // the counter does see allocations
+    EXPECT_EQ(probe.size(), 3u);
+  }
+  EXPECT_EQ(g_allocations.load() - after, 1);
+  EXPECT_GT(fixated, 100);  // the fixated path (head rewrite, eyes) ran too
+  EXPECT_LT(fixated, m->frame_count());
+}
+
+}  // namespace
+}  // namespace glance
