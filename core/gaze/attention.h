@@ -23,7 +23,9 @@ struct AttentionSettings {
 AttentionSettings make_attention_settings(const GazeParams& params, double head_length);
 
 // The eq. 2.1 weight of one object: k1*m + k2*d + k3*v with m = r/(r+size_ref),
-// d = dist_ref/(dist+dist_ref), v = speed/(speed+speed_ref).
+// d = dist_ref/(dist+dist_ref), v = speed/(speed+speed_ref). `distance` is from the eye
+// midpoint to the object's centre; `speed` is the object's own speed in the world (the
+// environment's velocity), not relative to the moving head.
 double attention_weight(const AttentionSettings& a, double radius, double distance, double speed);
 
 // True when `local` (object centre minus eye midpoint, in the head's local frame) lies in the

@@ -37,7 +37,7 @@ void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h
   // forward component sp; the pitch sets the up component, then the yaw the azimuth.
   const double r2 = glm::dot(t, t) - el * el;
   const double sp2 = r2 - eu * eu;
-  if (sp2 <= ef * ef || sp2 <= 0.0) {
+  if (sp2 <= 0.0 || (ef > 0.0 && sp2 <= ef * ef)) {
     yaw_pitch(h, t - e, theta_h, theta_v);
     return;
   }
