@@ -11,7 +11,7 @@
 
 namespace glance {
 
-// A solver for `params.model` (references `skeleton` and `head`, which must outlive it). Fails
+// A solver for `params.model` (references `skeleton`, which must outlive it). Fails
 // when the model is not implemented in this build or the parameters are invalid.
 Expected<std::unique_ptr<GazeSolver>> make_gaze_solver(const Skeleton& skeleton,
                                                        const HeadFrame& head,

@@ -9,8 +9,10 @@
 //    correction k = 1 would miss the target by a parallax of a few degrees on near objects).
 //    The head turns by k*thetaH then k*thetaV on top of the captured rotation, without roll:
 //    R' = R * Rot(up, k*thetaH) * Rot(left, -k*thetaV), written into the head's own dofs
-//    (M' = M * C^-1 * Q * C, see dof_rotation.h). When the target lies inside the sphere the
-//    eyes sweep about the joint, the plain direction from the eye midpoint is used instead.
+//    (M' = M * C^-1 * Q * C, see dof_rotation.h). Rot(a, x) is the right-handed rotation by x
+//    about a; about left a positive angle pitches forward down, hence the minus. When no such
+//    turn exists (the target nearer the joint than the eyes, or behind the turned eyes), the
+//    plain direction from the eye midpoint is split instead, as the thesis writes it.
 // 4. eyes, from the turned head: each eye's yaw and pitch to the target relative to the head,
 //    clamped to +-eye_limit.
 // Idle: head untouched, both eyes straight ahead (yaw = pitch = 0), the fixation point
@@ -31,8 +33,7 @@
 namespace glance {
 
 // The head's turn toward `target_local` (target minus the head bone's start, in the head's local
-// frame) for eye midpoint `eye_mid` (local, from the head bone's start): thetaH, thetaV in
-// radians, as described above.
+// frame), for the eye midpoint head.eye_mid_offset: thetaH, thetaV in radians, as described above.
 void thesis_head_angles(const HeadFrame& head, const glm::dvec3& target_local, double& theta_h,
                         double& theta_v);
 
@@ -42,9 +43,9 @@ glm::dmat3 head_turn(const HeadFrame& head, double yaw, double pitch);
 
 class ThesisSolver final : public GazeSolver {
  public:
-  // Keeps references to `skeleton` and `head` (they must outlive the solver) and sizes its
-  // buffers; `angle_scale` is the clip's radians per stored angle (Motion::angle_scale()).
-  // `params` must have passed validate_params().
+  // Keeps a reference to `skeleton` (it must outlive the solver), copies `head`, and sizes its
+  // buffers (the only allocations); `angle_scale` is the clip's radians per stored angle
+  // (Motion::angle_scale()). `params` must have passed validate_params().
   ThesisSolver(const Skeleton& skeleton, const HeadFrame& head, const GazeParams& params,
                double angle_scale);
 
@@ -56,7 +57,7 @@ class ThesisSolver final : public GazeSolver {
 
  private:
   const Skeleton& skeleton_;
-  const HeadFrame& head_;
+  HeadFrame head_;
   GazeParams params_;
   AttentionSettings attention_;
   double angle_scale_;
