@@ -29,11 +29,7 @@ static_assert(sizeof(DrawEye) == 7 * sizeof(float) && offsetof(DrawEye, gaze) ==
 namespace {
 
 constexpr int kMaxGridLines = 1000;
-// bone.vert's bounding box: unit cube corners (index bits x, y, z) as triangles wound
-// counter-clockwise from outside. Indexed, so each corner is shaded once per bone.
-constexpr std::uint8_t kBoxIndices[36] = {1, 3, 7, 1, 7, 5, 4, 6, 2, 4, 2, 0, 2, 6, 7, 2, 7, 3,
-                                          1, 5, 4, 1, 4, 0, 4, 5, 7, 4, 7, 6, 2, 3, 1, 2, 1, 0};
-constexpr GLsizei kQuadVertices = 4;  // sphere.vert's and line.vert's quads, as strips
+constexpr GLsizei kQuadVertices = 4;  // each bone, sphere, eye and line is one quad strip
 // A divisor no instance count reaches: the attribute reads element 0 for every instance.
 constexpr GLuint kConstantDivisor = 0x7fffffff;
 
@@ -63,7 +59,6 @@ struct Renderer::Impl {
   Buffer eye_instances;
   Buffer line_instances;
   Buffer zeros;  // a constant (0, 0, 0, 0) for attributes a kind does not have
-  Buffer box_indices;
   VertexArray bone_vao;
   VertexArray sphere_vao;
   VertexArray eye_vao;
@@ -95,10 +90,8 @@ bool Renderer::Impl::build(std::string& error) {
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   zeros.upload(GL_ARRAY_BUFFER, zero, sizeof zero);
 
-  box_indices = Buffer::create();
   bone_vao = VertexArray::create();
   bone_vao.bind();
-  box_indices.upload(GL_ELEMENT_ARRAY_BUFFER, kBoxIndices, sizeof kBoxIndices);
   glBindBuffer(GL_ARRAY_BUFFER, bone_instances.id());
   bone_vao.float_attribute(BoneProgram::kA, 3, sizeof(DrawBone), offsetof(DrawBone, a), 1);
   bone_vao.float_attribute(BoneProgram::kB, 3, sizeof(DrawBone), offsetof(DrawBone, b), 1);
@@ -172,15 +165,10 @@ void Renderer::Impl::draw(const DrawList& list, const OrbitCamera& camera, int w
   }
   if (!list.bones.empty()) {
     bone_instances.upload(GL_ARRAY_BUFFER, list.bones.data(), list.bones.size() * sizeof(DrawBone));
-    bone_program.use(view, projection, camera.eye_position());
+    bone_program.use(view, projection, camera.near_plane);
     bone_vao.bind();
-    // Back faces of each bounding box: they cover the capsule even with the camera inside.
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_FRONT);
-    glFrontFace(GL_CCW);
-    glDrawElementsInstanced(GL_TRIANGLES, 36, GL_UNSIGNED_BYTE, nullptr,
-                            static_cast<GLsizei>(list.bones.size()));
-    glDisable(GL_CULL_FACE);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, kQuadVertices,
+                          static_cast<GLsizei>(list.bones.size()));
   }
   if (!list.spheres.empty()) {
     sphere_instances.upload(GL_ARRAY_BUFFER, list.spheres.data(),
@@ -216,8 +204,8 @@ void Renderer::Impl::abandon() {
   sphere_program.release();
   line_program.release();
   grid_program.release();
-  for (Buffer* buffer : {&bone_instances, &sphere_instances, &eye_instances, &line_instances,
-                         &zeros, &box_indices}) {
+  for (Buffer* buffer :
+       {&bone_instances, &sphere_instances, &eye_instances, &line_instances, &zeros}) {
     buffer->release();
   }
   for (VertexArray* vao : {&bone_vao, &sphere_vao, &eye_vao, &line_vao, &grid_vao}) {

@@ -15,16 +15,19 @@ bool BoneProgram::create(std::string& error) {
   }
   view_ = program_.uniform("u_view");
   projection_ = program_.uniform("u_projection");
-  eye_ = program_.uniform("u_eye");
+  quad_depth_ = program_.uniform("u_quad_depth");
+  image_half_ = program_.uniform("u_image_half");
   return true;
 }
 
-void BoneProgram::use(const glm::mat4& view, const glm::mat4& projection,
-                      const glm::vec3& eye) const {
+void BoneProgram::use(const glm::mat4& view, const glm::mat4& projection, float near_plane) const {
   program_.use();
   glUniformMatrix4fv(view_, 1, GL_FALSE, glm::value_ptr(view));
   glUniformMatrix4fv(projection_, 1, GL_FALSE, glm::value_ptr(projection));
-  glUniform3f(eye_, eye.x, eye.y, eye.z);
+  // The quads lie just beyond the near plane; a perspective projection maps the image plane
+  // point (x, y) to NDC (x P00, y P11), so the view spans 1 / P00 by 1 / P11 about the centre.
+  glUniform1f(quad_depth_, near_plane * 2.0f);
+  glUniform2f(image_half_, 1.0f / projection[0][0], 1.0f / projection[1][1]);
 }
 
 bool SphereProgram::create(std::string& error) {

@@ -13,7 +13,7 @@
 namespace glance::render {
 
 // Instanced ray-traced capsules: bone.vert + bone.frag (+ lighting.glsl). No vertex buffer:
-// draw 36 vertices (GL_TRIANGLES) per instance, front faces culled.
+// draw 4 vertices (GL_TRIANGLE_STRIP) per instance.
 class BoneProgram {
  public:
   static constexpr GLuint kA = 0;  // per instance, from DrawBone
@@ -23,13 +23,13 @@ class BoneProgram {
 
   // Compiles and links; false with the GL log in `error`.
   bool create(std::string& error);
-  // Makes the program current and sets the camera (`eye`: its world position).
-  void use(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye) const;
+  // Makes the program current and sets the camera (`near_plane`: its near clipping distance).
+  void use(const glm::mat4& view, const glm::mat4& projection, float near_plane) const;
   void release() { program_.release(); }
 
  private:
   Program program_;
-  GLint view_ = -1, projection_ = -1, eye_ = -1;
+  GLint view_ = -1, projection_ = -1, quad_depth_ = -1, image_half_ = -1;
 };
 
 // Instanced ray-traced spheres and eyeballs: sphere.vert + sphere.frag (+ lighting.glsl). No

@@ -129,6 +129,41 @@ TEST_F(OffscreenRenderTest, BoneIsShadedAndDiffersFromTheBackground) {
   EXPECT_GT(left.r, right.r + 20);
 }
 
+TEST_F(OffscreenRenderTest, BoneSeenEndOnIsTheDiscOfItsNearerEnd) {
+  OrbitCamera camera = front_camera();
+  camera.yaw = 0.0f;
+  camera.pitch = 0.0f;  // the eye at (0, 0, 12), looking along -Z, straight down the bone
+  DrawList list = empty_list();
+  list.bones.push_back({{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 5.0f}, 0.5f, {0.8f, 0.5f, 0.3f, 1.0f}});
+  const std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::ivec4 background = to_bytes(list.background);
+  // The nearer end's cap, 7 units from the eye: 0.5 / (7 tan 22.5) * 100 = 17.2 pixels.
+  const float radius_px = 0.5f / (7.0f * std::tan(camera.fov_y / 2.0f)) * (kHeight / 2.0f);
+  for (glm::vec2 d : {glm::vec2(1, 0), glm::vec2(-1, 0), glm::vec2(0, 1), glm::vec2(0, -1)}) {
+    EXPECT_NE(at(rgba, camera, {0, 0, 5}, d * 0.85f * radius_px), background) << d.x << d.y;
+    EXPECT_EQ(at(rgba, camera, {0, 0, 5}, d * 1.2f * radius_px), background) << d.x << d.y;
+  }
+}
+
+TEST_F(OffscreenRenderTest, BoneReachingBehindTheCameraDrawsItsVisiblePart) {
+  OrbitCamera camera = front_camera();
+  camera.yaw = 0.0f;
+  camera.pitch = 0.0f;
+  DrawList list = empty_list();
+  // Passes below and beside the eye (1.1 units from it) to z = 30, behind it.
+  list.bones.push_back({{1.0f, -0.5f, 0.0f}, {1.0f, -0.5f, 30.0f}, 0.3f, {0.8f, 0.8f, 0.8f, 1.0f}});
+  const std::vector<std::uint8_t> rgba = render(list, camera);
+  const glm::ivec4 background = to_bytes(list.background);
+  EXPECT_NE(at(rgba, camera, {1.0f, -0.5f, 1.0f}), background);
+  EXPECT_NE(at(rgba, camera, {1.0f, -0.5f, 8.0f}), background);
+  // All of it is below the eye: the upper half of the image stays empty.
+  int stray = 0;
+  for (int y = 0; y < kHeight / 2 - 2; ++y) {
+    for (int x = 0; x < kWidth; ++x) stray += pixel(rgba, kWidth, x, y) != background;
+  }
+  EXPECT_EQ(stray, 0);
+}
+
 TEST_F(OffscreenRenderTest, RemovingTheGazeRaysChangesTheImageWhereTheyWere) {
   const DrawList with_lines = testing::sixteen_figures();
   DrawList without_lines = with_lines;
