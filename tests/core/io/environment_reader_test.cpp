@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/io/environment_reader.h"
-#include "core/io/environment_track.h"
+#include <algorithm>
+#include <random>
 
 #include <glm/geometric.hpp>
+
+#include "core/io/environment_reader.h"
+#include "core/io/environment_track.h"
 
 namespace glance {
 namespace {
@@ -141,6 +144,33 @@ TEST(EnvironmentTrack, EmptyTrackHasFramesButNoObjects) {
   EXPECT_EQ(t.frame_count, 12);
   EXPECT_EQ(t.object_count, 0);
   EXPECT_EQ(t.frame(11).count, 0);
+}
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+// Garbage never crashes the reader: each input parses or fails with a line inside the text.
+TEST(EnvironmentReader, RandomTextParsesOrFailsCleanly) {
+  std::mt19937 rng(5);
+  const std::string alphabet = "0123456789 .-+eE#\t\r\nabx";
+  int failures = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text;
+    const int n = static_cast<int>(rng() % 120);
+    for (int i = 0; i < n; ++i) text.push_back(alphabet[rng() % alphabet.size()]);
+    if (trial % 3 == 0) text = std::to_string(rng() % 9) + " b 1 2 3 " + text;
+    auto env = parse_environment(text, "r");
+    if (env) continue;
+    ++failures;
+    const int lines = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+    EXPECT_GE(env.error().line, 1);
+    EXPECT_LE(env.error().line, lines);
+    EXPECT_FALSE(env.error().message.empty());
+  }
+  EXPECT_GT(failures, 100);
 }
 
 }  // namespace
