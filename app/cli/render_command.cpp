@@ -159,7 +159,7 @@ int run_render(int argc, char** argv) {
   evaluator.evaluate(sc, 0, views[0]);
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   render::OrbitCamera camera = scene::default_camera(views[0], aspect);
-  if (glm::vec3 lo0, hi0; copies > 1 && scene::frame_bounds(views[0], true, lo0, hi0)) {
+  if (glm::vec3 lo0, hi0; copies > 1 && scene::frame_bounds(views[0], 0.0, lo0, hi0)) {
     glm::vec3 lo = lo0, hi = hi0;
     for (int c = 0; c < copies; ++c) {
       const glm::vec3 off(copy_offset(c, static_cast<int>(copies), scale.height));

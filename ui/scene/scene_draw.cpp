@@ -142,27 +142,40 @@ void append_frame(const Scene& scene, const FrameView& view, const DrawScale& sc
   if (layers.field_of_view) append_fov(g, scale, fov_h_deg, fov_v_deg, head, out);
 }
 
-bool frame_bounds(const FrameView& view, bool with_objects, glm::vec3& lo, glm::vec3& hi) {
+bool frame_bounds(const FrameView& view, double objects_within, glm::vec3& lo, glm::vec3& hi) {
   bool any = false;
+  glm::dvec3 a{0.0}, b{0.0};
   auto add = [&](const glm::dvec3& p, double r) {
-    const glm::vec3 a = to_f(p - glm::dvec3(r)), b = to_f(p + glm::dvec3(r));
-    lo = any ? glm::min(lo, a) : a;
-    hi = any ? glm::max(hi, b) : b;
+    a = any ? glm::min(a, p - glm::dvec3(r)) : p - glm::dvec3(r);
+    b = any ? glm::max(b, p + glm::dvec3(r)) : p + glm::dvec3(r);
     any = true;
   };
-  for (size_t b = 0; b < view.pose.end.size(); ++b) {
-    add(view.pose.start[b], 0.0);
-    add(view.pose.end[b], 0.0);
+  for (size_t i = 0; i < view.pose.end.size(); ++i) {
+    add(view.pose.start[i], 0.0);
+    add(view.pose.end[i], 0.0);
   }
-  if (with_objects)
-    for (const ObjectView& o : view.objects) add(o.center, o.radius);
+  if (objects_within > 0.0) {
+    const glm::dvec3 char_lo = a, char_hi = b;
+    const bool have_character = any;
+    for (const ObjectView& o : view.objects) {
+      // Distance from the object's surface to the character's box.
+      const glm::dvec3 nearest = glm::clamp(o.center, char_lo, char_hi);
+      if (!have_character || glm::distance(nearest, o.center) - o.radius <= objects_within)
+        add(o.center, o.radius);
+    }
+  }
+  lo = glm::vec3(a);
+  hi = glm::vec3(b);
   return any;
 }
 
 render::OrbitCamera default_camera(const FrameView& view, float aspect) {
   render::OrbitCamera cam;
   glm::vec3 lo, hi;
-  if (!frame_bounds(view, true, lo, hi)) return cam;
+  // Objects within one character height are part of the shot; far ones would shrink it.
+  glm::vec3 clo, chi;
+  const double height = frame_bounds(view, 0.0, clo, chi) ? double(chi.y - clo.y) : 1.0;
+  if (!frame_bounds(view, std::max(height, 1e-9), lo, hi)) return cam;
   // Face the character: yaw 0 looks along -Z, so a character facing +Z is seen from the
   // front; a quarter turn off-axis shows the head's turn and the eyes together.
   if (view.gaze.valid) {

@@ -43,8 +43,8 @@ inline constexpr glm::vec4 bone{0.78f, 0.80f, 0.86f, 1.0f};
 inline constexpr glm::vec4 joint{0.55f, 0.60f, 0.70f, 1.0f};
 inline constexpr glm::vec4 ghost{0.45f, 0.70f, 1.00f, 0.35f};
 inline constexpr glm::vec4 fixation{1.00f, 0.90f, 0.10f, 1.0f};
-inline constexpr glm::vec4 object{0.35f, 0.62f, 0.55f, 1.0f};
-inline constexpr glm::vec4 attended{0.95f, 0.22f, 0.18f, 1.0f};
+inline constexpr glm::vec4 object{0.32f, 0.56f, 0.78f, 1.0f};
+inline constexpr glm::vec4 attended{1.00f, 0.48f, 0.10f, 1.0f};
 inline constexpr glm::vec4 gaze_ray{1.00f, 0.85f, 0.25f, 1.0f};
 inline constexpr glm::vec4 axis_left{0.95f, 0.20f, 0.20f, 1.0f};     // red
 inline constexpr glm::vec4 axis_up{0.20f, 0.90f, 0.25f, 1.0f};       // green
@@ -63,12 +63,13 @@ void append_frame(const Scene& scene, const FrameView& view, const DrawScale& sc
                   const Layers& layers, double fov_h_deg, double fov_v_deg,
                   const glm::dvec3& offset, render::DrawList& out);
 
-// Axis-aligned box around the character of `view` (and, with `with_objects`, the
-// environment objects present on that frame). False when there is nothing to frame.
-bool frame_bounds(const FrameView& view, bool with_objects, glm::vec3& lo, glm::vec3& hi);
+// Axis-aligned box around the character of `view` and, when `objects_within` > 0, the
+// environment objects whose surface lies within that distance of the character's box.
+// False when there is nothing to frame.
+bool frame_bounds(const FrameView& view, double objects_within, glm::vec3& lo, glm::vec3& hi);
 
-// The camera the viewer starts with and glance-cli render uses: looking at the character
-// of `view` (and the objects around it) from the front-left, slightly above.
+// The camera the viewer starts with and glance-cli render uses: the character of `view` and
+// the objects within one character height of it, seen from the front-left, slightly above.
 render::OrbitCamera default_camera(const FrameView& view, float aspect);
 
 }  // namespace glance::scene

@@ -30,6 +30,7 @@ enum Action : long {
   kLayerGrid,
   kFollow,
   kFrameCharacter,
+  kFrameHead,
   kResetCamera,
   kPlayPause,
   kStepBack,
@@ -64,6 +65,7 @@ const MenuEntry kMenu[] = {
     {"&View/Gr&id", '9', kLayerGrid, FL_MENU_TOGGLE | FL_MENU_DIVIDER},
     {"&View/Fo&llow character", 'l', kFollow, FL_MENU_TOGGLE},
     {"&View/Frame &character", 'f', kFrameCharacter, 0},
+    {"&View/Frame &head and eyes", 'h', kFrameHead, 0},
     {"&View/Reset &camera", 'r', kResetCamera, 0},
     {"&Playback/&Play or Pause", ' ', kPlayPause, FL_MENU_DIVIDER},
     {"&Playback/Step &back", FL_Left, kStepBack, 0},
@@ -211,6 +213,9 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
     case kFrameCharacter:
       m.frame_character(win->viewport_->aspect());
       break;
+    case kFrameHead:
+      m.frame_head(win->viewport_->aspect());
+      break;
     case kResetCamera:
       m.reset_camera(win->viewport_->aspect());
       break;
@@ -314,7 +319,7 @@ void MainWindow::tick(void* data) {
   const double dt = std::chrono::duration<double>(now - win->last_tick_).count();
   win->last_tick_ = now;
   // Real time: advance by the time that passed, whatever the timer's jitter.
-  if (m.advance(dt)) m.update_follow();
+  m.advance(dt);
   const double window_s = std::chrono::duration<double>(now - win->fps_window_start_).count();
   if (window_s >= 0.5) {
     m.set_playback_fps((win->viewport_->draw_count() - win->fps_window_draws_) / window_s);
@@ -336,6 +341,7 @@ void MainWindow::refresh() {
     copy_label(title_.c_str());
   }
   model_.view();  // the status reads the evaluated gaze
+  model_.update_follow();
   timeline_->sync_from_model();
   sync_menu();
   const std::string status = model_.status();

@@ -133,12 +133,21 @@ bool ViewerModel::advance(double seconds) {
 
 void ViewerModel::frame_character(float aspect) {
   glm::vec3 lo, hi;
-  if (scene::frame_bounds(view(), false, lo, hi)) camera.frame(lo, hi, aspect);
+  if (scene::frame_bounds(view(), 0.0, lo, hi)) camera.frame(lo, hi, aspect);
   follow_anchor_ = glm::dvec3(camera.target);
+}
+
+void ViewerModel::frame_head(float aspect) {
+  const scene::GazeView& g = view().gaze;
+  if (!g.valid) return frame_character(aspect);
+  const glm::vec3 c(g.head_origin), r(static_cast<float>(0.12 * scale_.height));
+  camera.frame(c - r, c + r, aspect);
+  follow_anchor_ = views_[0].pose.start.empty() ? glm::dvec3(0.0) : views_[0].pose.start[0];
 }
 
 void ViewerModel::reset_camera(float aspect) {
   camera = scene::default_camera(view(), aspect);
+  if (copies() > 1) frame_all(aspect);  // same angle, backed off to show every copy
   follow_anchor_ = views_[0].pose.start.empty() ? glm::dvec3(0.0) : views_[0].pose.start[0];
 }
 
@@ -189,7 +198,7 @@ void ViewerModel::frame_all(float aspect) {
   bool any = false;
   for (int c = 0; c < copies(); ++c) {
     glm::vec3 a, b;
-    if (!scene::frame_bounds(copy_view(c), true, a, b)) continue;
+    if (!scene::frame_bounds(copy_view(c), 0.0, a, b)) continue;
     const glm::vec3 off(copy_offset(c));
     lo = any ? glm::min(lo, a + off) : a + off;
     hi = any ? glm::max(hi, b + off) : b + off;
@@ -263,9 +272,12 @@ std::string ViewerModel::status() const {
   char buf[256];
   const int n = frame_count();
   const double t = n > 0 ? frame_ / params_.fps : 0.0;
-  int len =
-      std::snprintf(buf, sizeof buf, "Frame %d / %d   %.3f s   %s %.0f fps", n ? frame_ + 1 : 0, n,
-                    t, playing_ ? "playing" : "paused", playing_ ? playback_fps_ : 0.0);
+  int len = std::snprintf(buf, sizeof buf, "Frame %d / %d   %.3f s   ", n ? frame_ + 1 : 0, n, t);
+  if (len > 0 && len < static_cast<int>(sizeof buf)) {
+    const size_t room = sizeof buf - static_cast<size_t>(len);
+    len += playing_ ? std::snprintf(buf + len, room, "playing %.0f fps", playback_fps_)
+                    : std::snprintf(buf + len, room, "paused");
+  }
   std::string s(buf, static_cast<size_t>(std::max(len, 0)));
   if (!views_[0].gaze.valid) {
     s += "   gaze: -";

@@ -67,6 +67,8 @@ class ViewerModel {
   render::OrbitCamera camera;
   // Frames the character of the current frame for a viewport of this aspect ratio.
   void frame_character(float aspect);
+  // Frames the head and eyes closely (the character's eyes are small at full-body zoom).
+  void frame_head(float aspect);
   // The default view (also glance-cli render's).
   void reset_camera(float aspect);
   // Moves the camera target with the character when following.

@@ -7,6 +7,7 @@
 #include <GL/glx.h>
 
 #include "ui/scene/scene_draw.h"
+#include "ui/window/single_sample_gl.h"
 
 namespace glance::ui {
 
@@ -59,6 +60,9 @@ std::vector<std::string> dropped_paths(const std::string& text) {
 
 Viewport::Viewport(int x, int y, int w, int h, ViewerModel& model)
     : Fl_Gl_Window(x, y, w, h), model_(model) {
+  // A 3.3+ core context (FLTK asks for 3.2 and gets the newest core profile); see
+  // single_sample_gl.h for why the config it picks is single-sample.
+  (void)single_sample_gl();
   mode(FL_RGB8 | FL_DOUBLE | FL_DEPTH | FL_OPENGL3);
 }
 

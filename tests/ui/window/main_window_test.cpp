@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include <FL/Fl.H>
+#include <FL/gl.h>
+#include <GL/glext.h>
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -242,6 +244,45 @@ TEST_F(Window, DroppedFilesOpenThroughTheSamePath) {
   Fl::e_length = static_cast<int>(uri.size());
   win->viewport()->handle(FL_PASTE);
   EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 still.amc");
+}
+
+TEST_F(Window, ViewportHasASingleSampleCoreContext) {
+  win->viewport()->make_current();
+  GLint samples = -1, mask = 0, major = 0, minor = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  EXPECT_EQ(samples, 0);  // see single_sample_gl.h
+  EXPECT_TRUE(mask & GL_CONTEXT_CORE_PROFILE_BIT);
+  EXPECT_GE(major * 10 + minor, 33);
+}
+
+// Yellow pixels (gaze rays and the fixation ball) in what the viewport draws.
+int yellow_pixels(Viewport* vp) {
+  vp->make_current();
+  vp->draw();  // into the back buffer, read before any swap
+  const int w = vp->pixel_w(), h = vp->pixel_h();
+  std::vector<unsigned char> rgba(static_cast<size_t>(w) * h * 4);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  int n = 0;
+  for (size_t i = 0; i < rgba.size(); i += 4) {
+    const int r = rgba[i], g = rgba[i + 1], b = rgba[i + 2];
+    n += r > 180 && g > 150 && b < 120 && r - b > 100;
+  }
+  return n;
+}
+
+TEST_F(Window, GazeRaysAndFixationBallShowOnScreen) {
+  ASSERT_GE(go_to_fixated_frame(), 0);
+  const int with_gaze = yellow_pixels(win->viewport());
+  EXPECT_GT(with_gaze, 100);
+  ASSERT_TRUE(win->pick("View/Gaze rays"));
+  ASSERT_TRUE(win->pick("View/Fixation point"));
+  const int without = yellow_pixels(win->viewport());
+  EXPECT_LT(without, with_gaze / 10) << with_gaze;
 }
 
 TEST(DroppedPaths, UrisAndPlainPaths) {
