@@ -9,6 +9,22 @@ target_compile_definitions(glance_render_tests PRIVATE
   GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(glance_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The same renderer in a GLX window (as the FLTK viewport uses it) against OSMesa. It needs an X
+# display, so it runs through the viewer tests' with_display.sh (a private Xvfb when there is
+# none), like glance_ui_tests.
+find_package(X11)
+find_package(OpenGL COMPONENTS GLX)
+set(GLANCE_WITH_DISPLAY_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/window/with_display.sh)
+if(X11_FOUND AND TARGET OpenGL::GLX AND EXISTS ${GLANCE_WITH_DISPLAY_SCRIPT})
+  add_executable(glance_render_glx_tests render/glx/glx_matches_osmesa_test.cpp
+                                         render/glx/glx_window.cpp render/scene_fixtures.cpp)
+  target_link_libraries(glance_render_glx_tests PRIVATE glance_offscreen glance_render
+                        OpenGL::GLX X11::X11 glance_warnings GTest::gtest_main)
+  set_target_properties(glance_render_glx_tests PROPERTIES
+                        CROSSCOMPILING_EMULATOR ${GLANCE_WITH_DISPLAY_SCRIPT})
+  gtest_discover_tests(glance_render_glx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
+
 # The FLTK viewer's tests, when they exist.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/window/CMakeLists.txt)
   add_subdirectory(window)
