@@ -5,7 +5,10 @@
 // Use: make a 3.3 core context current, call init() once with the context's proc-address
 // function, then draw() every frame. Per frame it uploads the lists straight from the DrawList
 // (their layout is the instance layout) into buffers that only grow, and issues one instanced
-// draw call per primitive kind, so a warm renderer allocates nothing.
+// draw call per primitive kind, so a warm renderer allocates nothing. Bones (capsules), spheres
+// and eyes are ray-traced in the fragment shader on one quad each: exactly round at any zoom and
+// cheap on llvmpipe. Depth-tested; colours with alpha < 1 blend over what was drawn before them
+// (grid, bones, spheres, eyes, lines, in that order, unsorted).
 
 #include <memory>
 #include <string>
@@ -25,7 +28,7 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Loads GL through `loader` and builds shaders, meshes and buffers in the current context.
+  // Loads GL through `loader` and builds shaders and buffers in the current context.
   // Fails (false, reason in `error`) when no context is current, the context is older than
   // 3.3 core or a shader does not compile. Calling it again (a new context, e.g. after FLTK's
   // !context_valid()) forgets the old objects without deleting them and builds new ones.

@@ -1,6 +1,10 @@
 #pragma once
 // An OSMesa OpenGL 3.3 core context rendering into memory (no display, no GPU): what offscreen
 // rendering and the renderer tests draw into. Move-only; default-constructed holds no context.
+//
+// In a process that also has a GLX window: making this context current takes the thread's GL
+// binding from GLX without GLX noticing, so the window must release and rebind its context
+// (glXMakeCurrent(dpy, None, NULL), then its usual make-current) before drawing again.
 
 #include <cstdint>
 #include <string>
