@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "args.h"
+#include "augment_scene.h"
 #include "clip_loader.h"
 #include "commands.h"
 #include "core/augment/augment.h"
@@ -41,6 +42,13 @@ const char* kHelp =
     "  --model thesis     gaze model (thesis)\n"
     "  --head-forward V   override the head's forward axis in its local frame: x,y,z or +z, -x..\n"
     "  --head-up V        override the head's up axis in its local frame (same forms)\n"
+    "\n"
+    "Scenes (issue 5): glance-cli augment --scene S.scene --out-dir D [options]\n"
+    "  runs the model for every character of the scene, with the options above, and writes\n"
+    "  D/<character>.amc (the character's clip, head lines changed) and D/<character>-eyes.csv\n"
+    "  (the eye CSV; positions in the scene's world coordinates); D is created if missing.\n"
+    "  Other characters' heads are attention targets, named after them in the target column.\n"
+    "  --no-character-targets   only the environment's objects are targets\n"
     "\n"
     "Outputs are written atomically; an output path equal to an input is refused.\n"
     "Exit status: 0 done, 1 a write failed, 2 bad usage or bad input.\n";
@@ -89,8 +97,8 @@ bool parse_axis(const std::string& text, glm::dvec3& out) {
 
 int run_augment(int argc, char** argv) {
   Args args({"asf", "amc", "env", "out-amc", "out-eyes", "k", "k1", "k2", "k3", "fov-h", "fov-v",
-             "eye-limit", "fps", "model", "head-forward", "head-up"},
-            {"help"});
+             "eye-limit", "fps", "model", "head-forward", "head-up", "scene", "out-dir"},
+            {"help", "no-character-targets"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -98,8 +106,11 @@ int run_augment(int argc, char** argv) {
   }
   if (!args.positional().empty())
     return usage_error("unexpected argument '" + args.positional().front() + "'");
+  if (!args.get("scene") && (args.get("out-dir") || args.has("no-character-targets")))
+    return usage_error("--out-dir and --no-character-targets need --scene");
   for (const char* required : {"asf", "amc", "out-amc", "out-eyes"})
-    if (!args.get(required)) return usage_error(std::string("needs --") + required);
+    if (!args.get("scene") && !args.get(required))
+      return usage_error(std::string("needs --") + required);
 
   GazeParams p;
   const GazeParams defaults;
@@ -119,6 +130,7 @@ int run_augment(int argc, char** argv) {
   if (auto v = args.get("head-up"); v && !parse_axis(*v, p.up_axis))
     return usage_error("--head-up: expected x,y,z or +x/-x/+y/-y/+z/-z, got '" + *v + "'");
   if (std::string bad = validate_params(p); !bad.empty()) return usage_error(bad);
+  if (args.get("scene")) return run_augment_scene(args, p);
 
   const std::string asf = *args.get("asf"), amc = *args.get("amc");
   const std::string out_amc = *args.get("out-amc"), out_eyes = *args.get("out-eyes");

@@ -1,0 +1,39 @@
+#include "core/io/scene_placement.h"
+
+#include <cmath>
+
+#include <glm/matrix.hpp>
+
+namespace glance {
+
+glm::dvec3 ScenePlacement::to_local(const glm::dvec3& world) const {
+  return glm::transpose(rotation) * (world - offset);
+}
+
+glm::dvec3 ScenePlacement::dir_to_local(const glm::dvec3& world) const {
+  return glm::transpose(rotation) * world;
+}
+
+ScenePlacement make_placement(const glm::dvec3& offset, double heading_deg) {
+  ScenePlacement p;
+  p.offset = offset;
+  p.heading_deg = heading_deg;
+  double s, c;
+  const double quarters = heading_deg / 90.0;
+  if (quarters == std::floor(quarters) && std::abs(quarters) < 1e9) {
+    // Exact quarter turns: sin/cos of a rounded pi/2 multiple would leave 6e-17 residues.
+    const long q = ((static_cast<long>(quarters) % 4) + 4) % 4;
+    const double sines[4] = {0.0, 1.0, 0.0, -1.0};
+    s = sines[q];
+    c = sines[(q + 1) % 4];
+  } else {
+    const double a = heading_deg * M_PI / 180.0;
+    s = std::sin(a);
+    c = std::cos(a);
+  }
+  // Columns: Ry maps x to (c, 0, -s), y to y, z to (s, 0, c).
+  p.rotation = glm::dmat3(glm::dvec3(c, 0.0, -s), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(s, 0.0, c));
+  return p;
+}
+
+}  // namespace glance
