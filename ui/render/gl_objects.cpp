@@ -85,19 +85,19 @@ bool Shader::compile(GLenum stage, const char* const* sources, int count, const 
   return true;
 }
 
-bool Program::link(const char* vertex_source, const char* fragment_source,
-                   const char* fragment_library, const char* name,
-                   const AttributeBinding* attributes, std::size_t attribute_count,
-                   std::string& error) {
+bool Program::link(const Sources& sources, const char* name, const AttributeBinding* attributes,
+                   std::size_t attribute_count, std::string& error) {
   Shader vertex;
   Shader fragment;
   const std::string vertex_name = std::string(name) + ".vert";
   const std::string fragment_name = std::string(name) + ".frag";
-  if (!vertex.compile(GL_VERTEX_SHADER, &vertex_source, 1, vertex_name.c_str(), error)) {
+  const char* vertex_sources[] = {sources.vertex, sources.vertex_library};
+  if (!vertex.compile(GL_VERTEX_SHADER, vertex_sources, sources.vertex_library ? 2 : 1,
+                      vertex_name.c_str(), error)) {
     return false;
   }
-  const char* fragment_sources[] = {fragment_source, fragment_library};
-  if (!fragment.compile(GL_FRAGMENT_SHADER, fragment_sources, fragment_library ? 2 : 1,
+  const char* fragment_sources[] = {sources.fragment, sources.fragment_library};
+  if (!fragment.compile(GL_FRAGMENT_SHADER, fragment_sources, sources.fragment_library ? 2 : 1,
                         fragment_name.c_str(), error)) {
     return false;
   }

@@ -116,12 +116,19 @@ struct AttributeBinding {
 class Program {
  public:
   Program() = default;
-  // Compiles both stages (the fragment stage from `fragment_source` followed by
-  // `fragment_library`, when not null), binds the attributes to their locations and links;
-  // false with the GL info log in `error`.
-  bool link(const char* vertex_source, const char* fragment_source, const char* fragment_library,
-            const char* name, const AttributeBinding* attributes, std::size_t attribute_count,
-            std::string& error);
+  // The sources of one program: each stage is its main source followed by an optional library
+  // of shared functions (null when none).
+  struct Sources {
+    const char* vertex;
+    const char* vertex_library;
+    const char* fragment;
+    const char* fragment_library;
+  };
+
+  // Compiles both stages, binds the attributes to their locations and links; false with the
+  // GL info log in `error`.
+  bool link(const Sources& sources, const char* name, const AttributeBinding* attributes,
+            std::size_t attribute_count, std::string& error);
   GLuint id() const { return handle_.id(); }
   explicit operator bool() const { return bool(handle_); }
   void use() const;

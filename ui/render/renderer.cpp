@@ -173,14 +173,14 @@ void Renderer::Impl::draw(const DrawList& list, const OrbitCamera& camera, int w
   if (!list.spheres.empty()) {
     sphere_instances.upload(GL_ARRAY_BUFFER, list.spheres.data(),
                             list.spheres.size() * sizeof(DrawSphere));
-    sphere_program.use(view, projection, false);
+    sphere_program.use(view, projection, camera.near_plane, false);
     sphere_vao.bind();
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, kQuadVertices,
                           static_cast<GLsizei>(list.spheres.size()));
   }
   if (!list.eyes.empty()) {
     eye_instances.upload(GL_ARRAY_BUFFER, list.eyes.data(), list.eyes.size() * sizeof(DrawEye));
-    sphere_program.use(view, projection, true);
+    sphere_program.use(view, projection, camera.near_plane, true);
     eye_vao.bind();
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, kQuadVertices,
                           static_cast<GLsizei>(list.eyes.size()));

@@ -43,14 +43,14 @@ class SphereProgram {
 
   // Compiles and links; false with the GL log in `error`.
   bool create(std::string& error);
-  // Makes the program current; `eyes` paints white eyeballs with pupils along the gaze instead
-  // of the instance colour.
-  void use(const glm::mat4& view, const glm::mat4& projection, bool eyes) const;
+  // Makes the program current and sets the camera (`near_plane`: its near clipping distance);
+  // `eyes` paints white eyeballs with pupils along the gaze instead of the instance colour.
+  void use(const glm::mat4& view, const glm::mat4& projection, float near_plane, bool eyes) const;
   void release() { program_.release(); }
 
  private:
   Program program_;
-  GLint view_ = -1, projection_ = -1, eyes_ = -1;
+  GLint view_ = -1, projection_ = -1, quad_depth_ = -1, image_half_ = -1, eyes_ = -1;
 };
 
 // Instanced screen-space-width lines: line.vert + flat.frag. No vertex buffer: draw 4 vertices

@@ -1,9 +1,11 @@
 // Pixel checks of the renderer under OSMesa: each test places something where the camera
 // matrices say it must appear and reads the pixels there.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -105,6 +107,49 @@ TEST_F(OffscreenRenderTest, YellowSphereAppearsWhereItsCentreProjectsAndNowhereE
   // The mirrored spot (where a flipped image would put it) is background.
   const glm::ivec4 mirrored = pixel(rgba, kWidth, int(p.x), kHeight - 1 - int(p.y));
   EXPECT_EQ(mirrored, background);
+}
+
+// Whether the view ray through pixel (x, y) passes the sphere (c, r) clearly inside (+1), clearly
+// outside (-1) or within 3% of its outline (0), from the camera matrices alone.
+int ray_meets_sphere(const OrbitCamera& camera, int x, int y, const glm::vec3& c, float r) {
+  const glm::mat4 projection = camera.projection(float(kWidth) / float(kHeight));
+  const float ndc_x = (float(x) + 0.5f) / kWidth * 2.0f - 1.0f;
+  const float ndc_y = 1.0f - (float(y) + 0.5f) / kHeight * 2.0f;
+  const glm::vec3 ray =
+      glm::normalize(glm::vec3(ndc_x / projection[0][0], ndc_y / projection[1][1], -1.0f));
+  const glm::vec3 centre = glm::vec3(camera.view() * glm::vec4(c, 1.0f));
+  const float along = glm::dot(ray, centre);
+  const float miss = std::sqrt(std::max(glm::dot(centre, centre) - along * along, 0.0f));
+  if (along <= 0.0f || miss > r * 1.03f) return -1;
+  return miss < r * 0.97f ? 1 : 0;
+}
+
+TEST_F(OffscreenRenderTest, SphereCoversExactlyThePixelsWhoseRaysMeetIt) {
+  OrbitCamera camera = front_camera();
+  const glm::vec3 eye = camera.eye_position();
+  const glm::vec3 forward = glm::normalize(camera.target - eye);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+  // Near the centre far away, and large, close and off to the side (where a flat billboard
+  // at the centre would be too small or cut by the near plane).
+  for (const auto& [c, r] : {std::pair{camera.target + right * 1.5f, 0.7f},
+                             std::pair{eye + forward * 1.7f + right * 0.8f, 1.0f}}) {
+    DrawList list = empty_list();
+    list.spheres.push_back({c, r, {0.9f, 0.3f, 0.2f, 1.0f}});
+    const std::vector<std::uint8_t> rgba = render(list, camera);
+    const glm::ivec4 background = to_bytes(list.background);
+    int inside = 0, wrong = 0;
+    for (int y = 0; y < kHeight; y += 2) {
+      for (int x = 0; x < kWidth; x += 2) {
+        const int expected = ray_meets_sphere(camera, x, y, c, r);
+        if (expected == 0) continue;
+        const bool drawn = pixel(rgba, kWidth, x, y) != background;
+        inside += expected == 1;
+        wrong += drawn != (expected == 1);
+      }
+    }
+    EXPECT_GT(inside, 50) << "radius " << r;
+    EXPECT_EQ(wrong, 0) << "radius " << r;
+  }
 }
 
 TEST_F(OffscreenRenderTest, BoneIsShadedAndDiffersFromTheBackground) {
