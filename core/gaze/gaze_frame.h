@@ -21,6 +21,7 @@ struct GazeFrame {
   double eye_pitch[2] = {0.0, 0.0};
   glm::dvec3 eye_centre[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};  // world
   glm::dvec3 eye_dir[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};     // world, unit
+  double blink = 0.0;  // eyelids: 0 open .. 1 closed (the natural model blinks; thesis: 0)
 };
 
 }  // namespace glance

@@ -32,6 +32,7 @@ std::string validate_params(const GazeParams& p) {
   if (!finite(p.eye_up) || !finite(p.eye_forward) || !finite(p.eye_half_spacing) ||
       !(p.idle_distance > 0.0))
     return "eye placement must be finite and the idle distance > 0";
+  if (std::string bad = validate_natural_params(p.natural); !bad.empty()) return bad;
   return {};
 }
 

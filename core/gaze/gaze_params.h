@@ -9,6 +9,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/gaze/natural/natural_params.h"
+
 namespace glance {
 
 // Which gaze model runs. Each model lives in its own file under core/gaze/.
@@ -55,6 +57,9 @@ struct GazeParams {
   // Overrides of the head's axes in its local frame (zero vector: derive from the skeleton).
   glm::dvec3 forward_axis{0.0};
   glm::dvec3 up_axis{0.0};
+
+  // The natural model's own parameters (natural_params.h); the thesis model ignores them.
+  NaturalParams natural;
 };
 
 // Empty when `params` is usable; otherwise a message naming the first bad field as the CLI

@@ -10,6 +10,7 @@ void GazeTrack::resize(int frames) {
   fix.assign(n, glm::dvec3(0.0));
   head_yaw.assign(n, 0.0);
   head_pitch.assign(n, 0.0);
+  blink.assign(n, 0.0);
   for (int e = 0; e < 2; ++e) {
     eye_yaw[e].assign(n, 0.0);
     eye_pitch[e].assign(n, 0.0);
@@ -24,6 +25,7 @@ void GazeTrack::set(int f, const GazeFrame& g) {
   fix[f] = g.fix;
   head_yaw[f] = g.head_yaw;
   head_pitch[f] = g.head_pitch;
+  blink[f] = g.blink;
   for (int e = 0; e < 2; ++e) {
     eye_yaw[e][f] = g.eye_yaw[e];
     eye_pitch[e][f] = g.eye_pitch[e];
@@ -39,6 +41,7 @@ GazeFrame GazeTrack::get(int f) const {
   g.fix = fix[f];
   g.head_yaw = head_yaw[f];
   g.head_pitch = head_pitch[f];
+  g.blink = blink[f];
   for (int e = 0; e < 2; ++e) {
     g.eye_yaw[e] = eye_yaw[e][f];
     g.eye_pitch[e] = eye_pitch[e][f];

@@ -1,5 +1,6 @@
 #include "core/gaze/solver_factory.h"
 
+#include "core/gaze/natural/natural_model.h"
 #include "core/gaze/thesis_model.h"
 
 namespace glance {
@@ -14,7 +15,8 @@ Expected<std::unique_ptr<GazeSolver>> make_gaze_solver(const Skeleton& skeleton,
       return std::unique_ptr<GazeSolver>(
           std::make_unique<ThesisSolver>(skeleton, head, params, angle_scale));
     case GazeModel::natural:
-      break;
+      return std::unique_ptr<GazeSolver>(
+          std::make_unique<NaturalSolver>(skeleton, head, params, angle_scale));
   }
   return Error{
       "", 0,

@@ -19,8 +19,9 @@ extern const char* const kEyeCsvHeader;
 
 // Formats `track`; `frame_numbers` are the clip's AMC frame numbers (one per track frame) and
 // `names` the environment's object names (indexed by GazeTrack::target). Names holding a comma,
-// quote or line break are quoted as RFC 4180 says.
+// quote or line break are quoted as RFC 4180 says. `with_blink` (the natural model) appends a
+// last column "blink": GazeTrack::blink, 0 open .. 1 closed, 6 decimals like the others.
 std::string format_eye_csv(const GazeTrack& track, const std::vector<int>& frame_numbers,
-                           const std::vector<std::string>& names);
+                           const std::vector<std::string>& names, bool with_blink = false);
 
 }  // namespace glance

@@ -1,0 +1,93 @@
+#pragma once
+// The parameters of the natural gaze model (issue 5), in one plain struct of doubles, and a
+// table that describes each of them (flag, label, unit, range, default, member) so that
+// glance-cli's flags, its --help and the viewer's panel are all driven from one list.
+// Defaults are the figures of ../shared/research/gaze-anchors.md. Angles in degrees, times in
+// seconds, speeds in degrees per second (as the user types them); the model converts once.
+// The natural model also reads these GazeParams fields: k1/k2/k3 and the reference scales
+// (eq. 2.1 weights), fov_h and fov_v (field of view; fov_v is the upward half, fov_down below
+// the downward one), fps, the eye placement and idle_distance. It ignores k and eye_limit (its
+// head share is alpha_h, its eye range omr).
+
+#include <span>
+#include <string>
+
+namespace glance {
+
+struct NaturalParams {
+  // Saccades (Lee et al. 2002; main sequence as in Andrist et al. 2012).
+  double saccade_base = 0.025;      // s, duration D = base + slope * amplitude
+  double saccade_slope = 0.0024;    // s per degree of amplitude
+  double saccade_vmax = 473.0;      // deg/s, peak velocity vmax * (1 - exp(-A / vconst))
+  double saccade_vconst = 7.8;      // deg, amplitude constant of the main sequence
+  double eye_max_speed = 600.0;     // deg/s, no eye rotation in the head is ever faster
+  double omr = 45.0;                // deg, oculomotor range: eye yaw and pitch within +-omr
+  double pursuit_max_speed = 30.0;  // deg/s, smooth pursuit follows targets up to this
+  double catchup_threshold = 3.0;   // deg, a pursuit lag above this fires a catch-up saccade
+
+  // Head (Andrist et al. 2012).
+  double alpha_h = 0.5;           // head alignment: 0 minimum turn (target at the OMR edge), 1 full
+  double head_latency = 0.05;     // s, the head starts this long after the eyes
+  double head_v0 = 28.0;          // deg/s, head peak velocity v0 + v_slope * A ((2/5) * 70)
+  double head_v_slope = 1.86667;  // deg/s per degree ((4/3) / 50 * 70)
+  double head_max_speed = 250.0;  // deg/s, no head turn is ever faster
+  double head_yaw_limit = 75.0;   // deg, the whole turn's yaw stays within +-this
+  double head_pitch_limit = 40.0;  // deg, and its pitch
+  double head_follow_time = 0.2;   // s, time constant of the head following a moving target
+  double weight_lowerneck = 0.2;   // share of the turn taken by the lower neck joint
+  double weight_upperneck = 0.3;   // by the upper neck joint
+  double weight_head = 0.5;        // by the head joint (shares are normalised)
+  double joint_limits = 1.0;       // 1: keep neck-chain channels within the ASF limits
+
+  // Attention (Pejsa 2016; Itti 2003).
+  double min_dwell = 0.4;      // s, no target switch sooner than this after the last one
+  double min_shift = 3.0;      // deg, a better target closer than this to the gaze is ignored
+  double switch_margin = 0.1;  // a switch needs a weight this fraction above the current's
+  double ior_time = 1.5;       // s, inhibition of return lasts this long after leaving a target
+  double ior_strength = 0.5;   // weight of an inhibited target is scaled by (1 - strength)
+  double idle_delay = 0.75;    // s, with nothing in view this long, gaze returns ahead
+  double fov_down = 75.0;      // deg, field of view below the head's forward axis
+  double safety_margin = 1.5;  // head lengths; objects nearer the eyes are ignored
+  double occlusion = 1.0;      // 1: an object hidden behind another (spheres) is not attended
+
+  // Idle saccades (Eyes Alive).
+  double idle_interval = 1.0;        // s, mean time between idle saccades (uniform +-50%)
+  double idle_max_amplitude = 15.0;  // deg, cap of A = -6.9 ln(P / 15.7)
+
+  // Near targets.
+  double vergence_max = 15.0;    // deg, the eyes' convergence never exceeds this
+  double vergence_speed = 50.0;  // deg/s, convergence changes at most this fast
+
+  // Blinks.
+  double blink_rate = 17.0;              // per minute at rest
+  double blink_duration = 0.19;          // s, one blink (closing a third, opening two thirds)
+  double blink_shift_threshold = 25.0;   // deg, gaze shifts at least this large may blink
+  double blink_shift_probability = 0.7;  // chance that such a shift blinks
+
+  double seed = 1.0;  // random seed (integer) of blinks and idle saccades
+};
+
+// One row of the parameter table.
+struct NaturalParamInfo {
+  const char* name;   // the member's name, e.g. "saccade_base"
+  const char* flag;   // glance-cli flag without the dashes, e.g. "saccade-base"
+  const char* label;  // short label for a slider
+  const char* unit;   // "s", "deg", "deg/s", "" ...
+  double min, max;    // the valid range (inclusive); validate_natural_params() enforces it
+  double default_value;
+  double NaturalParams::*member;  // the field this row describes
+  bool integer;                   // only whole numbers (the seed, the on/off switches)
+};
+
+// Every parameter of NaturalParams, in struct order.
+std::span<const NaturalParamInfo> natural_param_table();
+
+// The row whose flag is `flag`, or nullptr.
+const NaturalParamInfo* find_natural_param(const std::string& flag);
+
+// Empty when every field is finite, within its row's [min, max] and whole where the row says
+// so; otherwise a message naming the first bad field as the CLI spells it
+// (e.g. "--min-dwell must lie in [0, 5]").
+std::string validate_natural_params(const NaturalParams& params);
+
+}  // namespace glance
