@@ -383,6 +383,53 @@ TEST_F(OffscreenRenderTest, ResizeChangesTheImageSize) {
   EXPECT_NE(error.find("0x32"), std::string::npos) << error;
 }
 
+TEST_F(OffscreenRenderTest, InitAgainRebuildsAndDrawsTheSameImage) {
+  // What the viewport does when FLTK hands it a new context (!context_valid()).
+  const DrawList list = testing::sixteen_figures();
+  const OrbitCamera camera = testing::framing_camera(list, kWidth, kHeight);
+  const std::vector<std::uint8_t> before = render(list, camera);
+  std::string error;
+  ASSERT_TRUE(offscreen_.renderer().init(&OsMesaContext::proc_address, error)) << error;
+  EXPECT_EQ(render(list, camera), before);
+}
+
+TEST_F(OffscreenRenderTest, TranslucentSphereBlendsWithTheBackground) {
+  OrbitCamera camera = front_camera();
+  DrawList list = empty_list();
+  list.background = {0.0f, 0.0f, 1.0f, 1.0f};
+  list.spheres.push_back({{0.0f, 0.0f, 0.0f}, 1.0f, {1.0f, 0.0f, 0.0f, 0.5f}});
+  const glm::ivec4 c = at(render(list, camera), camera, {0.0f, 0.0f, 0.0f});
+  // Half of a lit red over opaque blue: red and blue both about half, alpha stays opaque.
+  EXPECT_GT(c.r, 60);
+  EXPECT_LT(c.r, 200);
+  EXPECT_NEAR(c.b, 128, 12);
+  EXPECT_EQ(c.a, 255);
+}
+
+TEST_F(OffscreenRenderTest, LineWidthIsInPixels) {
+  OrbitCamera camera = front_camera();
+  DrawList list = empty_list();
+  list.lines.push_back({{-3.0f, 0.0f, 0.0f}, {3.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f, 1.0f}});
+  const glm::ivec4 background = to_bytes(list.background);
+  auto covered = [&](float width) {
+    offscreen_.renderer().set_line_width(width);
+    const std::vector<std::uint8_t> rgba = render(list, camera);
+    int n = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) n += pixel(rgba, kWidth, x, y) != background;
+    }
+    return n;
+  };
+  const int thin = covered(2.0f);
+  const int wide = covered(6.0f);
+  offscreen_.renderer().set_line_width(2.0f);
+  // The line is about 6 / (2 * 12 * tan 22.5) * 200 = 120 pixels long on screen.
+  EXPECT_GT(thin, 2 * 100);
+  EXPECT_LT(thin, 3 * 150);
+  EXPECT_GT(wide, 6 * 100);
+  EXPECT_LT(wide, 7 * 150);
+}
+
 TEST(Renderer, InitWithoutLoaderFailsAndDrawBeforeInitDoesNothing) {
   Renderer renderer;
   std::string error;
