@@ -16,8 +16,18 @@ option(GLANCE_BUILD_UI "Build the renderer, the FLTK viewer and offscreen render
 option(GLANCE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GLANCE_BUILD_BENCH "Build glance-bench (Google Benchmark)" ON)
 option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GLANCE_NATIVE "Tune for the building machine's CPU (-march=native): the per-frame and
+  batch kinematics use its SIMD width" ON)
 
 find_package(glm REQUIRED)
+
+if(GLANCE_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native GLANCE_HAS_MARCH_NATIVE)
+  if(GLANCE_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 
 # Warnings are errors on our own targets only.
 add_library(glance_warnings INTERFACE)

@@ -11,6 +11,7 @@
 #include "clip_loader.h"
 #include "commands.h"
 #include "core/io/number_parse.h"
+#include "core/kinematics/batch_pose.h"
 #include "core/kinematics/pose.h"
 
 namespace glance::cli {
@@ -112,33 +113,47 @@ int run_fk(int argc, char** argv) {
   std::iota(by_name.begin(), by_name.end(), 0);
   std::sort(by_name.begin(), by_name.end(), [&](int a, int b) { return sk.name(a) < sk.name(b); });
 
-  Pose pose;
-  pose.resize(sk.bone_count());
+  // Whole runs of consecutive frames go through the batch poser, 64 frames at a time.
+  constexpr int kChunk = 64;
+  std::vector<Pose> poses(kChunk);
+  for (Pose& p : poses) p.resize(sk.bone_count());
+  BatchPoser batch(sk);
   const double scale = motion->angle_scale();
   std::string out = "frame,bone,x,y,z\n";
   out.reserve(std::size_t{64} * sk.bone_count() * std::min<std::size_t>(frames.size(), 4096));
   const bool progress = stderr_is_terminal() && frames.size() > 2000;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    int f = frames[i];
-    compute_pose(sk, motion->frame(f), scale, pose);
-    std::string number = std::to_string(motion->frame_numbers[f]);
-    for (int b : by_name) {
-      out.append(number).push_back(',');
-      out.append(sk.name(b)).push_back(',');
-      const glm::dvec3& p = pose.end[b];
-      append_fixed6(out, p.x);
-      out.push_back(',');
-      append_fixed6(out, p.y);
-      out.push_back(',');
-      append_fixed6(out, p.z);
-      out.push_back('\n');
+  for (std::size_t i = 0; i < frames.size();) {
+    std::size_t run = 1;
+    while (run < kChunk && i + run < frames.size() &&
+           frames[i + run] == frames[i] + static_cast<int>(run))
+      ++run;
+    if (run > 1) {
+      batch.run(*motion, frames[i], static_cast<int>(run), poses.data());
+    } else {
+      compute_pose(sk, motion->frame(frames[i]), scale, poses[0]);
+    }
+    for (std::size_t j = 0; j < run; ++j) {
+      const Pose& pose = poses[j];
+      std::string number = std::to_string(motion->frame_numbers[frames[i + j]]);
+      for (int b : by_name) {
+        out.append(number).push_back(',');
+        out.append(sk.name(b)).push_back(',');
+        const glm::dvec3& p = pose.end[b];
+        append_fixed6(out, p.x);
+        out.push_back(',');
+        append_fixed6(out, p.y);
+        out.push_back(',');
+        append_fixed6(out, p.z);
+        out.push_back('\n');
+      }
     }
     if (out.size() > (1u << 20)) {
       std::fwrite(out.data(), 1, out.size(), stdout);
       out.clear();
     }
-    if (progress && i % 500 == 0)
+    if (progress && (i / kChunk) % 8 == 0)
       std::fprintf(stderr, "\rfk: frame %zu / %zu", i + 1, frames.size());
+    i += run;
   }
   if (progress) std::fprintf(stderr, "\rfk: %zu frames done        \n", frames.size());
   std::fwrite(out.data(), 1, out.size(), stdout);

@@ -8,7 +8,9 @@
 
 namespace glance {
 
-// The branch-free core, valid for |x| < 1e5; written so loops over it vectorise.
+// The branch-free core, valid for |x| < 1e5. Quadrant selection and sign flips are done on
+// the bits with 64-bit integer and/or/xor (no conversions, no branches), so loops over it
+// vectorise even on baseline SSE2.
 inline void fast_sincos_small(double x, double& s, double& c) {
   // x = k * pi/2 + r, |r| <= pi/4, with pi/2 split in three parts (Cody-Waite).
   constexpr double kTwoOverPi = 0.63661977236758134308;
@@ -18,7 +20,7 @@ inline void fast_sincos_small(double x, double& s, double& c) {
   // Round to nearest by the 1.5 * 2^52 trick: no SSE4.1 round instruction, no libm call.
   constexpr double kRound = 6755399441055744.0;
   double t = x * kTwoOverPi + kRound;
-  std::uint64_t q = std::bit_cast<std::uint64_t>(t) & 3;  // k mod 4 sits in the low bits
+  std::uint64_t q = std::bit_cast<std::uint64_t>(t);  // k mod 4 sits in the low bits
   double k = t - kRound;
   double r = ((x - k * kP1) - k * kP2) - k * kP3;
   double r2 = r * r;
@@ -41,11 +43,14 @@ inline void fast_sincos_small(double x, double& s, double& c) {
   cp = cp * r2 + 1.0 / 24.0;
   cp = cp * r2 - 0.5;
   double cr = 1.0 + r2 * cp;
-  // Quadrant q rotates (sin, cos) by q * 90 degrees.
-  double s0 = (q & 1) ? cr : sr;
-  double c0 = (q & 1) ? sr : cr;
-  s = (q & 2) ? -s0 : s0;
-  c = ((q + 1) & 2) ? -c0 : c0;
+  // Quadrant q rotates (sin, cos) by q * 90 degrees: odd q swaps them, then sin is negated
+  // for q = 2, 3 and cos for q = 1, 2.
+  std::uint64_t swap = 0 - (q & 1);
+  std::uint64_t sb = std::bit_cast<std::uint64_t>(sr), cb = std::bit_cast<std::uint64_t>(cr);
+  std::uint64_t s0 = (cb & swap) | (sb & ~swap);
+  std::uint64_t c0 = (sb & swap) | (cb & ~swap);
+  s = std::bit_cast<double>(s0 ^ ((q & 2) << 62));
+  c = std::bit_cast<double>(c0 ^ (((q + 1) & 2) << 62));
 }
 
 inline void fast_sincos(double x, double& s, double& c) {
@@ -60,13 +65,7 @@ inline void fast_sincos(double x, double& s, double& c) {
 // sin and cos of `scale * x[i]` for n values; values outside the fast range are recomputed
 // with libm afterwards, so every result is accurate.
 inline void fast_sincos_batch(const double* x, double scale, int n, double* s, double* c) {
-  bool all_small = true;
-  for (int i = 0; i < n; ++i) {
-    double a = x[i] * scale;
-    all_small &= std::fabs(a) < 1e5;
-    fast_sincos_small(a, s[i], c[i]);
-  }
-  if (all_small) return;
+  for (int i = 0; i < n; ++i) fast_sincos_small(x[i] * scale, s[i], c[i]);
   for (int i = 0; i < n; ++i) {
     double a = x[i] * scale;
     if (!(std::fabs(a) < 1e5)) {

@@ -7,6 +7,7 @@
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/file_io.h"
+#include "core/kinematics/batch_pose.h"
 #include "core/kinematics/pose.h"
 
 namespace glance {
@@ -68,6 +69,28 @@ void BM_ForwardKinematicsAllBones(benchmark::State& state) {
   state.counters["bones"] = c.skeleton.bone_count();
 }
 BENCHMARK(BM_ForwardKinematicsAllBones);
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+void BM_ForwardKinematicsBatch(benchmark::State& state) {
+  const Clip& c = clip();
+  BatchPoser batch(c.skeleton);
+  std::vector<Pose> poses(64);
+  for (Pose& p : poses) p.resize(c.skeleton.bone_count());
+  int f = 0;
+  for (auto _ : state) {
+    batch.run(c.motion, f, 64, poses.data());
+    benchmark::DoNotOptimize(poses.back().end.data());
+    f += 64;
+    if (f + 64 > c.motion.frame_count()) f = 0;
+  }
+  state.SetItemsProcessed(state.iterations() * 64);  // items = frames
+}
+BENCHMARK(BM_ForwardKinematicsBatch);
 
 }  // namespace
 }  // namespace glance

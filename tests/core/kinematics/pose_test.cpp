@@ -7,6 +7,7 @@
 
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
+#include "core/kinematics/batch_pose.h"
 #include "core/kinematics/fast_sincos.h"
 #include "core/kinematics/pose.h"
 
@@ -130,6 +131,75 @@ TEST(FastSincos, MatchesLibmAcrossMotionAngles) {
   EXPECT_NEAR(s[1], 1.0, 1e-15);
   EXPECT_NEAR(c[3], -1.0, 1e-15);
   EXPECT_NEAR(s[2], std::sin(1e7 * M_PI / 180), 1e-15);  // the libm fallback
+}
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+void expect_same_poses(const Skeleton& s, const Motion& m) {
+  BatchPoser batch(s);
+  std::vector<Pose> got(37);
+  for (Pose& p : got) p.resize(s.bone_count());
+  Pose want;
+  want.resize(s.bone_count());
+  for (int first = 0; first < m.frame_count(); first += 37) {
+    int count = std::min(37, m.frame_count() - first);
+    batch.run(m, first, count, got.data());
+    for (int i = 0; i < count; ++i) {
+      compute_pose(s, m.frame(first + i), m.angle_scale(), want);
+      for (int b = 0; b < s.bone_count(); ++b) {
+        ASSERT_NEAR(glm::length(got[i].end[b] - want.end[b]), 0.0, 1e-9)
+            << "frame " << first + i << " bone " << b;
+        ASSERT_NEAR(glm::length(got[i].start[b] - want.start[b]), 0.0, 1e-9);
+        for (int c = 0; c < 3; ++c)
+          ASSERT_NEAR(glm::length(got[i].rotation[b][c] - want.rotation[b][c]), 0.0, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(BatchPoser, EqualsComputePoseOnRealClips) {
+  for (auto [asf, amc] : {std::pair{"131-dance.asf", "Dance_LinearEuler_15.amc"},
+                          {"nonCMU-tabs.asf", "nonCMU-tabs.amc"},
+                          {"09-run.asf", "09_06-run.amc"}}) {
+    auto s = load_asf(std::string(GLANCE_SHARED_DIR) + "/mocap/" + asf);
+    ASSERT_TRUE(s);
+    auto m = load_amc(std::string(GLANCE_SHARED_DIR) + "/mocap/" + amc, *s);
+    ASSERT_TRUE(m);
+    expect_same_poses(*s, *m);
+  }
+}
+
+TEST(BatchPoser, TranslationAndLengthDofs) {
+  const char* asf =
+      ":version 1.10\n:name t\n:units\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n"
+      "  position 0 0 0\n  orientation 0 0 0\n:bonedata\n  begin\n    id 1\n    name a\n    "
+      "direction 0 1 0\n"
+      "    length 2\n    axis 0 0 30 XYZ\n    dof tx l rz\n  end\n  begin\n    id 2\n    name b\n  "
+      "  direction 1 0 0\n"
+      "    length 1\n    axis 10 0 0 XYZ\n  end\n:hierarchy\n  begin\n    root a\n    a b\n  end\n";
+  auto d = parse_asf(asf, "t.asf");
+  ASSERT_TRUE(d) << d.error().str();
+  auto s = build_skeleton(*d);
+  ASSERT_TRUE(s);
+  std::string amc = ":DEGREES\n";
+  for (int f = 1; f <= 9; ++f)
+    amc += std::to_string(f) + "\nroot " + std::to_string(f) + " 0 1 10 20 " +
+           std::to_string(f * 7) + "\na 0." + std::to_string(f) + " 0.5 " + std::to_string(f * 11) +
+           "\n";
+  auto m = parse_amc(amc, *s, "t.amc");
+  ASSERT_TRUE(m) << m.error().str();
+  expect_same_poses(*s, *m);
+  // Hand check, frame 1 without root rotation: a starts at root + C * (0.1, 0, 0).
+  Pose p;
+  p.resize(s->bone_count());
+  std::vector<double> ch = {0, 0, 0, 0, 0, 0, 0.5, 1.0, 0.0};  // root; a: tx 0.5, l 1, rz 0
+  compute_pose(*s, ch.data(), M_PI / 180, p);
+  expect_vec(p.start[1], {0.5 * std::cos(M_PI / 6), 0.5 * std::sin(M_PI / 6), 0});
+  expect_vec(p.end[1] - p.start[1], {0, 3, 0});  // length 2 + l 1
 }
 
 }  // namespace
