@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -185,6 +186,14 @@ int run_render(int argc, char** argv) {
     }
   };
 
+  if (many) {
+    std::error_code ec;
+    std::filesystem::create_directories(*args.get("out-dir"), ec);
+    if (ec) {
+      report("render: cannot create " + *args.get("out-dir") + ": " + ec.message());
+      return 1;
+    }
+  }
   std::vector<std::uint8_t> rgba;
   for (size_t i = 0; i < frames.size(); ++i) {
     build(frames[i]);

@@ -5,7 +5,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/gaze/gaze_frame.h"
-#include "core/gaze/thesis_model.h"
+#include "core/gaze/solver_factory.h"
 
 namespace glance::scene {
 
@@ -24,8 +24,12 @@ void FrameEvaluator::prepare(const Scene& scene, const GazeParams& params) {
     return;
   }
   head_ = std::move(head.value());
-  solver_ =
-      std::make_unique<ThesisSolver>(scene.skeleton, head_, params, scene.motion.angle_scale());
+  auto solver = make_gaze_solver(scene.skeleton, head_, params, scene.motion.angle_scale());
+  if (!solver) {
+    gaze_error_ = solver.error().str();
+    return;
+  }
+  solver_ = std::move(solver.value());
 }
 
 void FrameEvaluator::evaluate(const Scene& scene, int frame, FrameView& out) {
@@ -56,6 +60,7 @@ void FrameEvaluator::evaluate(const Scene& scene, int frame, FrameView& out) {
   const bool have_track = frame < scene.track.frame_count;
   const EnvironmentFrame env = have_track ? scene.track.frame(frame) : EnvironmentFrame{};
   if (solver_) {
+    // Stateful models (saccades, head lag) run in frame order; a jump starts them afresh.
     if (frame != last_frame_ + 1) solver_->reset();
     last_frame_ = frame;
     GazeFrame gf;
@@ -79,6 +84,8 @@ void FrameEvaluator::evaluate(const Scene& scene, int frame, FrameView& out) {
     g.head_left = r * head_.left;
     g.head_up = r * head_.up;
     g.head_forward = r * head_.forward;
+    g.captured_forward =
+        out.original_pose.rotation[static_cast<size_t>(head_.bone)] * head_.forward;
     g.head_origin = 0.5 * (g.eye_center[0] + g.eye_center[1]);
   }
   for (int o = 0; o < env.count; ++o)

@@ -33,6 +33,8 @@ struct GazeView {
   glm::dvec3 head_left{1.0, 0.0, 0.0};
   glm::dvec3 head_up{0.0, 1.0, 0.0};
   glm::dvec3 head_forward{0.0, 0.0, 1.0};
+  // The captured (unmodified) head's forward axis: where the character faces.
+  glm::dvec3 captured_forward{0.0, 0.0, 1.0};
   double head_yaw_deg = 0.0;  // rotation added to the head this frame
   double head_pitch_deg = 0.0;
 };

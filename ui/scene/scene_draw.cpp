@@ -179,7 +179,7 @@ render::OrbitCamera default_camera(const FrameView& view, float aspect) {
   // Face the character: yaw 0 looks along -Z, so a character facing +Z is seen from the
   // front; a quarter turn off-axis shows the head's turn and the eyes together.
   if (view.gaze.valid) {
-    const glm::dvec3 f = view.gaze.head_forward;
+    const glm::dvec3 f = view.gaze.captured_forward;
     if (std::abs(f.x) + std::abs(f.z) > 1e-6)
       cam.yaw = static_cast<float>(std::atan2(f.x, f.z)) + 0.55f;
   }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,6 +41,7 @@ void usage(FILE* out) {
                "                        every frame), print frames/s and exit\n"
                "  --copies C            show C copies of the character side by side\n"
                "  --width W --height H  viewport size in pixels (default 1280x720)\n"
+               "  --fps F               the clip's frame rate (default 120)\n"
                "  --print-status        print the status bar to stdout whenever it changes\n");
 }
 
@@ -48,6 +50,7 @@ struct Options {
   long benchmark_frames = 0;
   long copies = 1;
   long width = 1280, height = 720;
+  double fps = GazeParams{}.fps;
   bool print_status = false;
 };
 
@@ -82,6 +85,14 @@ int parse_options(int argc, char** argv, Options& o) {
       if (!value(64, o.width)) return 2;
     } else if (a == "--height") {
       if (!value(64, o.height)) return 2;
+    } else if (a == "--fps") {
+      char* end = nullptr;
+      o.fps = i + 1 < argc ? std::strtod(argv[i + 1], &end) : 0.0;
+      if (i + 1 >= argc || !argv[i + 1][0] || *end || !(o.fps > 0.0) || !std::isfinite(o.fps)) {
+        std::fprintf(stderr, "glance: --fps needs a number > 0\n");
+        return 2;
+      }
+      ++i;
     } else if (a == "--print-status") {
       o.print_status = true;
     } else if (a.rfind("--", 0) == 0) {
@@ -153,6 +164,9 @@ int run_app(int argc, char** argv) {
 
   ViewerModel model(fltk_dialogs());
   model.set_copies(static_cast<int>(opt.copies));
+  GazeParams params = model.params();
+  params.fps = opt.fps;
+  model.set_params(params);
   // Window = viewport + panel, menu, timeline and status bar.
   MainWindow win(static_cast<int>(opt.width) + 300, static_cast<int>(opt.height) + 94, model);
   if (opt.print_status)

@@ -79,12 +79,16 @@ bool ViewerModel::set_params(const GazeParams& params) {
   params_ = params;
   if (fps_changed) scene::resample_environment(scene_, params_.fps);
   evaluator_.prepare(scene_, params_);
-  dirty_ = true;
+  dirty_ = dirty_ || scene_.has_motion;  // nothing to export yet: nothing unexported
   stale_ = true;
   return true;
 }
 
-void ViewerModel::reset_params() { set_params(GazeParams{}); }
+void ViewerModel::reset_params() {
+  GazeParams defaults;
+  defaults.fps = params_.fps;  // the clip's frame rate is not a gaze parameter
+  set_params(defaults);
+}
 
 void ViewerModel::set_frame(int frame) {
   const int n = frame_count();

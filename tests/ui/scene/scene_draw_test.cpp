@@ -193,7 +193,7 @@ TEST_F(SceneDraw, DefaultCameraSeesTheWholeCharacterFromTheFront) {
   }
   // In front: the camera sits on the side the head faces.
   const glm::dvec3 to_camera = glm::dvec3(cam.eye_position()) - view.gaze.head_origin;
-  EXPECT_GT(glm::dot(to_camera, view.gaze.head_forward), 0.0);
+  EXPECT_GT(glm::dot(to_camera, view.gaze.captured_forward), 0.0);
 }
 
 TEST_F(SceneDraw, EvaluatorMatchesAugmentFrameForFrame) {

@@ -1,5 +1,6 @@
 # The viewer's tests.
-#  - glance_scene_tests: the scene builder and loader, no GL and no display.
+#  - glance_scene_tests: the scene builder and loader (no GL, no display), and glance-cli
+#    render end to end (OSMesa).
 #  - glance_ui_tests: the ViewerModel and the main window in-process; they need an X display,
 #    so every test runs through with_display.sh (the current $DISPLAY, or a private Xvfb).
 #  - glance_window_xdotool: the real `glance` window driven from outside with xdotool.
@@ -7,7 +8,9 @@ file(GLOB GLANCE_SCENE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_executable(glance_scene_tests ${GLANCE_SCENE_TEST_SOURCES})
 target_link_libraries(glance_scene_tests PRIVATE glance_scene_draw glance_warnings
                       GTest::gtest_main)
-target_compile_definitions(glance_scene_tests PRIVATE GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(glance_scene_tests PRIVATE GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GLANCE_CLI="$<TARGET_FILE:glance-cli>")
+add_dependencies(glance_scene_tests glance-cli)
 gtest_discover_tests(glance_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 if(TARGET glance_ui)
