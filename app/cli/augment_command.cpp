@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,7 @@ const char* kHelp =
     "  --fov-v 60         field of view, degrees up and down\n"
     "  --eye-limit 45     eye yaw and pitch relative to the head are clamped to +-this\n"
     "  --fps 120          clip frame rate, for object velocities\n"
-    "  --model thesis     gaze model (thesis)\n"
+    "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n"
     "  --head-forward V   override the head's forward axis in its local frame: x,y,z or +z, -x..\n"
     "  --head-up V        override the head's up axis in its local frame (same forms)\n"
     "\n"
@@ -96,12 +97,16 @@ bool parse_axis(const std::string& text, glm::dvec3& out) {
 }  // namespace
 
 int run_augment(int argc, char** argv) {
-  Args args({"asf", "amc", "env", "out-amc", "out-eyes", "k", "k1", "k2", "k3", "fov-h", "fov-v",
-             "eye-limit", "fps", "model", "head-forward", "head-up", "scene", "out-dir"},
-            {"help", "no-character-targets"});
+  std::set<std::string> options = {"asf",     "amc",       "env",    "out-amc", "out-eyes",
+                                   "k",       "k1",        "k2",     "k3",      "fov-h",
+                                   "fov-v",   "eye-limit", "fps",    "model",   "head-forward",
+                                   "head-up", "scene",     "out-dir"};
+  for (const NaturalParamInfo& row : natural_param_table()) options.insert(row.flag);
+  Args args(options, {"help", "no-character-targets"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
+    std::fputs(natural_params_help().c_str(), stdout);
     return 0;
   }
   if (!args.positional().empty())
@@ -121,9 +126,12 @@ int run_augment(int argc, char** argv) {
       !args.number("eye-limit", defaults.eye_limit, p.eye_limit) ||
       !args.number("fps", defaults.fps, p.fps))
     return usage_error(args.error());
+  for (const NaturalParamInfo& row : natural_param_table())
+    if (!args.number(row.flag, row.default_value, p.natural.*row.member))
+      return usage_error(args.error());
   const std::string model_name = args.get_or("model", "thesis");
   auto model = parse_gaze_model(model_name);
-  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis)");
+  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis, natural)");
   p.model = *model;
   if (auto v = args.get("head-forward"); v && !parse_axis(*v, p.forward_axis))
     return usage_error("--head-forward: expected x,y,z or +x/-x/+y/-y/+z/-z, got '" + *v + "'");
@@ -167,8 +175,8 @@ int run_augment(int argc, char** argv) {
     report(w1.error().str());
     return 1;
   }
-  auto w2 =
-      write_file_atomic(out_eyes, format_eye_csv(*track, motion->frame_numbers, objects.names));
+  auto w2 = write_file_atomic(out_eyes, format_eye_csv(*track, motion->frame_numbers, objects.names,
+                                                       p.model == GazeModel::natural));
   if (!w2) {
     report(w2.error().str());
     return 1;

@@ -75,6 +75,7 @@ NaturalSolver::NaturalSolver(const Skeleton& skeleton, const HeadFrame& head,
   pursuit_step_ = np_.pursuit_max_speed * kRad * dt_;
   catchup_ = np_.catchup_threshold * kRad;
   min_shift_ = np_.min_shift * kRad;
+  behind_ = np_.behind_hysteresis * kRad;
   yaw_limit_ = np_.head_yaw_limit * kRad;
   pitch_limit_ = np_.head_pitch_limit * kRad;
   verg_max_ = np_.vergence_max * kRad;
@@ -98,7 +99,7 @@ void NaturalSolver::reset() {
   saccade_t_ = 0.0;
   saccade_from_yaw_ = saccade_from_pitch_ = 0.0;
   head_plan_ = HeadPlan{};
-  align0_yaw_ = align0_pitch_ = 0.0;
+  align0_yaw_ = align0_pitch_ = align_prev_ = 0.0;
   follow_yaw_ = follow_pitch_ = 0.0;
   head_yaw_ = head_pitch_ = 0.0;
   idle_yaw_ = idle_pitch_ = 0.0;
@@ -110,7 +111,11 @@ void NaturalSolver::reset() {
 void NaturalSolver::alignment(const glm::dmat3& at, const glm::dvec3& pivot, const glm::dvec3& p,
                               double near_yaw, double& yaw, double& pitch) const {
   thesis_head_angles(head_, at * (p - pivot), yaw, pitch);
+  // Next to the reference, but never more than behind_hysteresis past straight behind: a
+  // target that keeps going round makes the head change side (through the front) only then.
   yaw = unwrap_near(yaw, near_yaw);
+  if (yaw > M_PI + behind_) yaw -= 2.0 * M_PI;
+  if (yaw < -M_PI - behind_) yaw += 2.0 * M_PI;
 }
 
 void NaturalSolver::start_saccade(const glm::dvec3& gaze_local, const glm::dvec3& goal_local,
@@ -220,6 +225,7 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
                   std::clamp(gp, -pitch_limit_, pitch_limit_));
     align0_yaw_ = ay;
     align0_pitch_ = ap;
+    align_prev_ = ay;
     follow_yaw_ = follow_pitch_ = 0.0;
   } else if (!in_saccade() && target_ >= 0 && angle_between(gaze_, goal_dir) > catchup_) {
     start_saccade(at * gaze_, at * goal_dir, false);
@@ -249,7 +255,8 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
   double fy = 0.0, fp = 0.0;
   if (target_ >= 0) {
     double ay, ap;
-    alignment(at, pivot, last_pos_, align0_yaw_, ay, ap);
+    alignment(at, pivot, last_pos_, align_prev_, ay, ap);
+    align_prev_ = ay;
     fy = ay - align0_yaw_;
     fp = ap - align0_pitch_;
   }
@@ -294,6 +301,7 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
     const glm::dvec3 d = to_head * (parallel ? aim : aim - centre);
     double ey = 0.0, ep = 0.0;
     if (glm::dot(d, d) > 0.0) yaw_pitch(head_, d, ey, ep);
+    ey = unwrap_near(ey, eye_yaw_[e]);  // a target behind keeps the eye on its side
     ey = std::clamp(ey, -omr_, omr_);
     ep = std::clamp(ep, -omr_, omr_);
     double ddy = ey - eye_yaw_[e], ddp = ep - eye_pitch_[e];

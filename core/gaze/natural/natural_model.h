@@ -19,9 +19,11 @@
 //    later; then the head follows the goal's drift with time constant head_follow_time. The
 //    whole turn (yaw, pitch) stays within the head limits and changes by at most
 //    head_max_speed per second; it is spread over the neck chain (neck_chain.h) and written
-//    into those joints' channels. A target behind is never reached by wrapping: the goal yaw is
-//    unwrapped next to the current head yaw, then clamped, so the head never turns through the
-//    back. A zero turn writes nothing.
+//    into those joints' channels. A target behind is never reached by wrapping: its alignment
+//    yaw is unwrapped next to the previous one (up to behind_hysteresis past straight behind),
+//    then clamped to the yaw limit, so the head never turns through the back and changes side
+//    (through the front) only once the target has gone that far round. A zero turn writes
+//    nothing.
 // 6. Eyes, from the turned head: each eye aims at the point on the gaze line at the object's
 //    distance, with the convergence capped at vergence_max and moving at most vergence_speed;
 //    yaw and pitch within +-omr, changing by at most eye_max_speed per second. Because gaze is
@@ -82,7 +84,7 @@ class NaturalSolver final : public GazeSolver {
   double angle_scale_;
   double dt_;
   // Radians and radians per second of the parameters.
-  double omr_, eye_step_, head_step_, pursuit_step_, catchup_, min_shift_;
+  double omr_, eye_step_, head_step_, pursuit_step_, catchup_, min_shift_, behind_;
   double yaw_limit_, pitch_limit_, verg_max_, verg_step_, follow_gain_;
   Pose pose_;
   Random rng_;
@@ -102,6 +104,7 @@ class NaturalSolver final : public GazeSolver {
   double saccade_t_ = 0.0;
   HeadPlan head_plan_;
   double align0_yaw_ = 0.0, align0_pitch_ = 0.0;  // head alignment at the last shift
+  double align_prev_ = 0.0;                       // alignment yaw of the previous frame
   double follow_yaw_ = 0.0, follow_pitch_ = 0.0;
   double head_yaw_ = 0.0, head_pitch_ = 0.0;  // the commanded whole turn
   double idle_yaw_ = 0.0, idle_pitch_ = 0.0;  // idle offset from straight ahead

@@ -36,6 +36,8 @@ const NaturalParamInfo kTable[] = {
     GLANCE_ROW(head_pitch_limit, "head-pitch-limit", "Head pitch limit", "deg", 0.0, 89.0, false),
     GLANCE_ROW(head_follow_time, "head-follow-time", "Head follow time constant", "s", 0.001, 10.0,
                false),
+    GLANCE_ROW(behind_hysteresis, "behind-hysteresis", "Behind: keep side for", "deg", 0.0, 90.0,
+               false),
     GLANCE_ROW(weight_lowerneck, "weight-lowerneck", "Lower neck share", "", 0.0, 1.0, false),
     GLANCE_ROW(weight_upperneck, "weight-upperneck", "Upper neck share", "", 0.0, 1.0, false),
     GLANCE_ROW(weight_head, "weight-head", "Head joint share", "", 0.0, 1.0, false),
@@ -81,6 +83,22 @@ const NaturalParamInfo* find_natural_param(const std::string& flag) {
   for (const NaturalParamInfo& row : kTable)
     if (flag == row.flag) return &row;
   return nullptr;
+}
+
+std::string natural_params_help() {
+  std::string out =
+      "\nNatural model (--model natural; angles in degrees, times in seconds). It also uses\n"
+      "--k1 --k2 --k3 --fov-h --fov-v (up) --fps; it ignores --k and --eye-limit (see --omr).\n"
+      "Its eye CSV gains a last column 'blink' (0 open .. 1 closed).\n";
+  char buf[256];
+  for (const NaturalParamInfo& row : kTable) {
+    char def[32];
+    std::snprintf(def, sizeof def, "%g", row.default_value);
+    std::snprintf(buf, sizeof buf, "  --%-24s %-8s %s (%s%s%g..%g)\n", row.flag, def, row.label,
+                  row.unit, row.unit[0] ? ", " : "", row.min, row.max);
+    out += buf;
+  }
+  return out;
 }
 
 std::string validate_natural_params(const NaturalParams& p) {

@@ -32,12 +32,13 @@ struct NaturalParams {
   double head_v_slope = 1.86667;  // deg/s per degree ((4/3) / 50 * 70)
   double head_max_speed = 250.0;  // deg/s, no head turn is ever faster
   double head_yaw_limit = 75.0;   // deg, the whole turn's yaw stays within +-this
-  double head_pitch_limit = 40.0;  // deg, and its pitch
-  double head_follow_time = 0.2;   // s, time constant of the head following a moving target
-  double weight_lowerneck = 0.2;   // share of the turn taken by the lower neck joint
-  double weight_upperneck = 0.3;   // by the upper neck joint
-  double weight_head = 0.5;        // by the head joint (shares are normalised)
-  double joint_limits = 1.0;       // 1: keep neck-chain channels within the ASF limits
+  double head_pitch_limit = 40.0;   // deg, and its pitch
+  double head_follow_time = 0.2;    // s, time constant of the head following a moving target
+  double behind_hysteresis = 30.0;  // deg a target may pass behind before the head changes side
+  double weight_lowerneck = 0.2;    // share of the turn taken by the lower neck joint
+  double weight_upperneck = 0.3;    // by the upper neck joint
+  double weight_head = 0.5;         // by the head joint (shares are normalised)
+  double joint_limits = 1.0;        // 1: keep neck-chain channels within the ASF limits
 
   // Attention (Pejsa 2016; Itti 2003).
   double min_dwell = 0.4;      // s, no target switch sooner than this after the last one
@@ -84,6 +85,10 @@ std::span<const NaturalParamInfo> natural_param_table();
 
 // The row whose flag is `flag`, or nullptr.
 const NaturalParamInfo* find_natural_param(const std::string& flag);
+
+// The --help section of the natural model's flags: one line per row, "--flag DEFAULT  label
+// (unit, min..max)", under a heading.
+std::string natural_params_help();
 
 // Empty when every field is finite, within its row's [min, max] and whole where the row says
 // so; otherwise a message naming the first bad field as the CLI spells it

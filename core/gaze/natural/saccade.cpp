@@ -28,7 +28,7 @@ SaccadePlan plan_saccade(const NaturalParams& p, double a) {
   double d = main_sequence_duration(p, a);
   if (!(d > 0.0)) d = 1e-3;
   const double need = vp * d / a;  // the peak ratio that gives Vp with duration D
-  constexpr double kLo = 1.0, kHi = 3.0;
+  constexpr double kLo = 1.5, kHi = 3.0;
   if (need <= peak_ratio(kLo)) {
     s.b = kLo;
     d = std::max(d, peak_ratio(kLo) * a / vp);

@@ -1,0 +1,121 @@
+#pragma once
+// Shared pieces of the natural-model tests: the demo skeleton, synthetic clips, environment
+// tracks built in code, and a runner that records every frame of the solver with the captured
+// head pose, so tests can measure speeds, shifts and gaze errors.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/gaze/head_frame.h"
+#include "core/gaze/natural/natural_model.h"
+#include "core/io/asf_reader.h"
+#include "core/io/environment.h"
+#include "core/kinematics/pose.h"
+#include "core/motion/motion.h"
+#include "tests/core/gaze/gaze_test_support.h"
+
+namespace glance::test {
+
+inline Skeleton demo_skeleton() {
+  auto s = load_asf(std::string(GLANCE_SOURCE_DIR) + "/assets/demo/glance-demo.asf");
+  EXPECT_TRUE(s) << s.error().str();
+  return std::move(*s);
+}
+
+// `frames` frames of `s` with every channel zero except what `set(f, channels)` writes.
+inline Motion synthetic_motion(const Skeleton& s, int frames,
+                               const std::function<void(int, std::vector<double>&)>& set = {}) {
+  std::vector<std::vector<double>> values(frames, std::vector<double>(s.channel_count(), 0.0));
+  if (set)
+    for (int f = 0; f < frames; ++f) set(f, values[f]);
+  return make_motion(s, values);
+}
+
+// A track of `objects` objects over `frames` frames; `place(f, o, position, radius)` returns
+// whether object o is present at frame f. Velocities are central differences at `fps`.
+inline EnvironmentTrack build_track(
+    int frames, int objects, double fps,
+    const std::function<bool(int, int, glm::dvec3&, double&)>& place) {
+  EnvironmentTrack t;
+  t.object_count = objects;
+  t.frame_count = frames;
+  for (int o = 0; o < objects; ++o) t.names.push_back("o" + std::to_string(o));
+  const size_t n = static_cast<size_t>(frames) * objects;
+  t.position.assign(n, glm::dvec3(0.0));
+  t.radius.assign(n, 0.0);
+  t.velocity.assign(n, glm::dvec3(0.0));
+  t.present.assign(n, 0);
+  for (int f = 0; f < frames; ++f)
+    for (int o = 0; o < objects; ++o) {
+      const size_t i = static_cast<size_t>(f) * objects + o;
+      t.present[i] = place(f, o, t.position[i], t.radius[i]) ? 1 : 0;
+    }
+  for (int f = 0; f < frames; ++f)
+    for (int o = 0; o < objects; ++o) {
+      const int a = std::max(f - 1, 0), b = std::min(f + 1, frames - 1);
+      if (b > a)
+        t.velocity[static_cast<size_t>(f) * objects + o] =
+            (t.position[static_cast<size_t>(b) * objects + o] -
+             t.position[static_cast<size_t>(a) * objects + o]) *
+            (fps / (b - a));
+    }
+  return t;
+}
+
+// One recorded frame: the solver's output, whether a saccade was under way after it, and the
+// captured head pose (before the model turned it).
+struct Recorded {
+  GazeFrame g;
+  bool saccade = false;
+  glm::dmat3 captured{1.0};
+  glm::dvec3 captured_mid{0.0};
+};
+
+// Runs a NaturalSolver over `motion` (its channels are rewritten) and records every frame.
+inline std::vector<Recorded> run_natural(const Skeleton& s, Motion& motion,
+                                         const EnvironmentTrack& objects, const GazeParams& p) {
+  auto head = build_head_frame(s, p);
+  EXPECT_TRUE(head) << head.error().str();
+  NaturalSolver solver(s, *head, p, motion.angle_scale());
+  solver.reset();
+  Pose pose;
+  pose.resize(s.bone_count());
+  std::vector<Recorded> out(motion.frame_count());
+  for (int f = 0; f < motion.frame_count(); ++f) {
+    compute_chain_pose(s, head->chain, motion.frame(f), motion.angle_scale(), pose);
+    out[f].captured = pose.rotation[head->bone];
+    out[f].captured_mid = pose.start[head->bone] + out[f].captured * head->eye_mid_offset;
+    solver.step(motion.frame(f), objects.frame(f), out[f].g);
+    out[f].saccade = solver.in_saccade();
+  }
+  return out;
+}
+
+// Angular speed (deg/s) of the eye `e` in the head between frames f-1 and f.
+inline double eye_speed(const std::vector<Recorded>& r, int f, int e, double fps) {
+  return std::hypot(r[f].g.eye_yaw[e] - r[f - 1].g.eye_yaw[e],
+                    r[f].g.eye_pitch[e] - r[f - 1].g.eye_pitch[e]) *
+         fps / kDeg;
+}
+
+// Angular speed (deg/s) of the whole head turn between frames f-1 and f.
+inline double head_speed(const std::vector<Recorded>& r, int f, double fps) {
+  return std::hypot(r[f].g.head_yaw - r[f - 1].g.head_yaw,
+                    r[f].g.head_pitch - r[f - 1].g.head_pitch) *
+         fps / kDeg;
+}
+
+// Degrees between eye e's direction and the direction from its centre to `point`.
+inline double gaze_error(const GazeFrame& g, int e, const glm::dvec3& point) {
+  return angle_between(g.eye_dir[e], point - g.eye_centre[e]) / kDeg;
+}
+
+}  // namespace glance::test
