@@ -63,7 +63,8 @@ int run_augment_scene(const Args& args, const GazeParams& params) {
       for (const std::string& in : inputs)
         if (same_file(out, in)) return usage_error("output " + out + " is an input (" + in + ")");
 
-  auto results = augment_scene(*scene, params, options);
+  // The scene was loaded for this run only: its motions are rewritten in place.
+  auto results = augment_scene_in_place(*scene, params, options);
   if (!results) {
     report("augment: " + results.error().str());
     return 2;
@@ -76,14 +77,16 @@ int run_augment_scene(const Args& args, const GazeParams& params) {
     return 1;
   }
   for (size_t c = 0; c < results->size(); ++c) {
-    const SceneCharacterGaze& r = (*results)[c];
-    auto w1 = write_file_atomic(amc_out[c], format_amc(r.motion, scene->characters[c].skeleton));
+    const SceneCharacterTrack& r = (*results)[c];
+    const SceneCharacter& sc = scene->characters[c];
+    auto w1 = write_file_atomic(amc_out[c], format_amc(sc.motion, sc.skeleton));
     if (!w1) {
       report(w1.error().str());
       return 1;
     }
     auto w2 = write_file_atomic(eyes_out[c],
-                                format_eye_csv(r.track, r.motion.frame_numbers, r.target_names));
+                                format_eye_csv(r.track, sc.motion.frame_numbers, r.target_names,
+                                               params.model == GazeModel::natural));
     if (!w2) {
       report(w2.error().str());
       return 1;

@@ -1,6 +1,7 @@
 #include "core/augment/scene_augment.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include "core/gaze/gaze_solver.h"
@@ -15,7 +16,15 @@ struct SceneGaze::Character {
   GazeParams params;
   HeadFrame head;  // the solver may keep a reference: it lives here, at a fixed address
   std::unique_ptr<GazeSolver> solver;
-  EnvironmentTrack targets;  // its own ASF space, scene frames
+  int world = 0;                   // its sampling of the environment in SceneGaze::worlds_
+  std::vector<int> others;         // the characters it can look at, in target order
+  std::vector<std::string> names;  // its targets' names
+  // Its targets at the current frame, in its own ASF space: rows of names.size() objects that
+  // step_character() refills (sized once here, so stepping allocates nothing).
+  std::vector<glm::dvec3> position, velocity;
+  std::vector<double> radius;
+  std::vector<std::uint8_t> present;
+  EnvironmentFrame targets;
   std::vector<double> channels;
   GazeFrame gaze;
 };
@@ -29,7 +38,7 @@ int scene_frame_number(const Motion& m, int s) {
 }
 
 // The eye midpoint of a character's head at every scene frame, in the world, from its captured
-// motion.
+// motion; a clip shorter than the scene holds its last frame.
 std::vector<glm::dvec3> world_head_path(const SceneCharacter& c, const HeadFrame& head,
                                         int frames) {
   std::vector<glm::dvec3> path(static_cast<size_t>(frames));
@@ -49,14 +58,17 @@ std::vector<glm::dvec3> world_head_path(const SceneCharacter& c, const HeadFrame
   return path;
 }
 
-// Velocity of `path` at frame s, `fps` frames per second: central difference inside, one-sided
-// at the ends, zero for a single frame (as sample_environment() measures objects).
-glm::dvec3 path_velocity(const std::vector<glm::dvec3>& path, int s, double fps) {
+// The change of `path` per frame at every frame: a central difference inside, one-sided at the
+// ends, zero for a single frame (sample_environment() measures objects the same way).
+std::vector<glm::dvec3> path_steps(const std::vector<glm::dvec3>& path) {
   const int n = static_cast<int>(path.size());
-  const int a = s > 0 ? s - 1 : s;
-  const int b = s + 1 < n ? s + 1 : s;
-  if (a == b) return glm::dvec3(0.0);
-  return (path[b] - path[a]) * (fps / double(b - a));
+  std::vector<glm::dvec3> steps(path.size(), glm::dvec3(0.0));
+  for (int s = 0; s < n; ++s) {
+    const int a = s > 0 ? s - 1 : s;
+    const int b = s + 1 < n ? s + 1 : s;
+    if (a != b) steps[s] = (path[b] - path[a]) / double(b - a);
+  }
+  return steps;
 }
 
 Error about(const SceneCharacter& c, const std::string& file, const std::string& message) {
@@ -103,58 +115,54 @@ Expected<SceneGaze> SceneGaze::create(const Scene& scene, const std::vector<Gaze
     ch->channels.assign(static_cast<size_t>(sc.motion.channel_count), 0.0);
     g.characters_.push_back(std::move(ch));
   }
-  std::vector<std::vector<glm::dvec3>> heads;
   if (options.character_targets)
-    for (int c = 0; c < count; ++c)
-      heads.push_back(world_head_path(scene.characters[c], g.characters_[c]->head, frames));
+    for (int c = 0; c < count; ++c) {
+      g.head_path_.push_back(world_head_path(scene.characters[c], g.characters_[c]->head, frames));
+      g.head_step_.push_back(path_steps(g.head_path_.back()));
+    }
 
-  const int env_objects = static_cast<int>(scene.environment.objects.size());
-  const int others = options.character_targets ? count - 1 : 0;
+  // The environment sampled at each character's frame numbers and fps, once per distinct pair.
+  std::vector<std::vector<int>> sampled_numbers;
+  std::vector<double> sampled_fps;
   std::vector<int> numbers(static_cast<size_t>(frames));
   for (int c = 0; c < count; ++c) {
     Character& ch = *g.characters_[c];
+    for (int s = 0; s < frames; ++s) numbers[s] = scene_frame_number(ch.source->motion, s);
+    int w = 0;
+    while (w < static_cast<int>(g.worlds_.size()) &&
+           !(sampled_numbers[w] == numbers && sampled_fps[w] == ch.params.fps))
+      ++w;
+    if (w == static_cast<int>(g.worlds_.size())) {
+      g.worlds_.push_back(sample_environment(scene.environment, numbers, ch.params.fps));
+      sampled_numbers.push_back(numbers);
+      sampled_fps.push_back(ch.params.fps);
+    }
+    ch.world = w;
+  }
+
+  for (int c = 0; c < count; ++c) {
+    Character& ch = *g.characters_[c];
     const SceneCharacter& sc = *ch.source;
-    for (int s = 0; s < frames; ++s) numbers[s] = scene_frame_number(sc.motion, s);
-    const EnvironmentTrack world = sample_environment(scene.environment, numbers, ch.params.fps);
-
-    EnvironmentTrack& t = ch.targets;
-    const int no = env_objects + others;
-    t.object_count = no;
-    t.frame_count = frames;
-    t.names = world.names;
-    const size_t cells = static_cast<size_t>(frames) * static_cast<size_t>(no);
-    t.position.assign(cells, glm::dvec3(0.0));
-    t.radius.assign(cells, 0.0);
-    t.velocity.assign(cells, glm::dvec3(0.0));
-    t.present.assign(cells, 0);
-    const ScenePlacement& place = sc.placement;
-    for (int s = 0; s < frames; ++s) {
-      const size_t row = static_cast<size_t>(s) * no;
-      const size_t src = static_cast<size_t>(s) * env_objects;
-      for (int o = 0; o < env_objects; ++o) {
-        t.position[row + o] = place.to_local(world.position[src + o]);
-        t.velocity[row + o] = place.dir_to_local(world.velocity[src + o]);
-        t.radius[row + o] = world.radius[src + o];
-        t.present[row + o] = world.present[src + o];
-      }
-    }
-    if (options.character_targets) {
-      int o = env_objects;
-      for (int other = 0; other < count; ++other) {
-        if (other == c) continue;
-        t.names.push_back(scene.characters[other].name);
-        const double radius = g.characters_[other]->head.length;
-        for (int s = 0; s < frames; ++s) {
-          const size_t at = static_cast<size_t>(s) * no + o;
-          t.position[at] = place.to_local(heads[other][s]);
-          t.velocity[at] = place.dir_to_local(path_velocity(heads[other], s, ch.params.fps));
-          t.radius[at] = radius;
-          t.present[at] = 1;
+    ch.names = g.worlds_[ch.world].names;
+    if (options.character_targets)
+      for (int other = 0; other < count; ++other)
+        if (other != c) {
+          ch.others.push_back(other);
+          ch.names.push_back(scene.characters[other].name);
         }
-        ++o;
-      }
+    const size_t n = ch.names.size();
+    ch.position.assign(n, glm::dvec3(0.0));
+    ch.velocity.assign(n, glm::dvec3(0.0));
+    ch.radius.assign(n, 0.0);
+    ch.present.assign(n, 0);
+    // Character targets never change size or presence: set once.
+    const size_t first = n - ch.others.size();
+    for (size_t i = 0; i < ch.others.size(); ++i) {
+      ch.radius[first + i] = g.characters_[ch.others[i]]->head.length;
+      ch.present[first + i] = 1;
     }
-
+    ch.targets = {static_cast<int>(n), ch.position.data(), ch.radius.data(), ch.velocity.data(),
+                  ch.present.data()};
     auto solver = make_gaze_solver(sc.skeleton, ch.head, ch.params, sc.motion.angle_scale());
     if (!solver) return about(sc, scene.file, solver.error().str());
     ch.solver = std::move(*solver);
@@ -172,8 +180,24 @@ void SceneGaze::reset() {
 
 void SceneGaze::step_character(int c, int frame, double* channels, GazeFrame& out) {
   Character& ch = *characters_[c];
-  ch.solver->step(channels, ch.targets.frame(frame), out);
   const ScenePlacement& place = ch.source->placement;
+  // The character's targets at this frame, moved into its own space.
+  const EnvironmentFrame world = worlds_[ch.world].frame(frame);
+  for (int o = 0; o < world.count; ++o) {
+    ch.position[o] = place.to_local(world.position[o]);
+    ch.velocity[o] = place.dir_to_local(world.velocity[o]);
+    ch.radius[o] = world.radius[o];
+    ch.present[o] = world.present[o];
+  }
+  const double fps = ch.params.fps;
+  for (size_t i = 0; i < ch.others.size(); ++i) {
+    const int other = ch.others[i];
+    const size_t at = static_cast<size_t>(world.count) + i;
+    ch.position[at] = place.to_local(head_path_[other][frame]);
+    ch.velocity[at] = place.dir_to_local(head_step_[other][frame] * fps);
+  }
+
+  ch.solver->step(channels, ch.targets, out);
   out.fix = place.to_world(out.fix);
   for (int e = 0; e < 2; ++e) {
     out.eye_centre[e] = place.to_world(out.eye_centre[e]);
@@ -193,12 +217,27 @@ void SceneGaze::step(int frame) {
 
 const GazeFrame& SceneGaze::gaze(int c) const { return characters_[c]->gaze; }
 const double* SceneGaze::channels(int c) const { return characters_[c]->channels.data(); }
-const EnvironmentTrack& SceneGaze::targets(int c) const { return characters_[c]->targets; }
+const EnvironmentFrame& SceneGaze::targets(int c) const { return characters_[c]->targets; }
 const std::vector<std::string>& SceneGaze::target_names(int c) const {
-  return characters_[c]->targets.names;
+  return characters_[c]->names;
 }
 const HeadFrame& SceneGaze::head(int c) const { return characters_[c]->head; }
 const GazeParams& SceneGaze::params(int c) const { return characters_[c]->params; }
+
+namespace {
+
+// Steps character c of `g` through every frame of `motion` (its clip, rewritten in place).
+void run_character(SceneGaze& g, int c, Motion& motion, GazeTrack& track) {
+  const int n = motion.frame_count();
+  track.resize(n);
+  GazeFrame frame;
+  for (int f = 0; f < n; ++f) {
+    g.step_character(c, f, motion.frame(f), frame);
+    track.set(f, frame);
+  }
+}
+
+}  // namespace
 
 Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene,
                                                         const GazeParams& params,
@@ -211,22 +250,34 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene,
                                                         const SceneGazeOptions& options) {
   auto gaze = SceneGaze::create(scene, params, options);
   if (!gaze) return gaze.error();
-  SceneGaze& g = *gaze;
-  g.reset();
+  gaze->reset();
   std::vector<SceneCharacterGaze> out(scene.characters.size());
-  GazeFrame frame;
-  for (int c = 0; c < g.character_count(); ++c) {
-    const SceneCharacter& sc = scene.characters[c];
+  for (int c = 0; c < gaze->character_count(); ++c) {
     SceneCharacterGaze& r = out[c];
-    r.name = sc.name;
-    r.motion = sc.motion;
-    r.target_names = g.target_names(c);
-    const int n = r.motion.frame_count();
-    r.track.resize(n);
-    for (int f = 0; f < n; ++f) {
-      g.step_character(c, f, r.motion.frame(f), frame);
-      r.track.set(f, frame);
-    }
+    r.name = scene.characters[c].name;
+    r.motion = scene.characters[c].motion;
+    r.target_names = gaze->target_names(c);
+    run_character(*gaze, c, r.motion, r.track);
+  }
+  return out;
+}
+
+Expected<std::vector<SceneCharacterTrack>> augment_scene_in_place(Scene& scene,
+                                                                  const GazeParams& params,
+                                                                  const SceneGazeOptions& options) {
+  return augment_scene_in_place(scene, std::vector<GazeParams>(scene.characters.size(), params),
+                                options);
+}
+
+Expected<std::vector<SceneCharacterTrack>> augment_scene_in_place(
+    Scene& scene, const std::vector<GazeParams>& params, const SceneGazeOptions& options) {
+  auto gaze = SceneGaze::create(scene, params, options);
+  if (!gaze) return gaze.error();
+  gaze->reset();
+  std::vector<SceneCharacterTrack> out(scene.characters.size());
+  for (int c = 0; c < gaze->character_count(); ++c) {
+    out[c].target_names = gaze->target_names(c);
+    run_character(*gaze, c, scene.characters[c].motion, out[c].track);
   }
   return out;
 }

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/gaze/gaze_frame.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/gaze_track.h"
@@ -83,8 +85,9 @@ class SceneGaze {
   const GazeFrame& gaze(int c) const;
   // Character c's channel values after the last step() (its ASF space; head rewritten).
   const double* channels(int c) const;
-  // Character c's targets, in its own ASF space: frame_count() frames, objects as listed above.
-  const EnvironmentTrack& targets(int c) const;
+  // Character c's targets as its model saw them at the last step (or step_character()), in
+  // its own ASF space, objects as listed above.
+  const EnvironmentFrame& targets(int c) const;
   // The names of character c's targets (indexed by GazeFrame::target).
   const std::vector<std::string>& target_names(int c) const;
   // Character c's head frame and parameters.
@@ -98,12 +101,24 @@ class SceneGaze {
   const Scene* scene_ = nullptr;
   int frame_count_ = 0;
   std::vector<std::unique_ptr<Character>> characters_;
+  // The environment in the world, sampled once per distinct (frame numbers, fps) of the
+  // characters (usually once for the whole scene): frame_count() frames.
+  std::vector<EnvironmentTrack> worlds_;
+  // Per character (when character_targets): its eye midpoint in the world at every scene
+  // frame, and the path's change per frame (central difference; times fps gives a velocity).
+  std::vector<std::vector<glm::dvec3>> head_path_, head_step_;
 };
 
 // One character's result of augment_scene().
 struct SceneCharacterGaze {
   std::string name;                       // the character's name
   Motion motion;                          // its clip, head channels rewritten (AMC-writable)
+  GazeTrack track;                        // one entry per clip frame, world coordinates
+  std::vector<std::string> target_names;  // names of GazeTrack::target (format_eye_csv)
+};
+
+// One character's result of augment_scene_in_place(): the gaze without a copy of the motion.
+struct SceneCharacterTrack {
   GazeTrack track;                        // one entry per clip frame, world coordinates
   std::vector<std::string> target_names;  // names of GazeTrack::target (format_eye_csv)
 };
@@ -118,5 +133,15 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene,
 Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene,
                                                         const GazeParams& params,
                                                         const SceneGazeOptions& options = {});
+
+// Batch, rewriting each character's motion in `scene` instead of copying it (no allocation
+// beyond SceneGaze::create() and the tracks: the fast form for glance-cli and benchmarks).
+// Character targets still come from the captured motions, read before any is rewritten. Fails
+// as SceneGaze::create() does, with `scene` unchanged.
+Expected<std::vector<SceneCharacterTrack>> augment_scene_in_place(
+    Scene& scene, const std::vector<GazeParams>& params, const SceneGazeOptions& options = {});
+// The same parameters for every character.
+Expected<std::vector<SceneCharacterTrack>> augment_scene_in_place(
+    Scene& scene, const GazeParams& params, const SceneGazeOptions& options = {});
 
 }  // namespace glance

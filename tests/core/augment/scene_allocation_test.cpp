@@ -1,0 +1,56 @@
+// SceneGaze::step() allocates nothing: every call to malloc is counted while all sixteen
+// characters of the street scene step through the clip. (The executable's operator new is
+// already replaced by gaze_allocation_test.cpp and forwards to malloc, so this file counts
+// malloc itself, forwarding to glibc's __libc_malloc; not under AddressSanitizer, which owns
+// malloc then.)
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstddef>
+
+#include "core/augment/scene_augment.h"
+#include "core/io/scene_reader.h"
+#include "tests/core/augment/scene_test_support.h"
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define GLANCE_COUNT_MALLOC 1
+namespace {
+std::atomic<long> g_mallocs{0};
+}
+extern "C" void* __libc_malloc(std::size_t n);
+extern "C" void* malloc(std::size_t n) noexcept {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+#endif
+
+namespace glance {
+namespace {
+
+TEST(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
+#ifndef GLANCE_COUNT_MALLOC
+  GTEST_SKIP() << "malloc cannot be counted in this build (AddressSanitizer or not glibc)";
+#else
+  auto scene = load_scene_file(test::demo_dir() + "/street.scene");
+  ASSERT_TRUE(scene) << scene.error().str();
+  auto gaze = SceneGaze::create(*scene, GazeParams{});
+  ASSERT_TRUE(gaze) << gaze.error().str();
+  const long created = g_mallocs.load();
+  EXPECT_GT(created, 0);  // the counter counts: loading and creating did allocate
+  int fixated = 0;
+  const long before = g_mallocs.load();
+  gaze->reset();
+  for (int f = 0; f < gaze->frame_count(); ++f) {
+    gaze->step(f);
+    for (int c = 0; c < gaze->character_count(); ++c)
+      fixated += gaze->gaze(c).state == GazeState::fixated;
+  }
+  const long after = g_mallocs.load();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_GT(fixated, 1000);  // the loop did real work
+#endif
+}
+
+}  // namespace
+}  // namespace glance
