@@ -28,13 +28,17 @@ extern "C" void* malloc(std::size_t n) noexcept {
 namespace glance {
 namespace {
 
-TEST(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
+class SceneAllocation : public ::testing::TestWithParam<GazeModel> {};
+
+TEST_P(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
 #ifndef GLANCE_COUNT_MALLOC
   GTEST_SKIP() << "malloc cannot be counted in this build (AddressSanitizer or not glibc)";
 #else
   auto scene = load_scene_file(test::demo_dir() + "/street.scene");
   ASSERT_TRUE(scene) << scene.error().str();
-  auto gaze = SceneGaze::create(*scene, GazeParams{});
+  GazeParams params;
+  params.model = GetParam();
+  auto gaze = SceneGaze::create(*scene, params);
   ASSERT_TRUE(gaze) << gaze.error().str();
   const long created = g_mallocs.load();
   EXPECT_GT(created, 0);  // the counter counts: loading and creating did allocate
@@ -51,6 +55,9 @@ TEST(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
   EXPECT_GT(fixated, 1000);  // the loop did real work
 #endif
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, SceneAllocation,
+                         ::testing::Values(GazeModel::thesis, GazeModel::natural));
 
 }  // namespace
 }  // namespace glance

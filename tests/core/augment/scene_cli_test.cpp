@@ -115,6 +115,42 @@ TEST_F(SceneCli, SameInputsSameBytesAndTheSwitchTurnsCharacterTargetsOff) {
   EXPECT_EQ(character_rows_off, 0);
 }
 
+TEST_F(SceneCli, NaturalModelChangesOnlyTheNeckChainAndAddsTheBlinkColumn) {
+  const std::string scene_path = test::demo_dir() + "/street.scene";
+  const std::string args = "--scene " + scene_path + " --model natural --out-dir ";
+  ASSERT_EQ(run(args + path("a")), 0) << err_;
+  ASSERT_EQ(run(args + path("b")), 0) << err_;
+  auto scene = load_scene_file(scene_path);
+  ASSERT_TRUE(scene);
+  GazeParams p;
+  p.model = GazeModel::natural;
+  auto want = augment_scene(*scene, p);
+  ASSERT_TRUE(want) << want.error().str();
+  for (size_t c = 0; c < scene->characters.size(); ++c) {
+    const SceneCharacter& sc = scene->characters[c];
+    const std::string amc = read_file(path("a/" + sc.name + ".amc")).value();
+    const std::string csv = read_file(path("a/" + sc.name + "-eyes.csv")).value();
+    EXPECT_EQ(amc, read_file(path("b/" + sc.name + ".amc")).value()) << sc.name;
+    EXPECT_EQ(csv, read_file(path("b/" + sc.name + "-eyes.csv")).value()) << sc.name;
+    EXPECT_EQ(amc, format_amc((*want)[c].motion, sc.skeleton));
+    EXPECT_EQ(csv, format_eye_csv((*want)[c].track, (*want)[c].motion.frame_numbers,
+                                  (*want)[c].target_names, true));
+    const auto got = test::split_lines(amc);
+    const auto in = test::split_lines(read_file(sc.amc_path).value());
+    ASSERT_EQ(got.size(), in.size());
+    int changed = 0;
+    for (size_t i = 0; i < in.size(); ++i) {
+      if (got[i] == in[i]) continue;
+      ++changed;
+      ASSERT_TRUE(test::is_bone_line(in[i], "head") || test::is_bone_line(in[i], "upperneck") ||
+                  test::is_bone_line(in[i], "lowerneck"))
+          << sc.name << " line " << i + 1 << ": " << in[i];
+    }
+    EXPECT_GT(changed, 0) << sc.name;
+    EXPECT_EQ(test::split_lines(csv).at(0), std::string(kEyeCsvHeader) + ",blink");
+  }
+}
+
 TEST_F(SceneCli, MisuseAndBadInputExitTwoWithoutWriting) {
   const std::string demo = test::demo_dir();
   const std::string scene = demo + "/rolling-spheres.scene";
