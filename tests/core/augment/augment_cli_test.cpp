@@ -180,7 +180,6 @@ TEST_F(AugmentCli, BadUsageExitsTwo) {
       {c + " --fov-h 200", "--fov-h"},
       {c + " --fps 0", "--fps"},
       {c + " --model foo", "unknown model 'foo'"},
-      {c + " --model natural", "not implemented"},
       {c + " --env " + path("missing.environment"), "missing.environment"},
       {c + " stray", "unexpected argument"},
   };

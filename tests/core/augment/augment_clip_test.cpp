@@ -178,12 +178,6 @@ TEST(Augment, RejectsMismatchedEnvironmentAndBadParameters) {
   auto e = augment_motion(*skeleton, empty_environment_track(motion->frame_count()), bad, *motion);
   ASSERT_FALSE(e);
   EXPECT_NE(e.error().message.find("--k"), std::string::npos);
-  GazeParams natural;
-  natural.model = GazeModel::natural;
-  auto n =
-      augment_motion(*skeleton, empty_environment_track(motion->frame_count()), natural, *motion);
-  ASSERT_FALSE(n);
-  EXPECT_NE(n.error().message.find("natural"), std::string::npos);
 }
 
 }  // namespace
