@@ -70,7 +70,7 @@ const NaturalParamInfo kTable[] = {
 
 std::string format_range(const NaturalParamInfo& row) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "--%s must lie in [%g, %g]%s", row.flag, row.min, row.max,
+  std::snprintf(buf, sizeof buf, "--%s must lie in [%.10g, %.10g]%s", row.flag, row.min, row.max,
                 row.integer ? " and be a whole number" : "");
   return buf;
 }
@@ -94,8 +94,8 @@ std::string natural_params_help() {
   for (const NaturalParamInfo& row : kTable) {
     char def[32];
     std::snprintf(def, sizeof def, "%g", row.default_value);
-    std::snprintf(buf, sizeof buf, "  --%-24s %-8s %s (%s%s%g..%g)\n", row.flag, def, row.label,
-                  row.unit, row.unit[0] ? ", " : "", row.min, row.max);
+    std::snprintf(buf, sizeof buf, "  --%-24s %-8s %s (%s%s%.10g..%.10g)\n", row.flag, def,
+                  row.label, row.unit, row.unit[0] ? ", " : "", row.min, row.max);
     out += buf;
   }
   return out;

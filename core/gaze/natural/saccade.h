@@ -15,9 +15,10 @@ double main_sequence_peak_velocity(const NaturalParams& p, double amplitude_deg)
 // One planned saccade. Its progress follows the velocity profile v(tau) ~ tau (1 - tau)^b on
 // tau in [0, 1], whose peak lies at tau = 1 / (1 + b) (at most 0.4: peak early) and equals
 // k(b) = (b + 2) (b / (b + 1))^b times the mean velocity (1.627 at b = 1.5, 2.05 at b = 3). b
-// is chosen in [1.5, 3] so that the peak is Vp with duration D; where even b = 1.5 would peak
-// above Vp (amplitudes above ~17 degrees with the defaults) the duration is stretched to
-// k(1.5) A / Vp instead (+2% at 20 degrees, +9% at 30), so the peak never exceeds Vp.
+// is chosen in [1.5, 3] so that the peak is Vp with duration D (with the defaults: amplitudes
+// from about 3.3 to 17 degrees); where even b = 1.5 would peak above Vp the duration is
+// stretched to k(1.5) A / Vp instead (+4% at 1 degree, +2% at 20, +9% at 30), so the peak is
+// Vp and never exceeds it.
 struct SaccadePlan {
   double amplitude = 0.0;      // degrees
   double duration = 0.0;       // seconds (0: no saccade)
