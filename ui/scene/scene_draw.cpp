@@ -28,11 +28,17 @@ double nice_spacing(double height) {
   return p * (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : 5.0);
 }
 
+// Bones and joints of `pose`; with `skip_same`, only those that differ from it (a ghost
+// coinciding with the drawn body would only tint it).
 void append_skeleton(const Skeleton& skeleton, const Pose& pose, const DrawScale& s,
                      const glm::vec4& bone_color, const glm::vec4& joint_color,
-                     const glm::dvec3& offset, render::DrawList& out) {
+                     const glm::dvec3& offset, const Pose* skip_same, render::DrawList& out) {
   const int n = skeleton.bone_count();
+  const double same = 1e-6 * s.height;
   for (int b = 0; b < n; ++b) {
+    if (skip_same && glm::distance(pose.start[b], skip_same->start[b]) <= same &&
+        glm::distance(pose.end[b], skip_same->end[b]) <= same)
+      continue;
     const glm::dvec3 a = pose.start[b] + offset;
     const glm::dvec3 e = pose.end[b] + offset;
     if (b != 0 && skeleton.length(b) > 0.0)
@@ -101,9 +107,10 @@ void append_frame(const Scene& scene, const FrameView& view, const DrawScale& sc
   if (scene.has_skeleton) {
     if (layers.ghost)
       append_skeleton(scene.skeleton, view.original_pose, scale, colors::ghost, colors::ghost,
-                      offset, out);
+                      offset, layers.skeleton ? &view.pose : nullptr, out);
     if (layers.skeleton)
-      append_skeleton(scene.skeleton, view.pose, scale, colors::bone, colors::joint, offset, out);
+      append_skeleton(scene.skeleton, view.pose, scale, colors::bone, colors::joint, offset,
+                      nullptr, out);
   }
   if (layers.objects) {
     for (const ObjectView& o : view.objects) {

@@ -14,7 +14,7 @@ namespace glance::scene {
 // Which layers are drawn; each one is a View menu toggle.
 struct Layers {
   bool skeleton = true;
-  bool ghost = false;  // the original, unmodified motion
+  bool ghost = false;  // the original motion, where it differs from the drawn one
   bool head_axes = true;
   bool eyes = true;
   bool gaze_rays = true;

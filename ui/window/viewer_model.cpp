@@ -285,10 +285,13 @@ std::string ViewerModel::status() const {
   std::string s(buf, static_cast<size_t>(std::max(len, 0)));
   if (!views_[0].gaze.valid) {
     s += "   gaze: -";
-  } else if (views_[0].gaze.fixated) {
-    s += "   gaze: fixated on " + views_[0].gaze.target_name;
   } else {
-    s += "   gaze: idle";
+    const scene::GazeView& g = views_[0].gaze;
+    s += g.fixated ? "   gaze: fixated on " + g.target_name : std::string("   gaze: idle");
+    char head[64];
+    std::snprintf(head, sizeof head, "   head %+.1f\xc2\xb0 yaw %+.1f\xc2\xb0 pitch",
+                  g.head_yaw_deg, g.head_pitch_deg);
+    s += head;
   }
   return s;
 }

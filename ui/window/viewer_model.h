@@ -102,7 +102,8 @@ class ViewerModel {
 
   // "Glance — walk.amc", or "Glance" with no motion loaded.
   std::string title() const;
-  // "Frame 12 / 240 · 0.092 s · 60 fps · fixated: ball".
+  // "Frame 12 / 240   0.092 s   playing 60 fps   gaze: fixated on ball   head +3.1° yaw
+  // -0.4° pitch" (the turn the gaze added to the head this frame).
   std::string status() const;
 
   Dialogs& dialogs() { return dialogs_; }

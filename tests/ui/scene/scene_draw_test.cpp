@@ -103,13 +103,33 @@ TEST_F(SceneDraw, EachLayerToggleRemovesExactlyItsPrimitives) {
   build(all);
   const size_t bones = list.bones.size(), spheres = list.spheres.size(), lines = list.lines.size(),
                eyes = list.eyes.size();
-  EXPECT_EQ(bones, 2u * static_cast<size_t>(bones_with_length()));  // modified + ghost
+  // The ghost shows the captured pose only where the gaze moved a bone: the head (and any
+  // bone below it), never the body below the neck.
+  size_t moved = 0, moved_with_length = 0;
+  const double same = 1e-6 * scale.height;
+  for (int b = 0; b < scene.skeleton.bone_count(); ++b) {
+    const bool differs = glm::distance(view.pose.start[b], view.original_pose.start[b]) > same ||
+                         glm::distance(view.pose.end[b], view.original_pose.end[b]) > same;
+    moved += differs;
+    moved_with_length += differs && b != 0 && scene.skeleton.length(b) > 0.0;
+  }
+  EXPECT_GE(moved, 1u);
+  EXPECT_LT(moved, 6u);
+  EXPECT_EQ(bones, static_cast<size_t>(bones_with_length()) + moved_with_length);
+  EXPECT_EQ(count_color(list.spheres, colors::ghost), static_cast<int>(moved));
 
   Layers l = all;
   l.ghost = false;
   build(l);
-  EXPECT_EQ(list.bones.size(), bones / 2);
-  EXPECT_EQ(list.spheres.size(), spheres - static_cast<size_t>(scene.skeleton.bone_count()));
+  EXPECT_EQ(list.bones.size(), bones - moved_with_length);
+  EXPECT_EQ(list.spheres.size(), spheres - moved);
+
+  // Without the skeleton layer the ghost is the whole captured body.
+  l = all;
+  l.skeleton = false;
+  build(l);
+  EXPECT_EQ(list.bones.size(), static_cast<size_t>(bones_with_length()));
+  EXPECT_EQ(count_color(list.spheres, colors::ghost), scene.skeleton.bone_count());
 
   l = all;
   l.gaze_rays = false;

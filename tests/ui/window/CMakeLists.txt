@@ -34,5 +34,11 @@ if(TARGET glance_ui)
                        $<TARGET_FILE:glance>)
       set_tests_properties(glance_window_xdotool PROPERTIES TIMEOUT 120)
     endif()
+    # The benchmark mode end to end (16 copies, gaze every frame): it must draw every frame
+    # and report a rate; the rate itself depends on the machine, README has the figures.
+    add_test(NAME glance_benchmark_smoke
+             COMMAND ${GLANCE_WITH_DISPLAY} $<TARGET_FILE:glance> --benchmark-frames 20 --copies 16)
+    set_tests_properties(glance_benchmark_smoke PROPERTIES TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "benchmark: 20 frames, 16 copies, 1280x720, .*frames/s")
   endif()
 endif()

@@ -190,7 +190,9 @@ TEST_F(Window, ViewMenuTogglesLayers) {
   const size_t bones = drawn().bones.size();
   ASSERT_TRUE(win->pick("View/Ghost of original motion"));
   EXPECT_TRUE(model.layers.ghost);
-  EXPECT_EQ(drawn().bones.size(), 2 * bones);
+  // The ghost: the captured head where the gaze turned it.
+  EXPECT_GT(drawn().bones.size(), bones);
+  EXPECT_LT(drawn().bones.size(), bones + 5);
   ASSERT_TRUE(win->pick("View/Grid"));
   EXPECT_FALSE(drawn().show_grid);
   EXPECT_FALSE(win->pick("View/No such layer"));
