@@ -47,8 +47,9 @@ struct SceneGazeOptions {
 // The per-frame form, for the viewer: one solver per character, stepped frame by frame.
 class SceneGaze {
  public:
-  // Builds every character's head frame, solver, target track (all the allocation happens
-  // here) with `params[c]` for character c. Keeps references into `scene`, which must outlive
+  // Builds, with `params[c]` for character c, every character's head frame, solver and target
+  // buffers, the environment sampled in the world and every head's world path (all the
+  // allocation happens here). Keeps references into `scene`, which must outlive
   // the SceneGaze and keep its characters in place. Fails, naming the character, when the
   // parameter count is not the character count, a character's parameters are invalid, its model
   // is not implemented, its head frame cannot be derived, or its clip has no frames.
@@ -72,8 +73,9 @@ class SceneGaze {
   // then be stepped in order).
   void reset();
   // Steps every character at scene frame `frame` (0 <= frame < frame_count()): copies its
-  // captured channels of clip_frame(c, frame) into channels(c), lets its model rewrite the head
-  // there, and fills gaze(c) in world coordinates. Allocates nothing.
+  // channels of clip_frame(c, frame) from the scene's motion into channels(c), lets its model
+  // rewrite the head there (the neck chain too, natural model), and fills gaze(c) in world
+  // coordinates. Allocates nothing.
   void step(int frame);
   // Steps character c alone at scene frame `frame` on `channels`, which the caller filled with
   // its captured values of clip_frame(c, frame); `out` in world coordinates. Characters are
@@ -83,7 +85,7 @@ class SceneGaze {
 
   // Character c's result of the last step(): world coordinates.
   const GazeFrame& gaze(int c) const;
-  // Character c's channel values after the last step() (its ASF space; head rewritten).
+  // Character c's channel values after the last step() (its ASF space; gaze applied).
   const double* channels(int c) const;
   // Character c's targets as its model saw them at the last step (or step_character()), in
   // its own ASF space, objects as listed above.
@@ -112,7 +114,7 @@ class SceneGaze {
 // One character's result of augment_scene().
 struct SceneCharacterGaze {
   std::string name;                       // the character's name
-  Motion motion;                          // its clip, head channels rewritten (AMC-writable)
+  Motion motion;                          // its clip with the gaze applied (AMC-writable)
   GazeTrack track;                        // one entry per clip frame, world coordinates
   std::vector<std::string> target_names;  // names of GazeTrack::target (format_eye_csv)
 };

@@ -287,6 +287,17 @@ TEST(SceneAugment, SameInputsSameResults) {
     EXPECT_EQ((*a)[c].motion.values, (*b)[c].motion.values);
     EXPECT_EQ((*a)[c].track.eye_dir[0], (*b)[c].track.eye_dir[0]);
   }
+  // The in-place batch writes the same into the scene's own motions.
+  Scene copy = *scene;
+  auto in_place = augment_scene_in_place(copy, GazeParams{});
+  ASSERT_TRUE(in_place) << in_place.error().str();
+  for (size_t c = 0; c < a->size(); ++c) {
+    EXPECT_EQ(copy.characters[c].motion.values, (*a)[c].motion.values);
+    EXPECT_NE(copy.characters[c].motion.values, scene->characters[c].motion.values);
+    EXPECT_EQ((*in_place)[c].track.target, (*a)[c].track.target);
+    EXPECT_EQ((*in_place)[c].track.fix, (*a)[c].track.fix);
+    EXPECT_EQ((*in_place)[c].target_names, (*a)[c].target_names);
+  }
 }
 
 }  // namespace
