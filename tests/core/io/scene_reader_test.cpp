@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <random>
 #include <string>
 
 #include "core/io/file_io.h"
@@ -106,6 +107,32 @@ TEST(SceneReader, EveryMalformedLineNamesFileLineAndWhatWasExpected) {
   EXPECT_EQ(parse_error(""),
             "dir/t.scene: no character lines (expected 'character <name> <asf> <amc> <x> <y> "
             "<z> <heading_deg>')");
+}
+
+TEST(SceneReader, GarbageNeverCrashesAndErrorsNameALine) {
+  // Random lines built from the format's own words and bytes: each either parses or fails
+  // with a line inside the text.
+  std::mt19937 rng(5);
+  const char* words[] = {"character", "environment", "a",  "b.asf", "c.amc", "1", "-2.5", "1e400",
+                         "nan",       "#",           "\t", "x",     "..",    "",  "\r",   "\xff"};
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string text;
+    const int lines = 1 + static_cast<int>(rng() % 4);
+    for (int l = 0; l < lines; ++l) {
+      const int n = static_cast<int>(rng() % 10);
+      for (int w = 0; w < n; ++w) text += std::string(words[rng() % 16]) + " ";
+      text += "\n";
+    }
+    auto d = parse_scene(text, "g.scene");
+    if (d) {
+      EXPECT_FALSE(d->characters.empty());
+      continue;
+    }
+    EXPECT_EQ(d.error().file, "g.scene");
+    EXPECT_GE(d.error().line, 0);
+    EXPECT_LE(d.error().line, lines);
+    EXPECT_FALSE(d.error().message.empty());
+  }
 }
 
 TEST(SceneLoader, DemoRollingSpheresLoadsFiveCharacters) {
