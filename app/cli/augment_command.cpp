@@ -46,7 +46,7 @@ const char* kHelp =
     "\n"
     "Scenes (issue 5): glance-cli augment --scene S.scene --out-dir D [options]\n"
     "  runs the model for every character of the scene, with the options above, and writes\n"
-    "  D/<character>.amc (the character's clip, head lines changed) and D/<character>-eyes.csv\n"
+    "  D/<character>.amc (the character's clip, gaze applied) and D/<character>-eyes.csv\n"
     "  (the eye CSV; positions in the scene's world coordinates); D is created if missing.\n"
     "  Other characters' heads are attention targets, named after them in the target column.\n"
     "  --no-character-targets   only the environment's objects are targets\n"
