@@ -14,6 +14,8 @@ void FrameEvaluator::prepare(const Scene& scene, const GazeParams& params) {
   gaze_error_.clear();
   last_frame_ = -2;
   channels_.assign(static_cast<size_t>(std::max(scene.motion.channel_count, 0)), 0.0);
+  replay_ = channels_;
+  stateful_ = params.model != GazeModel::thesis;  // the thesis model keeps nothing between frames
   if (!scene.has_skeleton) {
     gaze_error_ = "no skeleton";
     return;
@@ -60,10 +62,22 @@ void FrameEvaluator::evaluate(const Scene& scene, int frame, FrameView& out) {
   const bool have_track = frame < scene.track.frame_count;
   const EnvironmentFrame env = have_track ? scene.track.frame(frame) : EnvironmentFrame{};
   if (solver_) {
-    // Stateful models (saccades, head lag) run in frame order; a jump starts them afresh.
-    if (frame != last_frame_ + 1) solver_->reset();
-    last_frame_ = frame;
     GazeFrame gf;
+    if (frame != last_frame_ + 1) {
+      // A jump. Stateful models (saccades, head lag) depend on every earlier frame: replay
+      // them from frame 0, as augment does, so the viewer shows exactly what it exports.
+      solver_->reset();
+      if (stateful_) {
+        for (int f = 0; f < frame; ++f) {
+          const double* v = scene.motion.frame(f);
+          std::copy(v, v + scene.motion.channel_count, replay_.begin());
+          solver_->step(replay_.data(),
+                        f < scene.track.frame_count ? scene.track.frame(f) : EnvironmentFrame{},
+                        gf);
+        }
+      }
+    }
+    last_frame_ = frame;
     solver_->step(channels_.data(), env, gf);
     g.valid = true;
     g.fixated = gf.state == GazeState::fixated;

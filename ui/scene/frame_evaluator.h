@@ -28,7 +28,9 @@ class FrameEvaluator {
   // gaze_error() then says why.
   void prepare(const Scene& scene, const GazeParams& params);
   // Evaluates clip frame `frame` (0-based, clamped) into `out`, whose buffers are reused:
-  // allocates nothing once `out` has been filled once for this scene.
+  // allocates nothing once `out` has been filled once for this scene. Frames in order cost
+  // one model step each; after a jump a stateful model is replayed from frame 0, so every
+  // frame shows what augment_motion() computes for it.
   void evaluate(const Scene& scene, int frame, FrameView& out);
 
   // Why there is no gaze ("" when the model runs).
@@ -39,7 +41,9 @@ class FrameEvaluator {
   std::unique_ptr<GazeSolver> solver_;
   std::string gaze_error_;
   int last_frame_ = -2;           // for stateful models: reset on any jump
+  bool stateful_ = false;         // the model carries state between frames
   std::vector<double> channels_;  // the modified frame
+  std::vector<double> replay_;    // scratch frame for replays
 };
 
 }  // namespace glance::scene

@@ -20,8 +20,14 @@ bool file_exists(const std::string& path) {
 
 }  // namespace
 
-ViewerModel::ViewerModel(Dialogs dialogs) : dialogs_(std::move(dialogs)) {
-  evaluator_.prepare(scene_, params_);
+ViewerModel::ViewerModel(Dialogs dialogs) : dialogs_(std::move(dialogs)) { prepare_evaluators(); }
+
+void ViewerModel::prepare_evaluators() {
+  evaluators_.resize(views_.size());
+  for (auto& e : evaluators_) {
+    if (!e) e = std::make_unique<scene::FrameEvaluator>();
+    e->prepare(scene_, params_);
+  }
 }
 
 bool ViewerModel::open(const std::string& path) { return open_files({path}); }
@@ -59,7 +65,7 @@ bool ViewerModel::adopt(Expected<scene::Scene> loaded) {
   }
   const bool first_motion = !scene_.has_motion && loaded->has_motion;
   scene_ = std::move(loaded.value());
-  evaluator_.prepare(scene_, params_);
+  prepare_evaluators();
   scale_ = scene::draw_scale(scene_);
   for (scene::FrameView& v : views_) v = scene::FrameView{};
   frame_ = std::clamp(frame_, 0, std::max(frame_count() - 1, 0));
@@ -78,7 +84,7 @@ bool ViewerModel::set_params(const GazeParams& params) {
   const bool fps_changed = params.fps != params_.fps;
   params_ = params;
   if (fps_changed) scene::resample_environment(scene_, params_.fps);
-  evaluator_.prepare(scene_, params_);
+  prepare_evaluators();
   dirty_ = dirty_ || scene_.has_motion;  // nothing to export yet: nothing unexported
   stale_ = true;
   return true;
@@ -172,7 +178,7 @@ const scene::FrameView& ViewerModel::view() {
   if (stale_) {
     const int n = std::max(frame_count(), 1);
     for (size_t c = 0; c < views_.size(); ++c)
-      evaluator_.evaluate(scene_, (frame_ + static_cast<int>(c) * 37) % n, views_[c]);
+      evaluators_[c]->evaluate(scene_, (frame_ + static_cast<int>(c) * 37) % n, views_[c]);
     stale_ = false;
   }
   return views_[0];
@@ -180,6 +186,7 @@ const scene::FrameView& ViewerModel::view() {
 
 void ViewerModel::set_copies(int n) {
   views_.resize(static_cast<size_t>(std::clamp(n, 1, 1024)));
+  prepare_evaluators();
   stale_ = true;
 }
 

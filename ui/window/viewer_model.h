@@ -3,6 +3,7 @@
 // frame, playback, camera and layer toggles, and whether the parameters changed since the
 // last export. Widgets only call these methods and ask for a redraw; tests drive it alone.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,9 @@ class ViewerModel {
 
   Dialogs dialogs_;
   scene::Scene scene_;
-  scene::FrameEvaluator evaluator_;
+  // One evaluator per copy, so each steps its own frames in order (stateful models).
+  std::vector<std::unique_ptr<scene::FrameEvaluator>> evaluators_;
+  void prepare_evaluators();
   std::vector<scene::FrameView> views_ = std::vector<scene::FrameView>(1);
   scene::DrawScale scale_;
   GazeParams params_;

@@ -246,6 +246,25 @@ TEST_F(SceneDraw, EvaluatorMatchesAugmentFrameForFrame) {
   EXPECT_GT(fixated, 0);
 }
 
+TEST_F(SceneDraw, StatefulModelShowsWhatAugmentComputesAfterAJump) {
+  // The natural model carries saccades and head motion between frames: jumping to a frame
+  // must still show augment's result for it (the evaluator replays from frame 0).
+  params.model = GazeModel::natural;
+  evaluator.prepare(scene, params);
+  ASSERT_EQ(evaluator.gaze_error(), "");
+  Motion modified = scene.motion;
+  auto track = augment_motion(scene.skeleton, scene.track, params, modified);
+  ASSERT_TRUE(track) << track.error().str();
+  for (int f : {300, 301, 302, 120, 599, 0, 1}) {  // jumps, steps in order, backwards
+    evaluator.evaluate(scene, f, view);
+    const GazeFrame g = track->get(f);
+    EXPECT_EQ(view.gaze.fixated, g.state == GazeState::fixated) << f;
+    EXPECT_EQ(view.gaze.fixation, g.fix) << f;
+    EXPECT_EQ(view.gaze.eye_dir[0], g.eye_dir[0]) << f;
+    EXPECT_EQ(view.gaze.head_yaw_deg, glm::degrees(g.head_yaw)) << f;
+  }
+}
+
 TEST_F(SceneDraw, EyesLookAtTheFixationPointWhenNotClamped) {
   params.eye_limit = 90.0;
   evaluator.prepare(scene, params);
