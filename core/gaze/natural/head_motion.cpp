@@ -38,4 +38,56 @@ void head_plan_at(const HeadPlan& h, double t, double& yaw, double& pitch) {
   pitch = h.from_pitch + (h.to_pitch - h.from_pitch) * s;
 }
 
+void HeadTrajectory::reset() {
+  base_yaw_ = base_pitch_ = goal_yaw_ = goal_pitch_ = 0.0;
+  count_ = 0;
+  last_start_ = last_end_ = -1e300;
+}
+
+void HeadTrajectory::add(const NaturalParams& p, double now, double to_yaw, double to_pitch) {
+  if (count_ == kMoves) {  // fold the oldest in at once
+    base_yaw_ += moves_[0].to_yaw;
+    base_pitch_ += moves_[0].to_pitch;
+    for (int i = 1; i < count_; ++i) moves_[i - 1] = moves_[i];
+    --count_;
+  }
+  HeadPlan m = plan_head(p, now, 0.0, 0.0, to_yaw - goal_yaw_, to_pitch - goal_pitch_);
+  goal_yaw_ = to_yaw;
+  goal_pitch_ = to_pitch;
+  last_start_ = m.start;
+  last_end_ = m.start + m.duration;
+  if (m.duration > 0.0) moves_[count_++] = m;
+  if (count_ == 0) base_yaw_ = goal_yaw_, base_pitch_ = goal_pitch_;
+}
+
+void HeadTrajectory::shift(double dy, double dp) {
+  base_yaw_ += dy;
+  base_pitch_ += dp;
+  goal_yaw_ += dy;
+  goal_pitch_ += dp;
+  if (count_ == 0) base_yaw_ = goal_yaw_, base_pitch_ = goal_pitch_;
+}
+
+void HeadTrajectory::at(double t, double& yaw, double& pitch) {
+  int kept = 0;
+  for (int i = 0; i < count_; ++i) {
+    if (t >= moves_[i].start + moves_[i].duration) {
+      base_yaw_ += moves_[i].to_yaw;
+      base_pitch_ += moves_[i].to_pitch;
+    } else {
+      moves_[kept++] = moves_[i];
+    }
+  }
+  count_ = kept;
+  if (count_ == 0) base_yaw_ = goal_yaw_, base_pitch_ = goal_pitch_;  // exactly the goal
+  yaw = base_yaw_;
+  pitch = base_pitch_;
+  for (int i = 0; i < count_; ++i) {
+    double y, q;
+    head_plan_at(moves_[i], t, y, q);
+    yaw += y;
+    pitch += q;
+  }
+}
+
 }  // namespace glance

@@ -35,4 +35,37 @@ HeadPlan plan_head(const NaturalParams& p, double now, double from_yaw, double f
 // The planned head angles at time `t` (the start before it, the goal after it).
 void head_plan_at(const HeadPlan& plan, double t, double& yaw, double& pitch);
 
+// The head's path as a sum of minimum-jerk moves (superposition, as Flash & Henis model
+// movements corrected on the way): each shift adds a move from where the moves so far end to
+// its goal, so a shift that arrives while the head still turns bends the path without a jump
+// in position or velocity. Allocation-free (at most kMoves moves at once; a fifth folds the
+// oldest in at once).
+class HeadTrajectory {
+ public:
+  static constexpr int kMoves = 4;
+  // At rest at (0, 0), no moves.
+  void reset();
+  // Adds a move to (to_yaw, to_pitch) from the end of the current moves, planned by
+  // plan_head() (so it starts head_latency after `now`).
+  void add(const NaturalParams& p, double now, double to_yaw, double to_pitch);
+  // Moves the whole path, and its end, by (dy, dp).
+  void shift(double dy, double dp);
+  // The head angles at time `t` (non-decreasing between calls); moves that have ended are
+  // folded into the rest position, which is then exactly the last goal.
+  void at(double t, double& yaw, double& pitch);
+  // Where the moves end.
+  double end_yaw() const { return goal_yaw_; }
+  double end_pitch() const { return goal_pitch_; }
+  // Start and end time of the newest move (both -inf when none was added since reset()).
+  double last_start() const { return last_start_; }
+  double last_end() const { return last_end_; }
+
+ private:
+  double base_yaw_ = 0.0, base_pitch_ = 0.0;  // where the folded moves left the head
+  double goal_yaw_ = 0.0, goal_pitch_ = 0.0;  // where all moves end
+  HeadPlan moves_[kMoves];                    // each from (0, 0) to its displacement
+  int count_ = 0;
+  double last_start_ = -1e300, last_end_ = -1e300;
+};
+
 }  // namespace glance

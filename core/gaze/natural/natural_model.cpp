@@ -98,7 +98,9 @@ void NaturalSolver::reset() {
   saccade_ = SaccadePlan{};
   saccade_t_ = 0.0;
   saccade_from_yaw_ = saccade_from_pitch_ = 0.0;
-  head_plan_ = HeadPlan{};
+  trajectory_.reset();
+  shift_ = ShiftTiming{};
+  shift_saccade_ = false;
   align0_yaw_ = align0_pitch_ = align_prev_ = 0.0;
   follow_yaw_ = follow_pitch_ = 0.0;
   head_yaw_ = head_pitch_ = 0.0;
@@ -216,19 +218,26 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
   // Gaze.
   if (shifted) {
     start_saccade(at * gaze_, at * goal_dir, true);
+    shift_saccade_ = in_saccade();
+    // The follow offset joins the path; the new move starts where the path now ends.
+    trajectory_.shift(follow_yaw_, follow_pitch_);
+    follow_yaw_ = follow_pitch_ = 0.0;
+    const double ey = trajectory_.end_yaw(), ep = trajectory_.end_pitch();
     double ay = 0.0, ap = 0.0;
-    if (target_ >= 0) alignment(at, pivot, last_pos_, head_yaw_, ay, ap);
-    const double gy = target_ >= 0 ? head_goal(ay, head_yaw_, omr_, np_.alpha_h) : 0.0;
-    const double gp = target_ >= 0 ? head_goal(ap, head_pitch_, omr_, np_.alpha_h) : 0.0;
-    head_plan_ =
-        plan_head(np_, now_, head_yaw_, head_pitch_, std::clamp(gy, -yaw_limit_, yaw_limit_),
-                  std::clamp(gp, -pitch_limit_, pitch_limit_));
+    if (target_ >= 0) alignment(at, pivot, last_pos_, ey, ay, ap);
+    const double gy = target_ >= 0 ? head_goal(ay, ey, omr_, np_.alpha_h) : 0.0;
+    const double gp = target_ >= 0 ? head_goal(ap, ep, omr_, np_.alpha_h) : 0.0;
+    trajectory_.add(np_, now_, std::clamp(gy, -yaw_limit_, yaw_limit_),
+                    std::clamp(gp, -pitch_limit_, pitch_limit_));
+    shift_ = ShiftTiming{now_, shift_saccade_ ? -1.0 : now_, trajectory_.last_start(),
+                         trajectory_.last_end()};
     align0_yaw_ = ay;
     align0_pitch_ = ap;
     align_prev_ = ay;
     follow_yaw_ = follow_pitch_ = 0.0;
   } else if (!in_saccade() && target_ >= 0 && angle_between(gaze_, goal_dir) > catchup_) {
     start_saccade(at * gaze_, at * goal_dir, false);
+    shift_saccade_ = false;
   }
   if (in_saccade()) {
     saccade_t_ += dt_;
@@ -236,6 +245,7 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
     if (tau >= 1.0) {
       saccade_ = SaccadePlan{};
       gaze_ = goal_dir;
+      if (shift_saccade_) shift_.eye_end = now_, shift_saccade_ = false;
     } else {
       double y1, p1;
       yaw_pitch(head_, at * goal_dir, y1, p1);
@@ -249,16 +259,19 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
     gaze_ = goal_dir;  // idle: held in the head
   }
 
-  // Head: the planned move plus the goal's drift since the shift.
+  // Head: the planned moves plus the goal's drift since the shift (followed once the newest
+  // move has started: the head does nothing new before its latency).
   double py, pp;
-  head_plan_at(head_plan_, now_, py, pp);
+  trajectory_.at(now_, py, pp);
   double fy = 0.0, fp = 0.0;
   if (target_ >= 0) {
     double ay, ap;
     alignment(at, pivot, last_pos_, align_prev_, ay, ap);
     align_prev_ = ay;
-    fy = ay - align0_yaw_;
-    fp = ap - align0_pitch_;
+    if (now_ >= trajectory_.last_start()) {
+      fy = ay - align0_yaw_;
+      fp = ap - align0_pitch_;
+    }
   }
   follow_yaw_ += (fy - follow_yaw_) * follow_gain_;
   follow_pitch_ += (fp - follow_pitch_) * follow_gain_;

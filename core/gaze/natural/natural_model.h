@@ -15,8 +15,9 @@
 //    goal at up to pursuit_max_speed, and a lag above catchup_threshold fires a catch-up saccade.
 //    Idle: the goal is an idle offset from straight ahead (idle_saccade.h), held in the head.
 //    A shift of blink_shift_threshold or more may blink.
-// 5. Head: a switch plans a move (head_motion.h) to the Andrist goal, starting head_latency
-//    later; then the head follows the goal's drift with time constant head_follow_time. The
+// 5. Head: a switch adds a move (head_motion.h, superposed on any move still under way) to the
+//    Andrist goal, starting head_latency later; once it has started the head also follows the
+//    goal's drift since the switch with time constant head_follow_time. The
 //    whole turn (yaw, pitch) stays within the head limits and changes by at most
 //    head_max_speed per second; it is spread over the neck chain (neck_chain.h) and written
 //    into those joints' channels. A target behind is never reached by wrapping: its alignment
@@ -50,6 +51,16 @@
 
 namespace glance {
 
+// When the last target switch (or return ahead) moved the eyes and the head, in seconds of
+// clip time (frame index / fps).
+struct ShiftTiming {
+  double eye_start = -1.0;   // the switch: the saccade starts on its frame
+  double eye_end = -1.0;     // the saccade's last frame (-1 while under way; the switch's
+                             // frame when no saccade was needed)
+  double head_start = -1.0;  // the head's new move starts (eye_start + head_latency)
+  double head_end = -1.0;    // and ends
+};
+
 class NaturalSolver final : public GazeSolver {
  public:
   // Keeps a reference to `skeleton` (it must outlive the solver), copies `head`, finds the neck
@@ -65,6 +76,8 @@ class NaturalSolver final : public GazeSolver {
   const NeckChain& neck_chain() const { return chain_; }
   // True while a saccade (target, catch-up or idle) is under way after the last step().
   bool in_saccade() const { return saccade_.duration > 0.0; }
+  // The timing of the last shift, as of the last step().
+  const ShiftTiming& last_shift() const { return shift_; }
 
  private:
   // Starts a saccade from the current gaze toward `goal_local` (body frame); `shift` marks a
@@ -102,7 +115,9 @@ class NaturalSolver final : public GazeSolver {
   SaccadePlan saccade_;
   double saccade_from_yaw_ = 0.0, saccade_from_pitch_ = 0.0;  // body frame, radians
   double saccade_t_ = 0.0;
-  HeadPlan head_plan_;
+  HeadTrajectory trajectory_;
+  ShiftTiming shift_;
+  bool shift_saccade_ = false;                    // the saccade under way is the last shift's
   double align0_yaw_ = 0.0, align0_pitch_ = 0.0;  // head alignment at the last shift
   double align_prev_ = 0.0;                       // alignment yaw of the previous frame
   double follow_yaw_ = 0.0, follow_pitch_ = 0.0;

@@ -110,6 +110,33 @@ TEST(NaturalClip, SpeedsStayWithinLimitsAndSwitchesRespectTheDwell) {
   }
 }
 
+TEST(NaturalClip, ForEachShiftTheEyesStartFirstAndTheHeadArrivesLast) {
+  for (const ClipCase& cc : kClips) {
+    SCOPED_TRACE(cc.amc);
+    const GazeParams p = natural();
+    Loaded c = load(cc, p);
+    const EnvironmentTrack env = orbit_track(c, p.fps);
+    const auto r = test::run_natural(c.s, c.m, env, p);
+    const int n = static_cast<int>(r.size());
+    int shifts = 0;
+    for (int f0 = 1; f0 < n; ++f0) {
+      if (r[f0].g.target == r[f0 - 1].g.target) continue;
+      // The eyes move on the switch frame itself.
+      EXPECT_GT(test::eye_speed(r, f0, 0, p.fps) + test::eye_speed(r, f0, 1, p.fps), 0.0) << f0;
+      // The timing of this shift, read on the last frame before the next one.
+      int f1 = f0;
+      while (f1 + 1 < n && r[f1 + 1].g.target == r[f0].g.target) ++f1;
+      const ShiftTiming& t = r[f1].shift;
+      EXPECT_NEAR(t.eye_start, f0 / p.fps, 1e-9);
+      EXPECT_NEAR(t.head_start, t.eye_start + p.natural.head_latency, 1e-9);
+      if (t.eye_end < 0.0) continue;  // the clip ended during the saccade
+      EXPECT_GT(t.head_end, t.eye_end) << f0;
+      ++shifts;
+    }
+    EXPECT_GE(shifts, 2);
+  }
+}
+
 TEST(NaturalClip, VorHoldsTheGazeOnATargetWhileTheCapturedBodyMoves) {
   // A target that travels with the character (keyed every frame 40 head lengths ahead and 20
   // degrees left of the head's frame-0 axes, from the head's current position), so that all

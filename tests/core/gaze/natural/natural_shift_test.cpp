@@ -101,6 +101,38 @@ TEST(NaturalShift, EyesStartFirstHeadStartsAfterLatencyAndArrivesLast) {
   }
 }
 
+TEST(NaturalShift, AShiftDuringAHeadMoveBendsThePathWithoutAJolt) {
+  // Target 0 (50 degrees left) appears at 0.2 s; at 0.7 s, while the head is still turning
+  // toward it (its move lasts ~0.8 s), target 1 (40 degrees right, bigger) appears. The new
+  // move is superposed on the old one: the head's velocity changes smoothly (angular
+  // acceleration below 1500 deg/s^2; a restart from rest would jump by ~100 deg/s in a frame).
+  const double fps = 120.0;
+  const GazeParams p = natural(fps);
+  const Skeleton s = test::demo_skeleton();
+  Motion m = test::synthetic_motion(s, 480);
+  const HeadAxes a = head_axes(s, m, p);
+  const EnvironmentTrack env =
+      test::build_track(480, 2, fps, [&](int f, int o, glm::dvec3& pos, double& r) {
+        pos = around(a, o == 0 ? 50.0 : -40.0, 0.0, 30.0);
+        r = (o == 0 ? 1.0 : 3.0) * a.length;
+        return o == 0 ? f >= 24 : f >= 84;
+      });
+  const auto r = test::run_natural(s, m, env, p);
+  ASSERT_EQ(r[30].g.target, 0);
+  ASSERT_EQ(r[90].g.target, 1);
+  int reversal = -1;
+  for (int f = 2; f < 480; ++f) {
+    const double v1 = (r[f].g.head_yaw - r[f - 1].g.head_yaw) * fps / kDeg;
+    const double v0 = (r[f - 1].g.head_yaw - r[f - 2].g.head_yaw) * fps / kDeg;
+    ASSERT_LT(std::abs(v1 - v0) * fps, 1500.0) << f;
+    if (reversal < 0 && f > 84 && v1 < 0.0) reversal = f;
+  }
+  // The head was still moving left when target 1 came, and turned right after the latency.
+  EXPECT_GT((r[84].g.head_yaw - r[83].g.head_yaw) * fps / kDeg, 5.0);
+  EXPECT_GE(reversal, 84 + 6);
+  EXPECT_LT(r[479].g.head_yaw, 0.0);
+}
+
 TEST(NaturalShift, PeakEyeSpeedFollowsTheMainSequence) {
   // 1000 fps so a frame's mean speed is the instantaneous one; the head held back (latency
   // 0.5 s) so the eye's speed in the head is the saccade's. Tolerance: 3% of the main sequence

@@ -75,6 +75,7 @@ inline EnvironmentTrack build_track(
 struct Recorded {
   GazeFrame g;
   bool saccade = false;
+  ShiftTiming shift;  // NaturalSolver::last_shift() after the frame
   glm::dmat3 captured{1.0};
   glm::dvec3 captured_mid{0.0};
 };
@@ -95,6 +96,7 @@ inline std::vector<Recorded> run_natural(const Skeleton& s, Motion& motion,
     out[f].captured_mid = pose.start[head->bone] + out[f].captured * head->eye_mid_offset;
     solver.step(motion.frame(f), objects.frame(f), out[f].g);
     out[f].saccade = solver.in_saccade();
+    out[f].shift = solver.last_shift();
   }
   return out;
 }
