@@ -1,0 +1,100 @@
+// Gaze per frame (issue 3) and for the sixteen-character street scene (issue 5).
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/augment/scene_augment.h"
+#include "core/gaze/gaze_params.h"
+#include "core/gaze/head_frame.h"
+#include "core/gaze/solver_factory.h"
+#include "core/io/amc_reader.h"
+#include "core/io/asf_reader.h"
+#include "core/io/environment_track.h"
+#include "core/io/scene_reader.h"
+
+namespace glance {
+namespace {
+
+const std::string kMocap = std::string(GLANCE_SHARED_DIR) + "/mocap/";
+const std::string kDemo = std::string(GLANCE_SOURCE_DIR) + "/assets/demo/";
+
+// `count` objects circling the character at different radii, heights and speeds.
+Environment circling_objects(const Motion& m, int count) {
+  Environment env;
+  for (int o = 0; o < count; ++o) {
+    EnvironmentObject obj;
+    obj.name = "object" + std::to_string(o);
+    for (int f = 0; f < m.frame_count(); f += 4) {
+      double t = f / 120.0, a = 0.4 * t * (1 + o) + o;
+      obj.keys.push_back(
+          {m.frame_numbers[f],
+           {std::sin(a) * (20.0 + 4 * o), 15.0 + 2.0 * o, std::cos(a) * (20.0 + 4 * o)},
+           0.5 + 0.3 * o});
+    }
+    env.objects.push_back(std::move(obj));
+  }
+  return env;
+}
+
+void gaze_step(benchmark::State& state, GazeModel model) {
+  static Skeleton skeleton = *load_asf(kMocap + "135-martialArts.asf");
+  static Motion motion = *load_amc(kMocap + "135_06-martialArts.amc", skeleton);
+  static EnvironmentTrack objects =
+      sample_environment(circling_objects(motion, 8), motion.frame_numbers, 120.0);
+  GazeParams params;
+  params.model = model;
+  HeadFrame head = *build_head_frame(skeleton, params);
+  auto solver = make_gaze_solver(skeleton, head, params, motion.angle_scale());
+  if (!solver) {
+    state.SkipWithError(solver.error().str().c_str());
+    return;
+  }
+  std::vector<double> channels(motion.values);
+  GazeFrame out;
+  int f = 0;
+  (*solver)->reset();
+  for (auto _ : state) {
+    (*solver)->step(channels.data() + static_cast<size_t>(f) * motion.channel_count,
+                    objects.frame(f), out);
+    benchmark::DoNotOptimize(out);
+    if (++f == motion.frame_count()) {
+      f = 0;
+      (*solver)->reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());  // items = frames
+}
+
+// Head-chain FK + attention over 8 moving objects + head turn + both eyes, one frame.
+void BM_ThesisGazeFrame(benchmark::State& state) { gaze_step(state, GazeModel::thesis); }
+BENCHMARK(BM_ThesisGazeFrame);
+
+void BM_NaturalGazeFrame(benchmark::State& state) { gaze_step(state, GazeModel::natural); }
+BENCHMARK(BM_NaturalGazeFrame);
+
+// The whole street scene (16 characters, a car, characters as targets), batch.
+void street(benchmark::State& state, GazeModel model) {
+  static Scene scene = *load_scene_file(kDemo + "street.scene");
+  GazeParams params;
+  params.model = model;
+  long character_frames = 0;
+  for (const auto& c : scene.characters) character_frames += c.motion.frame_count();
+  for (auto _ : state) {
+    state.PauseTiming();
+    Scene copy = scene;  // augment_scene_in_place rewrites the motions
+    state.ResumeTiming();
+    auto r = augment_scene_in_place(copy, params);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations() * character_frames);  // items = character-frames
+}
+void BM_StreetSceneThesis(benchmark::State& state) { street(state, GazeModel::thesis); }
+BENCHMARK(BM_StreetSceneThesis)->Unit(benchmark::kMillisecond);
+void BM_StreetSceneNatural(benchmark::State& state) { street(state, GazeModel::natural); }
+BENCHMARK(BM_StreetSceneNatural)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace glance
