@@ -28,7 +28,9 @@ Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params)
   Motion motion;
   auto track = run(scene, params, motion);
   if (!track) return track.error();
-  return format_eye_csv(*track, motion.frame_numbers, scene.track.names);
+  // The natural model's files carry its blink column, as glance-cli augment writes them.
+  return format_eye_csv(*track, motion.frame_numbers, scene.track.names,
+                        params.model == GazeModel::natural);
 }
 
 }  // namespace glance::scene

@@ -1,9 +1,11 @@
 #include "ui/window/param_panel.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <FL/Fl_Box.H>
 
+#include "core/gaze/natural/natural_params.h"
 #include "ui/window/theme.h"
 
 namespace glance::ui {
@@ -24,84 +26,160 @@ const ParamSpec kParamSpecs[kParamCount] = {
      &GazeParams::eye_limit},
 };
 
+std::vector<ParamRow> param_rows() {
+  std::vector<ParamRow> rows;
+  for (const ParamSpec& s : kParamSpecs) {
+    ParamRow r;
+    r.label = s.label;
+    r.tooltip = s.tooltip;
+    r.lo = s.lo;
+    r.hi = s.hi;
+    r.step = s.step;
+    r.field = s.field;
+    // The natural model has its own head share (alpha_h) and eye range (omr).
+    r.thesis_only = s.field == &GazeParams::k || s.field == &GazeParams::eye_limit;
+    rows.push_back(r);
+  }
+  for (const NaturalParamInfo& info : natural_param_table()) {
+    ParamRow r;
+    r.label = info.label;
+    if (info.unit[0]) r.label += std::string(" (") + info.unit + ")";
+    r.tooltip = std::string("natural model: --") + info.flag;
+    r.lo = info.min;
+    r.hi = info.max;
+    // About a thousand steps over the range, at a round decimal, so the entry shows sensible
+    // digits; whole numbers for switches and the seed.
+    r.step =
+        info.integer ? 1.0 : std::pow(10.0, std::floor(std::log10((info.max - info.min) / 1000.0)));
+    r.natural = info.member;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+namespace {
+
+constexpr int kPad = 12, kRowH = 46, kScrollbar = 14;
+
+}  // namespace
+
 ParamPanel::ParamPanel(int x, int y, int w, int h, ViewerModel& model)
-    : Fl_Group(x, y, w, h), model_(model) {
+    : Fl_Group(x, y, w, h), model_(model), rows_(param_rows()) {
   box(FL_FLAT_BOX);
   color(theme::panel);
-  const int pad = 12, row = 50;
-  auto* title = new Fl_Box(x + pad, y + 8, w - 2 * pad, 24, "Gaze \xe2\x80\x94 thesis model");
+  auto* title = new Fl_Box(x + kPad, y + 10, 60, 24, "Gaze");
   title->labelfont(FL_HELVETICA_BOLD);
   title->labelsize(15);
   title->labelcolor(theme::text);
   title->align(FL_ALIGN_LEFT | FL_ALIGN_INSIDE);
-  int cy = y + 44;
-  for (int i = 0; i < kParamCount; ++i, cy += row) {
-    const ParamSpec& spec = kParamSpecs[i];
-    auto* label = new Fl_Box(x + pad, cy, w - 2 * pad, 18, spec.label);
-    label->align(FL_ALIGN_LEFT | FL_ALIGN_INSIDE);
+  model_choice_ = new Fl_Choice(x + w - kPad - 150, y + 10, 150, 24, "model");
+  model_choice_->labelcolor(theme::dim_text);
+  model_choice_->labelsize(12);
+  model_choice_->textsize(13);
+  model_choice_->color(theme::field);
+  model_choice_->textcolor(theme::text);
+  model_choice_->add("thesis");
+  model_choice_->add("natural");
+  model_choice_->tooltip("thesis: the exact per-frame model; natural: saccades, head lag, VOR");
+  model_choice_->callback(model_cb, this);
+
+  const int top = y + 44, bottom = y + h - 44;
+  scroll_ = new Fl_Scroll(x, top, w, bottom - top);
+  scroll_->type(Fl_Scroll::VERTICAL);
+  scroll_->box(FL_FLAT_BOX);
+  scroll_->color(theme::panel);
+  scroll_->scrollbar_size(kScrollbar);
+  const int row_w = w - 2 * kPad - kScrollbar;
+  int cy = top;
+  for (size_t i = 0; i < rows_.size(); ++i, cy += kRowH) {
+    const ParamRow& r = rows_[i];
+    auto* label = new Fl_Box(x + kPad, cy, row_w, 18);
+    label->copy_label(r.label.c_str());
+    label->align(FL_ALIGN_LEFT | FL_ALIGN_INSIDE | FL_ALIGN_CLIP);
     label->labelsize(12);
     label->labelcolor(theme::text);
-    auto* s = new Fl_Slider(x + pad, cy + 21, w - 2 * pad - 76, 20);
+    auto* s = new Fl_Slider(x + kPad, cy + 20, row_w - 76, 18);
     s->type(FL_HOR_NICE_SLIDER);
-    s->bounds(spec.lo, spec.hi);
-    s->step(spec.step);
+    s->bounds(r.lo, r.hi);
+    s->step(r.step);
     s->color(theme::field);
     s->selection_color(theme::accent);
-    s->tooltip(spec.tooltip);
-    auto* in = new Fl_Value_Input(x + w - pad - 68, cy + 20, 68, 22);
-    in->bounds(spec.lo, spec.hi);
-    in->step(spec.step);
+    s->copy_tooltip(r.tooltip.c_str());
+    auto* in = new Fl_Value_Input(x + kPad + row_w - 68, cy + 18, 68, 22);
+    in->bounds(r.lo, r.hi);
+    in->step(r.step);
     in->textsize(12);
     in->color(theme::field);
     in->textcolor(theme::text);
-    in->tooltip(spec.tooltip);
+    in->copy_tooltip(r.tooltip.c_str());
     in->when(FL_WHEN_ENTER_KEY | FL_WHEN_RELEASE);
-    // The widget's argument is its parameter index; its parent is this panel.
-    s->callback(slider_cb);
-    in->callback(input_cb);
-    s->argument(i);
-    in->argument(i);
-    sliders_[i] = s;
-    inputs_[i] = in;
+    s->callback(slider_cb, this);
+    in->callback(input_cb, this);
+    labels_.push_back(label);
+    sliders_.push_back(s);
+    inputs_.push_back(in);
   }
-  reset_ = new Fl_Button(x + pad, cy + 6, 140, 26, "Reset to defaults");
+  scroll_->end();
+
+  reset_ = new Fl_Button(x + kPad, bottom + 9, 140, 26, "Reset to defaults");
   reset_->labelsize(12);
   reset_->color(theme::field);
   reset_->labelcolor(theme::text);
   reset_->callback(reset_cb, this);
-  auto* filler = new Fl_Box(x, cy + 40, w, std::max(1, y + h - cy - 40));
-  resizable(filler);
+  resizable(scroll_);
   end();
   sync_from_model();
 }
 
 void ParamPanel::sync_from_model() {
   const GazeParams& p = model_.params();
-  for (int i = 0; i < kParamCount; ++i) {
-    sliders_[i]->value(p.*kParamSpecs[i].field);
-    inputs_[i]->value(p.*kParamSpecs[i].field);
+  model_choice_->value(p.model == GazeModel::thesis ? 0 : 1);
+  for (size_t i = 0; i < rows_.size(); ++i) {
+    const double v = rows_[i].get(p);
+    sliders_[i]->value(v);
+    inputs_[i]->value(v);
+    const bool used = rows_[i].used_by(p.model);
+    for (Fl_Widget* wdg :
+         {labels_[i], static_cast<Fl_Widget*>(sliders_[i]), static_cast<Fl_Widget*>(inputs_[i])})
+      used ? wdg->activate() : wdg->deactivate();
   }
 }
 
 void ParamPanel::apply(int i, double value) {
-  const ParamSpec& spec = kParamSpecs[i];
-  value = std::clamp(value, spec.lo, spec.hi);
+  const ParamRow& r = rows_[static_cast<size_t>(i)];
+  value = std::clamp(value, r.lo, r.hi);
+  if (r.step >= 1.0) value = std::round(value);
   GazeParams p = model_.params();
-  p.*spec.field = value;
+  r.set(p, value);
   model_.set_params(p);
-  sliders_[i]->value(value);
-  inputs_[i]->value(value);
+  sliders_[static_cast<size_t>(i)]->value(r.get(model_.params()));
+  inputs_[static_cast<size_t>(i)]->value(r.get(model_.params()));
   if (on_change) on_change();
 }
 
-void ParamPanel::slider_cb(Fl_Widget* w, void*) {
-  static_cast<ParamPanel*>(w->parent())
-      ->apply(static_cast<int>(w->argument()), static_cast<Fl_Slider*>(w)->value());
+int ParamPanel::index_of(const Fl_Widget* w) const {
+  for (size_t i = 0; i < rows_.size(); ++i)
+    if (w == sliders_[i] || w == inputs_[i]) return static_cast<int>(i);
+  return -1;
 }
 
-void ParamPanel::input_cb(Fl_Widget* w, void*) {
-  static_cast<ParamPanel*>(w->parent())
-      ->apply(static_cast<int>(w->argument()), static_cast<Fl_Value_Input*>(w)->value());
+void ParamPanel::slider_cb(Fl_Widget* w, void* data) {
+  auto* panel = static_cast<ParamPanel*>(data);
+  if (int i = panel->index_of(w); i >= 0) panel->apply(i, static_cast<Fl_Slider*>(w)->value());
+}
+
+void ParamPanel::input_cb(Fl_Widget* w, void* data) {
+  auto* panel = static_cast<ParamPanel*>(data);
+  if (int i = panel->index_of(w); i >= 0) panel->apply(i, static_cast<Fl_Value_Input*>(w)->value());
+}
+
+void ParamPanel::model_cb(Fl_Widget*, void* data) {
+  auto* panel = static_cast<ParamPanel*>(data);
+  GazeParams p = panel->model_.params();
+  p.model = panel->model_choice_->value() == 1 ? GazeModel::natural : GazeModel::thesis;
+  panel->model_.set_params(p);
+  panel->sync_from_model();
+  if (panel->on_change) panel->on_change();
 }
 
 void ParamPanel::reset_cb(Fl_Widget*, void* data) {

@@ -92,7 +92,8 @@ bool ViewerModel::set_params(const GazeParams& params) {
 
 void ViewerModel::reset_params() {
   GazeParams defaults;
-  defaults.fps = params_.fps;  // the clip's frame rate is not a gaze parameter
+  defaults.fps = params_.fps;      // the clip's frame rate is not a gaze parameter
+  defaults.model = params_.model;  // the chosen model's parameters go back, the model stays
   set_params(defaults);
 }
 

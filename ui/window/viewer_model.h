@@ -37,7 +37,7 @@ class ViewerModel {
   // Replaces the parameters (after validation; an invalid set is refused and returns
   // false), recomputes the current frame's gaze and marks them as not yet exported.
   bool set_params(const GazeParams& params);
-  // Back to the model's defaults (the clip frame rate stays).
+  // Back to the defaults (the chosen model and the clip frame rate stay).
   void reset_params();
   // True when the parameters changed since the last successful export (or load).
   bool unexported_changes() const { return dirty_; }

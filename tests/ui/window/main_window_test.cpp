@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "core/gaze/natural/natural_params.h"
 #include "tests/ui/scene/scene_test_paths.h"
 #include "tests/ui/window/recording_dialogs.h"
 #include "ui/scene/scene_draw.h"
@@ -179,6 +180,52 @@ TEST_F(Window, ExportFromTheMenuWritesWhatGlanceCliWrites) {
   EXPECT_TRUE(test::slurp(dir + "/cli.amc") == test::slurp(dir + "/viewer.amc"));
   EXPECT_TRUE(test::slurp(dir + "/cli.csv") == test::slurp(dir + "/viewer.csv"));
   EXPECT_GT(test::slurp(dir + "/viewer.csv").size(), 600u * 24u);
+}
+
+TEST_F(Window, NaturalModelPanelDrivesTheExportLikeTheCli) {
+  ParamPanel* panel = win->panel();
+  ASSERT_EQ(panel->row_count(), kParamCount + static_cast<int>(natural_param_table().size()));
+  panel->model_choice()->value(1);
+  panel->model_choice()->do_callback();
+  EXPECT_EQ(model.params().model, GazeModel::natural);
+  // k and the eye limit are the thesis model's; the natural model greys them out.
+  EXPECT_FALSE(panel->slider(0)->active());
+  EXPECT_FALSE(panel->input(6)->active());
+  EXPECT_TRUE(panel->slider(1)->active());  // k1 weighs attention in both models
+  int alpha = -1, dwell = -1;
+  for (int i = 0; i < panel->row_count(); ++i) {
+    if (panel->row(i).natural == &NaturalParams::alpha_h) alpha = i;
+    if (panel->row(i).natural == &NaturalParams::min_dwell) dwell = i;
+  }
+  ASSERT_GE(alpha, 0);
+  ASSERT_GE(dwell, 0);
+  EXPECT_TRUE(panel->slider(alpha)->active());
+  panel->slider(alpha)->value(0.8);
+  panel->slider(alpha)->do_callback();
+  panel->input(dwell)->value(0.6);
+  panel->input(dwell)->do_callback();
+  EXPECT_EQ(model.params().natural.alpha_h, 0.8);
+  EXPECT_EQ(model.params().natural.min_dwell, 0.6);
+
+  const std::string dir = test::temp_dir("natural_export");
+  rec.next_file = dir + "/viewer.amc";
+  ASSERT_TRUE(win->pick("File/Export Modified AMC..."));
+  rec.next_file = dir + "/viewer.csv";
+  ASSERT_TRUE(win->pick("File/Export Eye File..."));
+  ASSERT_TRUE(rec.alerts.empty()) << rec.alerts[0];
+  const std::string cmd = std::string(GLANCE_CLI) + " augment --asf '" + demo_asf() + "' --amc '" +
+                          demo_amc() + "' --env '" + demo_env() +
+                          "' --model natural --alpha-h 0.8 --min-dwell 0.6 --out-amc '" + dir +
+                          "/cli.amc' --out-eyes '" + dir + "/cli.csv'";
+  ASSERT_EQ(test::run(cmd), 0) << cmd;
+  EXPECT_TRUE(test::slurp(dir + "/cli.amc") == test::slurp(dir + "/viewer.amc"));
+  EXPECT_TRUE(test::slurp(dir + "/cli.csv") == test::slurp(dir + "/viewer.csv"));
+
+  // Reset keeps the model and restores its defaults.
+  panel->reset_button()->do_callback();
+  EXPECT_EQ(model.params().model, GazeModel::natural);
+  EXPECT_EQ(model.params().natural.alpha_h, NaturalParams{}.alpha_h);
+  EXPECT_EQ(panel->slider(alpha)->value(), NaturalParams{}.alpha_h);
 }
 
 TEST_F(Window, ViewMenuTogglesLayers) {
