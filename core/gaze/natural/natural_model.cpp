@@ -225,8 +225,9 @@ void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, Gaze
     const double ey = trajectory_.end_yaw(), ep = trajectory_.end_pitch();
     double ay = 0.0, ap = 0.0;
     if (target_ >= 0) alignment(at, pivot, last_pos_, ey, ay, ap);
-    const double gy = target_ >= 0 ? head_goal(ay, ey, omr_, np_.alpha_h) : 0.0;
-    const double gp = target_ >= 0 ? head_goal(ap, ep, omr_, np_.alpha_h) : 0.0;
+    const double reach = std::max(omr_ - np_.omr_margin * kRad, 0.0);
+    const double gy = target_ >= 0 ? head_goal(ay, ey, reach, np_.alpha_h) : 0.0;
+    const double gp = target_ >= 0 ? head_goal(ap, ep, reach, np_.alpha_h) : 0.0;
     trajectory_.add(np_, now_, std::clamp(gy, -yaw_limit_, yaw_limit_),
                     std::clamp(gp, -pitch_limit_, pitch_limit_));
     shift_ = ShiftTiming{now_, shift_saccade_ ? -1.0 : now_, trajectory_.last_start(),

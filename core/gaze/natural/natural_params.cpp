@@ -22,6 +22,8 @@ const NaturalParamInfo kTable[] = {
                50.0, false),
     GLANCE_ROW(eye_max_speed, "eye-max-speed", "Eye speed limit", "deg/s", 10.0, 1500.0, false),
     GLANCE_ROW(omr, "omr", "Oculomotor range", "deg", 1.0, 90.0, false),
+    GLANCE_ROW(omr_margin, "omr-margin", "Head brings targets inside OMR by", "deg", 0.0, 20.0,
+               false),
     GLANCE_ROW(pursuit_max_speed, "pursuit-max-speed", "Smooth pursuit limit", "deg/s", 0.0, 200.0,
                false),
     GLANCE_ROW(catchup_threshold, "catchup-threshold", "Catch-up saccade threshold", "deg", 0.1,

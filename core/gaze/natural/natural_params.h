@@ -16,12 +16,14 @@ namespace glance {
 
 struct NaturalParams {
   // Saccades (Lee et al. 2002; main sequence as in Andrist et al. 2012).
-  double saccade_base = 0.025;      // s, duration D = base + slope * amplitude
-  double saccade_slope = 0.0024;    // s per degree of amplitude
-  double saccade_vmax = 473.0;      // deg/s, peak velocity vmax * (1 - exp(-A / vconst))
-  double saccade_vconst = 7.8;      // deg, amplitude constant of the main sequence
-  double eye_max_speed = 600.0;     // deg/s, no eye rotation in the head is ever faster
-  double omr = 45.0;                // deg, oculomotor range: eye yaw and pitch within +-omr
+  double saccade_base = 0.025;    // s, duration D = base + slope * amplitude
+  double saccade_slope = 0.0024;  // s per degree of amplitude
+  double saccade_vmax = 473.0;    // deg/s, peak velocity vmax * (1 - exp(-A / vconst))
+  double saccade_vconst = 7.8;    // deg, amplitude constant of the main sequence
+  double eye_max_speed = 600.0;   // deg/s, no eye rotation in the head is ever faster
+  double omr = 45.0;              // deg, oculomotor range: eye yaw and pitch within +-omr
+  double omr_margin = 2.0;  // deg, the head brings a target this far inside the OMR (both eyes
+                            // sit off the midpoint and converge, so each needs a little more)
   double pursuit_max_speed = 30.0;  // deg/s, smooth pursuit follows targets up to this
   double catchup_threshold = 3.0;   // deg, a pursuit lag above this fires a catch-up saccade
 

@@ -93,7 +93,7 @@ TEST(NaturalShift, EyesStartFirstHeadStartsAfterLatencyAndArrivesLast) {
     EXPECT_GT(head_end, eye_end);  // the head arrives last
     // Head goal (Andrist): align - clamp(align - 0, +-omr), then alpha = 0.5 of the rest.
     const double align = std::abs(yaw);
-    const double h_min = align - std::min(align, 45.0);
+    const double h_min = align - std::min(align, 43.0);  // omr - omr_margin
     const double goal = std::min(h_min + 0.5 * (align - h_min), 75.0);
     EXPECT_NEAR(std::abs(r[359].g.head_yaw) / kDeg, goal, 1.5);  // parallax-corrected align
     EXPECT_LT(test::gaze_error(r[359].g, 0, target), 1e-6);
@@ -226,12 +226,71 @@ TEST(NaturalShift, NoTwoSwitchesCloserThanTheMinimumDwell) {
     double min_gap = 1e9;
     for (int f = 1; f < frames; ++f) {
       if (r[f].g.target == r[f - 1].g.target) continue;
+      // Never during a saccade or a blink.
+      EXPECT_FALSE(r[f - 1].saccade) << f;
+      EXPECT_EQ(r[f].g.blink, 0.0) << f;
       if (switches > 0) min_gap = std::min(min_gap, (f - last_switch) / fps);
       last_switch = f;
       ++switches;
     }
     EXPECT_GT(switches, 5);
     EXPECT_GE(min_gap, dwell - 1e-9);
+  }
+}
+
+TEST(NaturalShift, InhibitionOfReturnHoldsBackTheObjectJustLeft) {
+  // Two objects whose weights swap twice a second. Without inhibition the gaze goes back and
+  // forth at the dwell's pace; with full inhibition (strength 1) an object just left scores 0
+  // and is not returned to before ior_time has passed.
+  const double fps = 120.0;
+  int switches[2] = {0, 0};
+  for (int strong = 0; strong < 2; ++strong) {
+    GazeParams p = natural(fps);
+    p.natural.ior_strength = strong ? 1.0 : 0.0;
+    p.natural.ior_time = 1.5;
+    const Skeleton s = test::demo_skeleton();
+    const int frames = 2400;
+    Motion m = test::synthetic_motion(s, frames);
+    const HeadAxes a = head_axes(s, m, p);
+    const EnvironmentTrack env =
+        test::build_track(frames, 2, fps, [&](int f, int o, glm::dvec3& pos, double& r) {
+          const double w = std::sin(2 * M_PI * 1.0 * f / fps);
+          pos = around(a, o == 0 ? 30.0 : -30.0, 0.0, 20.0);
+          r = a.length * (o == 0 ? 1.0 + 0.8 * w : 1.0 - 0.8 * w);
+          return true;
+        });
+    const auto r = test::run_natural(s, m, env, p);
+    int left_at[2] = {-100000, -100000};
+    for (int f = 1; f < frames; ++f) {
+      const int from = r[f - 1].g.target, to = r[f].g.target;
+      if (from == to) continue;
+      ++switches[strong];
+      if (strong && to >= 0 && left_at[to] > -100000) {
+        EXPECT_GE((f - left_at[to]) / fps, p.natural.ior_time - 1e-9) << f;
+      }
+      if (from >= 0) left_at[from] = f;
+    }
+  }
+  EXPECT_GT(switches[0], 25);               // about every half period
+  EXPECT_LT(switches[1], switches[0] / 2);  // held back
+  EXPECT_GT(switches[1], 3);
+}
+
+TEST(NaturalShift, HeadAlignmentRunsFromTheOculomotorEdgeToFullAlignment) {
+  // A target 70 degrees left: alpha_h = 0 turns the head just enough (27 degrees) to bring it
+  // omr_margin (2) inside the eyes' 45-degree range, alpha_h = 1 all the way (70, within the
+  // 75-degree limit); both eyes land on it.
+  for (double alpha : {0.0, 0.5, 1.0}) {
+    SCOPED_TRACE(alpha);
+    GazeParams p = natural(120.0);
+    p.natural.alpha_h = alpha;
+    glm::dvec3 target;
+    const auto r = single_shift(p, 360, 10, 70.0, 0.0, &target);
+    const GazeFrame& g = r.back().g;
+    // The alignment angle differs from 70 by the parallax of the eyes (in front of the neck).
+    EXPECT_NEAR(g.head_yaw / kDeg, 27.0 + alpha * 43.0, 1.0);
+    EXPECT_LT(test::gaze_error(g, 0, target), 1e-6);
+    EXPECT_LT(test::gaze_error(g, 1, target), 1e-6);
   }
 }
 
