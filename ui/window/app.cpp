@@ -42,6 +42,7 @@ void usage(FILE* out) {
                "  --copies C            show C copies of the character side by side\n"
                "  --width W --height H  viewport size in pixels (default 1280x720)\n"
                "  --fps F               the clip's frame rate (default 120)\n"
+               "  --model M             gaze model: thesis (default) or natural\n"
                "  --print-status        print the status bar to stdout whenever it changes\n");
 }
 
@@ -51,6 +52,7 @@ struct Options {
   long copies = 1;
   long width = 1280, height = 720;
   double fps = GazeParams{}.fps;
+  GazeModel model = GazeParams{}.model;
   bool print_status = false;
 };
 
@@ -92,6 +94,14 @@ int parse_options(int argc, char** argv, Options& o) {
         std::fprintf(stderr, "glance: --fps needs a number > 0\n");
         return 2;
       }
+      ++i;
+    } else if (a == "--model") {
+      const auto m = i + 1 < argc ? parse_gaze_model(argv[i + 1]) : std::nullopt;
+      if (!m) {
+        std::fprintf(stderr, "glance: --model needs thesis or natural\n");
+        return 2;
+      }
+      o.model = *m;
       ++i;
     } else if (a == "--print-status") {
       o.print_status = true;
@@ -166,6 +176,7 @@ int run_app(int argc, char** argv) {
   model.set_copies(static_cast<int>(opt.copies));
   GazeParams params = model.params();
   params.fps = opt.fps;
+  params.model = opt.model;
   model.set_params(params);
   // Window = viewport + panel, menu, timeline and status bar.
   MainWindow win(static_cast<int>(opt.width) + 300, static_cast<int>(opt.height) + 94, model);

@@ -12,7 +12,8 @@ namespace glance::ui {
 // absent.
 std::vector<std::string> demo_scene_files();
 
-// Runs `glance [FILES...] [--benchmark-frames N] [--copies C] [--print-status]
+// Runs `glance [FILES...] [--benchmark-frames N] [--copies C] [--model M] [--fps F]
+// [--print-status]
 // [--width W --height H]`; returns the exit status (2 on bad usage).
 int run_app(int argc, char** argv);
 
