@@ -103,7 +103,8 @@ void FrameEvaluator::evaluate(const Scene& scene, int frame, FrameView& out) {
     g.head_origin = 0.5 * (g.eye_center[0] + g.eye_center[1]);
   }
   for (int o = 0; o < env.count; ++o)
-    if (env.present[o]) out.objects.push_back({env.position[o], env.radius[o], o});
+    if (env.present[o])
+      out.objects.push_back({env.position[o], env.radius[o], o, g.fixated && g.target == o});
 }
 
 }  // namespace glance::scene

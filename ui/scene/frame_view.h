@@ -16,7 +16,8 @@ namespace glance::scene {
 struct ObjectView {
   glm::dvec3 center{0.0};
   double radius = 0.0;
-  int index = -1;  // the object's index in the environment
+  int index = -1;         // the object's index in the environment
+  bool attended = false;  // some character fixates it on this frame
 };
 
 // The gaze result of one frame, in world ASF units.

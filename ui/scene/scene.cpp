@@ -7,6 +7,7 @@
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
+#include "core/io/scene_reader.h"
 
 namespace glance::scene {
 
@@ -40,6 +41,7 @@ FileKind file_kind(const std::string& path) {
   if (ext == "asf") return FileKind::skeleton;
   if (ext == "amc") return FileKind::motion;
   if (ext == "environment" || ext == "env") return FileKind::environment;
+  if (ext == "scene") return FileKind::scene;
   return FileKind::unknown;
 }
 
@@ -48,7 +50,44 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+namespace {
+
+// The scene frames' AMC numbers: the longest clip's, one more per frame past any clip's end
+// (as SceneGaze numbers the frames of characters that hold their last pose).
+std::vector<int> scene_frame_numbers(const glance::Scene& world) {
+  const SceneCharacter* longest = nullptr;
+  for (const SceneCharacter& c : world.characters)
+    if (!longest || c.motion.frame_count() > longest->motion.frame_count()) longest = &c;
+  std::vector<int> numbers = longest ? longest->motion.frame_numbers : std::vector<int>{};
+  const size_t have = numbers.size();
+  numbers.resize(static_cast<size_t>(world.frame_count()));
+  for (size_t i = std::max<size_t>(have, 1); i < numbers.size(); ++i)
+    numbers[i] = numbers[i - 1] + 1;
+  return numbers;
+}
+
+Expected<Scene> load_world(const SceneFiles& files, double fps) {
+  auto world = load_scene_file(files.scene);
+  if (!world) return world.error();
+  if (world->characters.empty()) return Error{files.scene, 0, "the scene has no characters"};
+  Scene scene;
+  scene.files = SceneFiles{"", "", "", files.scene};
+  scene.has_world = true;
+  scene.world = std::move(world.value());
+  const SceneCharacter& first = scene.world.characters.front();
+  scene.skeleton = first.skeleton;
+  scene.motion = first.motion;
+  scene.has_skeleton = scene.has_motion = true;
+  scene.environment = scene.world.environment;
+  scene.has_environment = !scene.world.environment_path.empty();
+  resample_environment(scene, fps);
+  return scene;
+}
+
+}  // namespace
+
 Expected<Scene> load_scene(const SceneFiles& files, double fps) {
+  if (!files.scene.empty()) return load_world(files, fps);
   Scene scene;
   scene.files = files;
   if (!files.amc.empty() && files.asf.empty())
@@ -79,9 +118,10 @@ Expected<Scene> load_scene(const SceneFiles& files, double fps) {
 }
 
 void resample_environment(Scene& scene, double fps) {
-  scene.track = scene.has_environment
-                    ? sample_environment(scene.environment, scene.motion.frame_numbers, fps)
-                    : empty_environment_track(scene.frame_count());
+  const std::vector<int> numbers =
+      scene.has_world ? scene_frame_numbers(scene.world) : scene.motion.frame_numbers;
+  scene.track = scene.has_environment ? sample_environment(scene.environment, numbers, fps)
+                                      : empty_environment_track(scene.frame_count());
 }
 
 }  // namespace glance::scene

@@ -114,9 +114,8 @@ void append_frame(const Scene& scene, const FrameView& view, const DrawScale& sc
   }
   if (layers.objects) {
     for (const ObjectView& o : view.objects) {
-      const bool attended = view.gaze.fixated && o.index == view.gaze.target;
       out.spheres.push_back({to_f(o.center + offset), static_cast<float>(o.radius),
-                             attended ? colors::attended : colors::object});
+                             o.attended ? colors::attended : colors::object});
     }
   }
   const GazeView& g = view.gaze;

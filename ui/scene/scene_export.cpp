@@ -1,6 +1,7 @@
 #include "ui/scene/scene_export.h"
 
 #include "core/augment/augment.h"
+#include "core/augment/scene_augment.h"
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
 
@@ -31,6 +32,23 @@ Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params)
   // The natural model's files carry its blink column, as glance-cli augment writes them.
   return format_eye_csv(*track, motion.frame_numbers, scene.track.names,
                         params.model == GazeModel::natural);
+}
+
+Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
+    const Scene& scene, const GazeParams& params) {
+  if (!scene.is_multi()) return Error{"", 0, "not a scene"};
+  auto results = augment_scene(scene.world, params);
+  if (!results) return results.error();
+  std::vector<std::pair<std::string, std::string>> files;
+  for (size_t c = 0; c < results->size(); ++c) {
+    const SceneCharacterGaze& r = (*results)[c];
+    const SceneCharacter& ch = scene.world.characters[c];
+    files.emplace_back(r.name + ".amc", format_amc(r.motion, ch.skeleton));
+    files.emplace_back(r.name + "-eyes.csv",
+                       format_eye_csv(r.track, r.motion.frame_numbers, r.target_names,
+                                      params.model == GazeModel::natural));
+  }
+  return files;
 }
 
 }  // namespace glance::scene

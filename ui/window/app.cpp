@@ -35,7 +35,8 @@ std::string executable_dir() {
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: glance [SKELETON.asf] [MOTION.amc] [SCENE.environment] [options]\n"
+               "usage: glance [SKELETON.asf] [MOTION.amc] [OBJECTS.environment] [options]\n"
+               "       glance SCENE.scene [options]   (several characters)\n"
                "  With no files, opens the bundled demo scene.\n"
                "  --benchmark-frames N  draw N frames as fast as possible (gaze recomputed\n"
                "                        every frame), print frames/s and exit\n"

@@ -16,6 +16,7 @@ enum Action : long {
   kOpenSkeleton,
   kOpenMotion,
   kOpenEnvironment,
+  kOpenScene,
   kExportAmc,
   kExportEyes,
   kQuit,
@@ -50,7 +51,8 @@ struct MenuEntry {
 const MenuEntry kMenu[] = {
     {"&File/&Open Skeleton (ASF)...", FL_COMMAND + FL_SHIFT + 'o', kOpenSkeleton, 0},
     {"&File/Open &Motion (AMC)...", FL_COMMAND + 'o', kOpenMotion, 0},
-    {"&File/Open &Environment...", FL_COMMAND + 'e', kOpenEnvironment, FL_MENU_DIVIDER},
+    {"&File/Open &Environment...", FL_COMMAND + 'e', kOpenEnvironment, 0},
+    {"&File/Open S&cene (several characters)...", FL_COMMAND + 'k', kOpenScene, FL_MENU_DIVIDER},
     {"&File/E&xport Modified AMC...", FL_COMMAND + 's', kExportAmc, 0},
     {"&File/Export E&ye File...", FL_COMMAND + FL_SHIFT + 's', kExportEyes, FL_MENU_DIVIDER},
     {"&File/&Quit", FL_COMMAND + 'q', kQuit, 0},
@@ -197,6 +199,9 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
       break;
     case kOpenEnvironment:
       win->open_dialog("Open Environment", "Environment\t*.{environment,env}");
+      break;
+    case kOpenScene:
+      win->open_dialog("Open Scene", "Glance scene\t*.scene");
       break;
     case kExportAmc:
       win->export_dialog(true);

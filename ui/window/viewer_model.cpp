@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "core/io/file_io.h"
 #include "ui/scene/scene_export.h"
@@ -23,6 +24,16 @@ bool file_exists(const std::string& path) {
 ViewerModel::ViewerModel(Dialogs dialogs) : dialogs_(std::move(dialogs)) { prepare_evaluators(); }
 
 void ViewerModel::prepare_evaluators() {
+  if (scene_.is_multi()) {
+    // A .scene: one view per character, all stepped together by one SceneEvaluator.
+    views_.resize(scene_.world.characters.size());
+    evaluators_.clear();
+    if (!multi_) multi_ = std::make_unique<scene::SceneEvaluator>();
+    multi_->prepare(scene_, params_);
+    return;
+  }
+  multi_.reset();
+  views_.resize(static_cast<size_t>(requested_copies_));
   evaluators_.resize(views_.size());
   for (auto& e : evaluators_) {
     if (!e) e = std::make_unique<scene::FrameEvaluator>();
@@ -34,9 +45,18 @@ bool ViewerModel::open(const std::string& path) { return open_files({path}); }
 
 bool ViewerModel::open_files(const std::vector<std::string>& paths) {
   scene::SceneFiles files = scene_.files;
+  files.scene.clear();  // single files replace a loaded .scene
   bool new_motion = false;
   for (const std::string& p : paths) {
     switch (scene::file_kind(p)) {
+      case scene::FileKind::scene:
+        if (paths.size() != 1) {
+          if (dialogs_.alert) dialogs_.alert(p + ": a scene file opens alone (it names its files)");
+          return false;
+        }
+        files = scene::SceneFiles{"", "", "", p};
+        new_motion = true;
+        break;
       case scene::FileKind::skeleton:
         files.asf = p;
         break;
@@ -49,7 +69,7 @@ bool ViewerModel::open_files(const std::vector<std::string>& paths) {
         break;
       case scene::FileKind::unknown:
         if (dialogs_.alert)
-          dialogs_.alert(p + ": not a Glance file (expected .asf, .amc or .environment)");
+          dialogs_.alert(p + ": not a Glance file (expected .asf, .amc, .environment or .scene)");
         return false;
     }
   }
@@ -178,7 +198,8 @@ void ViewerModel::update_follow() {
 const scene::FrameView& ViewerModel::view() {
   if (stale_) {
     const int n = std::max(frame_count(), 1);
-    for (size_t c = 0; c < views_.size(); ++c)
+    if (multi_) multi_->evaluate(scene_, frame_, views_);
+    for (size_t c = 0; c < views_.size() && !multi_; ++c)
       evaluators_[c]->evaluate(scene_, (frame_ + static_cast<int>(c) * 37) % n, views_[c]);
     stale_ = false;
   }
@@ -186,7 +207,7 @@ const scene::FrameView& ViewerModel::view() {
 }
 
 void ViewerModel::set_copies(int n) {
-  views_.resize(static_cast<size_t>(std::clamp(n, 1, 1024)));
+  requested_copies_ = std::clamp(n, 1, 1024);
   prepare_evaluators();
   stale_ = true;
 }
@@ -197,7 +218,9 @@ const scene::FrameView& ViewerModel::copy_view(int c) {
 }
 
 glm::dvec3 ViewerModel::copy_offset(int c) const {
-  // A square grid on the ground, about one character height apart.
+  // A scene places its characters itself; copies stand in a square grid on the ground,
+  // about one character height apart.
+  if (scene_.is_multi()) return glm::dvec3(0.0);
   const int n = copies();
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const double gap = 1.1 * scale_.height;
@@ -249,7 +272,54 @@ bool ViewerModel::write_output(const std::string& path, const std::string& data)
   return true;
 }
 
+bool ViewerModel::export_scene(const std::string& dir) {
+  namespace fs = std::filesystem;
+  auto files = scene::scene_export_files(scene_, params_);
+  if (!files) {
+    if (dialogs_.alert) dialogs_.alert(files.error().str());
+    return false;
+  }
+  std::vector<std::string> inputs = {scene_.files.scene, scene_.world.environment_path};
+  for (const SceneCharacter& c : scene_.world.characters) {
+    inputs.push_back(c.asf_path);
+    inputs.push_back(c.amc_path);
+  }
+  int existing = 0;
+  for (const auto& [name, text] : *files) {
+    const std::string out = (fs::path(dir) / name).string();
+    for (const std::string& in : inputs) {
+      if (!in.empty() && same_file(out, in)) {
+        if (dialogs_.alert)
+          dialogs_.alert(out + ": is an input of this scene; choose another folder.");
+        return false;
+      }
+    }
+    existing += file_exists(out);
+  }
+  if (existing > 0 &&
+      (!dialogs_.confirm ||
+       !dialogs_.confirm(std::to_string(existing) + " of the " + std::to_string(files->size()) +
+                         " files in " + dir + " exist. Replace them?")))
+    return false;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  for (const auto& [name, text] : *files)
+    if (!write_output((fs::path(dir) / name).string(), text)) return false;
+  return true;
+}
+
+namespace {
+
+// The folder a chosen file lies in: a scene exports one file per character there.
+std::string folder_of(const std::string& path) {
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  return parent.empty() ? std::string(".") : parent;
+}
+
+}  // namespace
+
 bool ViewerModel::export_amc(const std::string& path) {
+  if (scene_.is_multi() && !path.empty()) return export_scene(folder_of(path));
   if (!check_output(path)) return false;
   auto text = scene::modified_amc_text(scene_, params_);
   if (!text) {
@@ -260,6 +330,7 @@ bool ViewerModel::export_amc(const std::string& path) {
 }
 
 bool ViewerModel::export_eyes(const std::string& path) {
+  if (scene_.is_multi() && !path.empty()) return export_scene(folder_of(path));
   if (!check_output(path)) return false;
   auto text = scene::eye_csv_text(scene_, params_);
   if (!text) {
@@ -277,7 +348,8 @@ bool ViewerModel::may_quit() {
 
 std::string ViewerModel::title() const {
   if (!scene_.has_motion) return "Glance";
-  return "Glance \xe2\x80\x94 " + scene::base_name(scene_.files.amc);
+  return "Glance \xe2\x80\x94 " +
+         scene::base_name(scene_.is_multi() ? scene_.files.scene : scene_.files.amc);
 }
 
 std::string ViewerModel::status() const {

@@ -13,6 +13,7 @@
 #include "ui/scene/frame_view.h"
 #include "ui/scene/scene.h"
 #include "ui/scene/scene_draw.h"
+#include "ui/scene/scene_evaluator.h"
 #include "ui/window/dialogs.h"
 
 namespace glance::ui {
@@ -22,9 +23,9 @@ class ViewerModel {
   explicit ViewerModel(Dialogs dialogs);
 
   // --- Loading: the one path used by the menu, the command line and drag and drop. ---
-  // Opens one file, its kind taken from the extension (.asf, .amc, .environment). Opening a
-  // skeleton reloads the current motion against it. On any error the dialog shows it, the
-  // previous scene stays loaded and the result is false.
+  // Opens one file, its kind taken from the extension (.asf, .amc, .environment, .scene).
+  // Opening a skeleton reloads the current motion against it; a .scene replaces everything. On any
+  // error the dialog shows it, the previous scene stays loaded and the result is false.
   bool open(const std::string& path);
   // Opens several files as one scene change (all or nothing), e.g. `glance A.asf M.amc E.env`.
   bool open_files(const std::vector<std::string>& paths);
@@ -83,7 +84,8 @@ class ViewerModel {
   void recompute() { stale_ = true; }
 
   // --- Side-by-side copies of the character (benchmarks and crowd previews): copy c shows
-  // its own frame, offset in a grid, with its gaze computed separately. ---
+  // its own frame, offset in a grid, with its gaze computed separately. With a .scene
+  // loaded, the "copies" are its characters, where the scene places them. ---
   void set_copies(int n);
   int copies() const { return static_cast<int>(views_.size()); }
   // Copy 0 is view(); evaluated together with it.
@@ -95,8 +97,13 @@ class ViewerModel {
   // --- Exports: the same bytes glance-cli augment writes for these parameters. Refuse an
   // input path, ask before replacing another file, write atomically; false on any failure
   // or refusal (the dialog says why). ---
+  // With a .scene loaded, either export writes every character's files into the folder of
+  // `path`, named as glance-cli augment --scene --out-dir names them.
   bool export_amc(const std::string& path);
   bool export_eyes(const std::string& path);
+  // Every character's "<name>.amc" and "<name>-eyes.csv" into `dir` (created if missing);
+  // asks once before replacing existing files.
+  bool export_scene(const std::string& dir);
 
   // Asks before quitting with unexported changes; true means quitting is fine.
   bool may_quit();
@@ -118,6 +125,8 @@ class ViewerModel {
   scene::Scene scene_;
   // One evaluator per copy, so each steps its own frames in order (stateful models).
   std::vector<std::unique_ptr<scene::FrameEvaluator>> evaluators_;
+  std::unique_ptr<scene::SceneEvaluator> multi_;  // set while a .scene is loaded
+  int requested_copies_ = 1;
   void prepare_evaluators();
   std::vector<scene::FrameView> views_ = std::vector<scene::FrameView>(1);
   scene::DrawScale scale_;

@@ -228,6 +228,36 @@ TEST_F(Window, NaturalModelPanelDrivesTheExportLikeTheCli) {
   EXPECT_EQ(panel->slider(alpha)->value(), NaturalParams{}.alpha_h);
 }
 
+TEST_F(Window, SceneFileShowsEveryCharacterAndExportsLikeTheCli) {
+  rec.next_file = demo("rolling-spheres.scene");
+  ASSERT_TRUE(win->pick("File/Open Scene (several characters)..."));
+  ASSERT_TRUE(rec.alerts.empty()) << rec.alerts[0];
+  EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 rolling-spheres.scene");
+  EXPECT_EQ(model.copies(), 5);
+  EXPECT_EQ(drawn().eyes.size(), 10u);  // five characters, two eyes each
+  win->panel()->slider(0)->value(0.7);
+  win->panel()->slider(0)->do_callback();
+
+  const std::string dir = test::temp_dir("scene_export");
+  rec.next_file = dir + "/viewer/anything.amc";  // the folder of the chosen file receives them
+  ASSERT_TRUE(win->pick("File/Export Modified AMC..."));
+  ASSERT_TRUE(rec.alerts.empty()) << rec.alerts[0];
+  const std::string cmd = std::string(GLANCE_CLI) + " augment --scene '" +
+                          demo("rolling-spheres.scene") + "' --k 0.7 --out-dir '" + dir + "/cli'";
+  ASSERT_EQ(test::run(cmd), 0) << cmd;
+  for (const char* name : {"ana", "ben", "cleo", "dev", "eli"}) {
+    for (const std::string suffix : {".amc", "-eyes.csv"}) {
+      const std::string cli = test::slurp(dir + "/cli/" + name + suffix);
+      ASSERT_GT(cli.size(), 100u) << name << suffix;
+      EXPECT_TRUE(cli == test::slurp(dir + "/viewer/" + name + suffix)) << name << suffix;
+    }
+  }
+  // Exporting again asks once before replacing the ten files.
+  rec.answer = false;
+  ASSERT_TRUE(win->pick("File/Export Eye File..."));
+  EXPECT_EQ(rec.questions.size(), 1u);
+}
+
 TEST_F(Window, ViewMenuTogglesLayers) {
   ASSERT_GE(go_to_fixated_frame(), 0);
   EXPECT_EQ(lines_of(scene::colors::gaze_ray).size(), 2u);
