@@ -34,7 +34,9 @@ TEST(NaturalParams, TheTableDescribesEveryFieldOnceWithItsDefault) {
   for (const NaturalParamInfo& row : table) {
     EXPECT_TRUE(flags.insert(row.flag).second) << row.flag;
     EXPECT_TRUE(names.insert(row.name).second) << row.name;
-    EXPECT_TRUE(offsets.insert(&(d.*row.member) - &d.saccade_base).second) << row.name;
+    const std::ptrdiff_t at = &(d.*row.member) - &d.saccade_base;
+    EXPECT_TRUE(offsets.empty() || at > *offsets.rbegin()) << row.name << ": struct order";
+    EXPECT_TRUE(offsets.insert(at).second) << row.name;
     EXPECT_EQ(row.default_value, d.*row.member) << row.name;
     EXPECT_LE(row.min, row.default_value) << row.name;
     EXPECT_GE(row.max, row.default_value) << row.name;
