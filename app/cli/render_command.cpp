@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -12,27 +13,31 @@
 #include "clip_loader.h"
 #include "commands.h"
 #include "core/gaze/gaze_params.h"
+#include "core/gaze/natural/natural_params.h"
 #include "ui/render/offscreen/offscreen_renderer.h"
 #include "ui/render/offscreen/png_writer.h"
 #include "ui/scene/frame_evaluator.h"
 #include "ui/scene/scene.h"
 #include "ui/scene/scene_draw.h"
+#include "ui/scene/scene_evaluator.h"
 
 namespace glance::cli {
 
 namespace {
 
 const char* kHelp =
-    "usage: glance-cli render --asf A.asf --amc M.amc [--env E.environment]\n"
+    "usage: glance-cli render (--asf A.asf --amc M.amc [--env E.environment] | --scene S.scene)\n"
     "                         (--frame N --out shot.png | --frames A:B --out-dir DIR) [options]\n"
     "\n"
     "Renders frames of the clip with the gaze model applied, as the viewer shows them, to PNG\n"
-    "files through OSMesa (no display needed). Frames are AMC frame numbers; --frames A:B\n"
+    "files through OSMesa (no display needed). Frames are AMC frame numbers (a scene's count\n"
+    "from 1); --frames A:B\n"
     "writes DIR/frame_NNNNN.png for every frame from A to B inclusive. The camera is the\n"
     "viewer's default framing of the first frame.\n"
     "\n"
     "  --width 1280 --height 720   image size in pixels\n"
-    "  --k --k1 --k2 --k3 --fov-h --fov-v --eye-limit --fps --model   as in glance-cli augment\n"
+    "  --k --k1 --k2 --k3 --fov-h --fov-v --eye-limit --fps --model and the natural model's\n"
+    "  flags                as in glance-cli augment (glance-cli augment --help lists them)\n"
     "  --ghost            also draw the original, unmodified motion\n"
     "  --fov              draw the field-of-view outline\n"
     "  --copies C         C copies of the character side by side (as glance --copies)\n"
@@ -68,11 +73,12 @@ glm::dvec3 copy_offset(int c, int n, double height) {
 }  // namespace
 
 int run_render(int argc, char** argv) {
-  Args args({"asf",       "amc",     "env",   "frame",  "out",
-             "frames",    "out-dir", "width", "height", "k",
-             "k1",        "k2",      "k3",    "fov-h",  "fov-v",
-             "eye-limit", "fps",     "model", "copies", "benchmark-frames"},
-            {"help", "ghost", "fov"});
+  std::set<std::string> options = {
+      "asf",     "amc",   "env",       "scene", "frame", "out",    "frames",
+      "out-dir", "width", "height",    "k",     "k1",    "k2",     "k3",
+      "fov-h",   "fov-v", "eye-limit", "fps",   "model", "copies", "benchmark-frames"};
+  for (const NaturalParamInfo& row : natural_param_table()) options.insert(row.flag);
+  Args args(options, {"help", "ghost", "fov"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -80,8 +86,12 @@ int run_render(int argc, char** argv) {
   }
   if (!args.positional().empty())
     return usage_error("unexpected argument '" + args.positional().front() + "'");
-  for (const char* required : {"asf", "amc"})
-    if (!args.get(required)) return usage_error(std::string("needs --") + required);
+  const bool multi = args.has("scene");
+  if (multi && (args.has("asf") || args.has("amc") || args.has("env") || args.has("copies")))
+    return usage_error("--scene names its own files (no --asf, --amc, --env or --copies)");
+  if (!multi)
+    for (const char* required : {"asf", "amc"})
+      if (!args.get(required)) return usage_error(std::string("needs --") + required);
   const bool bench = args.has("benchmark-frames");
   const bool one = args.has("frame") || args.has("out");
   const bool many = args.has("frames") || args.has("out-dir");
@@ -108,12 +118,16 @@ int run_render(int argc, char** argv) {
   if (bench && bench_frames < 1) return usage_error("--benchmark-frames must be >= 1");
   const std::string model_name = args.get_or("model", "thesis");
   auto model = parse_gaze_model(model_name);
-  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis)");
+  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis, natural)");
   p.model = *model;
+  for (const NaturalParamInfo& row : natural_param_table())
+    if (!args.number(row.flag, row.default_value, p.natural.*row.member))
+      return usage_error(args.error());
   if (std::string bad = validate_params(p); !bad.empty()) return usage_error(bad);
 
-  auto loaded =
-      scene::load_scene({*args.get("asf"), *args.get("amc"), args.get_or("env", "")}, p.fps);
+  auto loaded = multi ? scene::load_scene({"", "", "", *args.get("scene")}, p.fps)
+                      : scene::load_scene(
+                            {*args.get("asf"), *args.get("amc"), args.get_or("env", "")}, p.fps);
   if (!loaded) {
     report(loaded.error().str());
     return 2;
@@ -133,7 +147,9 @@ int run_render(int argc, char** argv) {
       return usage_error("--frames: expected A:B with A <= B, got '" + *args.get("frames") + "'");
     }
     for (long f = a; f <= b; ++f) {
-      const int index = sc.motion.find_frame(static_cast<int>(f));
+      // A clip's frames by their AMC numbers; a scene's counted from 1.
+      const int index = multi ? (f >= 1 && f <= n ? static_cast<int>(f) - 1 : -1)
+                              : sc.motion.find_frame(static_cast<int>(f));
       if (index < 0) return usage_error("no frame numbered " + std::to_string(f) + " in the clip");
       frames.push_back(index);
       if (one) {
@@ -147,20 +163,32 @@ int run_render(int argc, char** argv) {
   }
 
   scene::FrameEvaluator evaluator;
-  evaluator.prepare(sc, p);
-  if (!evaluator.gaze_error().empty())
-    report("render: no gaze (" + evaluator.gaze_error() + "); drawing the motion only");
+  scene::SceneEvaluator scene_evaluator;
+  multi ? scene_evaluator.prepare(sc, p) : evaluator.prepare(sc, p);
+  const std::string& gaze_error = multi ? scene_evaluator.gaze_error() : evaluator.gaze_error();
+  if (!gaze_error.empty()) report("render: no gaze (" + gaze_error + "); drawing the motion only");
   scene::Layers layers;
   layers.ghost = args.has("ghost");
   layers.field_of_view = args.has("fov");
   const scene::DrawScale scale = scene::draw_scale(sc);
   std::vector<scene::FrameView> views(static_cast<size_t>(copies));
 
-  // The viewer's default camera: framed on the first frame (all copies, when several).
-  evaluator.evaluate(sc, 0, views[0]);
+  // The viewer's default camera: framed on the first frame (all copies, when several; all
+  // characters of a scene).
+  multi ? scene_evaluator.evaluate(sc, 0, views) : evaluator.evaluate(sc, 0, views[0]);
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   render::OrbitCamera camera = scene::default_camera(views[0], aspect);
-  if (glm::vec3 lo0, hi0; copies > 1 && scene::frame_bounds(views[0], 0.0, lo0, hi0)) {
+  if (multi) {
+    glm::vec3 lo, hi, a, b;
+    bool any = false;
+    for (const scene::FrameView& v : views) {
+      if (!scene::frame_bounds(v, 0.0, a, b)) continue;
+      lo = any ? glm::min(lo, a) : a;
+      hi = any ? glm::max(hi, b) : b;
+      any = true;
+    }
+    if (any) camera.frame(lo, hi, aspect);
+  } else if (glm::vec3 lo0, hi0; copies > 1 && scene::frame_bounds(views[0], 0.0, lo0, hi0)) {
     glm::vec3 lo = lo0, hi = hi0;
     for (int c = 0; c < copies; ++c) {
       const glm::vec3 off(copy_offset(c, static_cast<int>(copies), scale.height));
@@ -179,6 +207,12 @@ int run_render(int argc, char** argv) {
   render::DrawList list;
   auto build = [&](int frame) {
     scene::begin_draw_list(sc, scale, layers, list);
+    if (multi) {
+      scene_evaluator.evaluate(sc, frame, views);
+      for (const scene::FrameView& v : views)
+        scene::append_frame(sc, v, scale, layers, p.fov_h, p.fov_v, glm::dvec3(0.0), list);
+      return;
+    }
     for (int c = 0; c < copies; ++c) {
       evaluator.evaluate(sc, (frame + c * 37) % n, views[static_cast<size_t>(c)]);
       scene::append_frame(sc, views[static_cast<size_t>(c)], scale, layers, p.fov_h, p.fov_v,
@@ -214,9 +248,9 @@ int run_render(int argc, char** argv) {
       renderer.render(list, camera);
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("benchmark: %ld frames, %ld copies, %ldx%ld, %s: %.1f frames/s\n", bench_frames,
-                copies, width, height, renderer.renderer().context_description().c_str(),
-                bench_frames / s);
+    std::printf("benchmark: %ld frames, %zu %s, %ldx%ld, %s: %.1f frames/s\n", bench_frames,
+                views.size(), multi ? "characters" : "copies", width, height,
+                renderer.renderer().context_description().c_str(), bench_frames / s);
   }
   return 0;
 }

@@ -73,6 +73,30 @@ TEST(RenderCommand, FrameRangeWritesOneFilePerFrame) {
   EXPECT_TRUE(read_all(dir + "/frame_00013.png").empty());
 }
 
+int run_scene(const std::string& args) {
+  const std::string cmd = std::string(GLANCE_CLI) + " render --scene '" +
+                          demo("rolling-spheres.scene") + "' " + args + " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(RenderCommand, SceneRendersEveryCharacterRepeatably) {
+  const std::string dir = fresh_dir("scene");
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  ASSERT_EQ(run_scene("--frame 100 --model natural --alpha-h 0.9 --out '" + dir + "/a.png'"), 0);
+  ASSERT_EQ(run_scene("--frame 100 --model natural --alpha-h 0.9 --out '" + dir + "/b.png'"), 0);
+  ASSERT_EQ(run_scene("--frame 100 --model natural --alpha-h 0.1 --out '" + dir + "/c.png'"), 0);
+  const std::string a = read_all(dir + "/a.png");
+  int w = 0, h = 0;
+  ASSERT_TRUE(png_size(a, w, h));
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+  EXPECT_TRUE(a == read_all(dir + "/b.png"));
+  EXPECT_FALSE(a == read_all(dir + "/c.png"));  // the natural model's head share shows
+  EXPECT_EQ(run_scene("--frame 0 --out '" + dir + "/x.png'"), 2);  // scene frames count from 1
+  EXPECT_EQ(run_scene("--frame 1 --asf a.asf --out '" + dir + "/x.png'"), 2);
+}
+
 TEST(RenderCommand, BadUsageAndBadInputExitTwo) {
   const std::string dir = fresh_dir("bad");
   EXPECT_EQ(run("--frame 9999 --out '" + dir + "/x.png'"), 2);  // no such AMC frame
