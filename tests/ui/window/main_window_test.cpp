@@ -364,6 +364,21 @@ TEST_F(Window, GazeRaysAndFixationBallShowOnScreen) {
   EXPECT_LT(without, with_gaze / 10) << with_gaze;
 }
 
+TEST_F(Window, GlResourcesAreRebuiltForANewContext) {
+  // Hiding destroys the GL context; showing again makes a new one (!context_valid()), and the
+  // renderer must be rebuilt in it before drawing.
+  ASSERT_GE(go_to_fixated_frame(), 0);
+  const int before = yellow_pixels(win->viewport());
+  win->hide();
+  Fl::wait(0.05);
+  win->show();
+  const long draws = win->viewport()->draw_count();
+  for (int i = 0; i < 500 && win->viewport()->draw_count() == draws; ++i) Fl::wait(0.01);
+  ASSERT_GT(win->viewport()->draw_count(), draws);
+  EXPECT_EQ(win->viewport()->gl_error(), "");
+  EXPECT_EQ(yellow_pixels(win->viewport()), before);
+}
+
 TEST(DroppedPaths, UrisAndPlainPaths) {
   EXPECT_EQ(dropped_paths("file:///a/b%20c.amc\r\nfile://host/x.asf\n/plain/e.environment\n"),
             (std::vector<std::string>{"/a/b c.amc", "/x.asf", "/plain/e.environment"}));
