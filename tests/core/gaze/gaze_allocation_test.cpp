@@ -19,13 +19,15 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
-void* operator new(std::size_t n) {
+// Not inlined, so that GCC does not pair an inlined free() with a visible `new` expression
+// (-Wmismatched-new-delete in sanitizer builds).
+[[gnu::noinline]] void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace glance {
 namespace {
@@ -39,7 +41,9 @@ TEST(GazeAllocation, SteppingTheThesisModelAllocatesNothing) {
   ASSERT_TRUE(head);
   Environment env;
   for (int o = 0; o < 8; ++o) {
-    EnvironmentObject obj{"o" + std::to_string(o), {}};
+    EnvironmentObject obj;
+    obj.name = "o";
+    obj.name += std::to_string(o);  // (GCC 12 -Wrestrict misfires on "o" + std::string)
     for (int f = 0; f < m->frame_count(); f += 25) {
       const double a = 0.02 * f + o;
       obj.keys.push_back(
