@@ -20,10 +20,15 @@ void place(const ScenePlacement& p, Pose& pose) {
 }  // namespace
 
 void SceneEvaluator::prepare(const Scene& scene, const GazeParams& params) {
+  prepare(scene, std::vector<GazeParams>(scene.world.characters.size(), params));
+}
+
+void SceneEvaluator::prepare(const Scene& scene, const std::vector<GazeParams>& params) {
   gaze_.reset();
   gaze_error_.clear();
   last_frame_ = -2;
-  stateful_ = params.model != GazeModel::thesis;
+  stateful_ = false;
+  for (const GazeParams& p : params) stateful_ = stateful_ || p.model != GazeModel::thesis;
   if (!scene.is_multi()) {
     gaze_error_ = "not a scene";
     return;

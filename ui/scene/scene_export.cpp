@@ -36,6 +36,11 @@ Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params)
 
 Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
     const Scene& scene, const GazeParams& params) {
+  return scene_export_files(scene, std::vector<GazeParams>(scene.world.characters.size(), params));
+}
+
+Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
+    const Scene& scene, const std::vector<GazeParams>& params) {
   if (!scene.is_multi()) return Error{"", 0, "not a scene"};
   auto results = augment_scene(scene.world, params);
   if (!results) return results.error();
@@ -46,7 +51,7 @@ Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
     files.emplace_back(r.name + ".amc", format_amc(r.motion, ch.skeleton));
     files.emplace_back(r.name + "-eyes.csv",
                        format_eye_csv(r.track, r.motion.frame_numbers, r.target_names,
-                                      params.model == GazeModel::natural));
+                                      params[c].model == GazeModel::natural));
   }
   return files;
 }

@@ -22,5 +22,8 @@ Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params)
 // Fails without a scene or when the gaze cannot run.
 Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
     const Scene& scene, const GazeParams& params);
+// The same with `params[c]` for character c (one per character).
+Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
+    const Scene& scene, const std::vector<GazeParams>& params);
 
 }  // namespace glance::scene

@@ -82,8 +82,16 @@ ParamPanel::ParamPanel(int x, int y, int w, int h, ViewerModel& model)
   model_choice_->add("natural");
   model_choice_->tooltip("thesis: the exact per-frame model; natural: saccades, head lag, VOR");
   model_choice_->callback(model_cb, this);
+  character_choice_ = new Fl_Choice(x + w - kPad - 150, y + 40, 150, 24, "applies to");
+  character_choice_->labelcolor(theme::dim_text);
+  character_choice_->labelsize(12);
+  character_choice_->textsize(13);
+  character_choice_->color(theme::field);
+  character_choice_->textcolor(theme::text);
+  character_choice_->tooltip("In a scene: the parameters of every character, or of one");
+  character_choice_->callback(character_cb, this);
 
-  const int top = y + 44, bottom = y + h - 44;
+  const int top = y + 72, bottom = y + h - 44;
   scroll_ = new Fl_Scroll(x, top, w, bottom - top);
   scroll_->type(Fl_Scroll::VERTICAL);
   scroll_->box(FL_FLAT_BOX);
@@ -132,6 +140,24 @@ ParamPanel::ParamPanel(int x, int y, int w, int h, ViewerModel& model)
 }
 
 void ParamPanel::sync_from_model() {
+  // The character list follows the loaded scene.
+  const std::vector<std::string> names = model_.character_names();
+  if (names != shown_characters_ || character_choice_->size() == 0) {
+    shown_characters_ = names;
+    character_choice_->clear();
+    character_choice_->add(names.empty() ? "the character" : "all characters");
+    for (const std::string& n : names) {
+      // Menu text: '/' would open a submenu, '&' mark a shortcut, '_' draw a divider.
+      std::string label;
+      for (char ch : n) {
+        if (ch == '/' || ch == '&' || ch == '_' || ch == '\\') label += '\\';
+        label += ch;
+      }
+      character_choice_->add(label.c_str());
+    }
+  }
+  character_choice_->value(model_.selected_character() + 1);
+  names.empty() ? character_choice_->deactivate() : character_choice_->activate();
   const GazeParams& p = model_.params();
   model_choice_->value(p.model == GazeModel::thesis ? 0 : 1);
   for (size_t i = 0; i < rows_.size(); ++i) {
@@ -178,6 +204,13 @@ void ParamPanel::model_cb(Fl_Widget*, void* data) {
   GazeParams p = panel->model_.params();
   p.model = panel->model_choice_->value() == 1 ? GazeModel::natural : GazeModel::thesis;
   panel->model_.set_params(p);
+  panel->sync_from_model();
+  if (panel->on_change) panel->on_change();
+}
+
+void ParamPanel::character_cb(Fl_Widget*, void* data) {
+  auto* panel = static_cast<ParamPanel*>(data);
+  panel->model_.select_character(panel->character_choice_->value() - 1);
   panel->sync_from_model();
   if (panel->on_change) panel->on_change();
 }

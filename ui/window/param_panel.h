@@ -64,6 +64,8 @@ class ParamPanel : public Fl_Group {
   Fl_Slider* slider(int i) { return sliders_[static_cast<size_t>(i)]; }
   Fl_Value_Input* input(int i) { return inputs_[static_cast<size_t>(i)]; }
   Fl_Choice* model_choice() { return model_choice_; }
+  // "All characters" then each character of a .scene; inactive for a single character.
+  Fl_Choice* character_choice() { return character_choice_; }
   Fl_Button* reset_button() { return reset_; }
 
   std::function<void()> on_change;
@@ -72,6 +74,7 @@ class ParamPanel : public Fl_Group {
   static void slider_cb(Fl_Widget* w, void* data);
   static void input_cb(Fl_Widget* w, void* data);
   static void model_cb(Fl_Widget* w, void* data);
+  static void character_cb(Fl_Widget* w, void* data);
   static void reset_cb(Fl_Widget* w, void* data);
   void apply(int i, double value);
   // The row whose slider or entry `w` is; -1 for none.
@@ -83,6 +86,8 @@ class ParamPanel : public Fl_Group {
   std::vector<Fl_Value_Input*> inputs_;
   std::vector<Fl_Widget*> labels_;
   Fl_Choice* model_choice_ = nullptr;
+  Fl_Choice* character_choice_ = nullptr;
+  std::vector<std::string> shown_characters_;  // what character_choice_ lists
   Fl_Scroll* scroll_ = nullptr;
   Fl_Button* reset_ = nullptr;
 };

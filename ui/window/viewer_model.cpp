@@ -29,7 +29,8 @@ void ViewerModel::prepare_evaluators() {
     views_.resize(scene_.world.characters.size());
     evaluators_.clear();
     if (!multi_) multi_ = std::make_unique<scene::SceneEvaluator>();
-    multi_->prepare(scene_, params_);
+    character_params_.resize(scene_.world.characters.size(), params_);
+    multi_->prepare(scene_, character_params_);
     return;
   }
   multi_.reset();
@@ -85,6 +86,8 @@ bool ViewerModel::adopt(Expected<scene::Scene> loaded) {
   }
   const bool first_motion = !scene_.has_motion && loaded->has_motion;
   scene_ = std::move(loaded.value());
+  selected_ = -1;  // a new scene starts with one set of parameters for everybody
+  character_params_.clear();
   prepare_evaluators();
   scale_ = scene::draw_scale(scene_);
   for (scene::FrameView& v : views_) v = scene::FrameView{};
@@ -102,7 +105,17 @@ bool ViewerModel::set_params(const GazeParams& params) {
     return false;
   }
   const bool fps_changed = params.fps != params_.fps;
-  params_ = params;
+  if (selected_ >= 0) {
+    // One character's parameters; the frame rate belongs to the whole scene.
+    GazeParams& own = character_params_[static_cast<size_t>(selected_)];
+    own = params;
+    own.fps = params_.fps;
+    params_.fps = params.fps;
+    for (GazeParams& p : character_params_) p.fps = params.fps;
+  } else {
+    params_ = params;
+    character_params_.assign(character_params_.size(), params);
+  }
   if (fps_changed) scene::resample_environment(scene_, params_.fps);
   prepare_evaluators();
   dirty_ = dirty_ || scene_.has_motion;  // nothing to export yet: nothing unexported
@@ -112,9 +125,21 @@ bool ViewerModel::set_params(const GazeParams& params) {
 
 void ViewerModel::reset_params() {
   GazeParams defaults;
-  defaults.fps = params_.fps;      // the clip's frame rate is not a gaze parameter
-  defaults.model = params_.model;  // the chosen model's parameters go back, the model stays
+  defaults.fps = params().fps;      // the clip's frame rate is not a gaze parameter
+  defaults.model = params().model;  // the chosen model's parameters go back, the model stays
   set_params(defaults);
+}
+
+void ViewerModel::select_character(int c) {
+  selected_ =
+      c >= 0 && c < static_cast<int>(character_params_.size()) && scene_.is_multi() ? c : -1;
+}
+
+std::vector<std::string> ViewerModel::character_names() const {
+  std::vector<std::string> names;
+  if (scene_.is_multi())
+    for (const SceneCharacter& c : scene_.world.characters) names.push_back(c.name);
+  return names;
 }
 
 void ViewerModel::set_frame(int frame) {
@@ -274,7 +299,7 @@ bool ViewerModel::write_output(const std::string& path, const std::string& data)
 
 bool ViewerModel::export_scene(const std::string& dir) {
   namespace fs = std::filesystem;
-  auto files = scene::scene_export_files(scene_, params_);
+  auto files = scene::scene_export_files(scene_, character_params_);
   if (!files) {
     if (dialogs_.alert) dialogs_.alert(files.error().str());
     return false;

@@ -34,12 +34,21 @@ class ViewerModel {
   int frame_count() const { return scene_.frame_count(); }
 
   // --- Gaze parameters. ---
-  const GazeParams& params() const { return params_; }
+  // The parameters the panel shows: the selected character's, or those for all.
+  const GazeParams& params() const {
+    return selected_ >= 0 ? character_params_[static_cast<size_t>(selected_)] : params_;
+  }
   // Replaces the parameters (after validation; an invalid set is refused and returns
   // false), recomputes the current frame's gaze and marks them as not yet exported.
   bool set_params(const GazeParams& params);
   // Back to the defaults (the chosen model and the clip frame rate stay).
   void reset_params();
+  // With a .scene: which character the parameters apply to, -1 for all of them (setting
+  // parameters for all replaces every character's). Out-of-range values select all.
+  void select_character(int c);
+  int selected_character() const { return selected_; }
+  // The scene's character names (empty without a .scene).
+  std::vector<std::string> character_names() const;
   // True when the parameters changed since the last successful export (or load).
   bool unexported_changes() const { return dirty_; }
 
@@ -130,7 +139,9 @@ class ViewerModel {
   void prepare_evaluators();
   std::vector<scene::FrameView> views_ = std::vector<scene::FrameView>(1);
   scene::DrawScale scale_;
-  GazeParams params_;
+  GazeParams params_;                         // for all characters
+  std::vector<GazeParams> character_params_;  // per character of a .scene
+  int selected_ = -1;
   int frame_ = 0;
   bool playing_ = false;
   bool loop_ = true;

@@ -258,6 +258,37 @@ TEST_F(Window, SceneFileShowsEveryCharacterAndExportsLikeTheCli) {
   EXPECT_EQ(rec.questions.size(), 1u);
 }
 
+TEST_F(Window, SceneParametersApplyToOneSelectedCharacter) {
+  rec.next_file = demo("rolling-spheres.scene");
+  ASSERT_TRUE(win->pick("File/Open Scene (several characters)..."));
+  Fl_Choice* who = win->panel()->character_choice();
+  ASSERT_TRUE(who->active());
+  ASSERT_EQ(who->size() - 1, 6);  // "all characters" and five names (size() counts the end)
+  who->value(3);                  // cleo, the third character
+  who->do_callback();
+  EXPECT_EQ(model.selected_character(), 2);
+  win->panel()->slider(0)->value(1.0);  // k for cleo only
+  win->panel()->slider(0)->do_callback();
+  EXPECT_EQ(model.params().k, 1.0);
+  who->value(0);
+  who->do_callback();
+  EXPECT_EQ(model.params().k, GazeParams{}.k);  // the others keep theirs
+  EXPECT_EQ(win->panel()->slider(0)->value(), GazeParams{}.k);
+
+  const std::string dir = test::temp_dir("scene_select");
+  rec.next_file = dir + "/viewer/x.amc";
+  ASSERT_TRUE(win->pick("File/Export Modified AMC..."));
+  ASSERT_TRUE(rec.alerts.empty()) << rec.alerts[0];
+  const std::string cmd = std::string(GLANCE_CLI) + " augment --scene '" +
+                          demo("rolling-spheres.scene") + "' --out-dir '" + dir + "/cli'";
+  ASSERT_EQ(test::run(cmd), 0) << cmd;
+  for (const char* name : {"ana", "ben", "dev", "eli"})
+    EXPECT_TRUE(test::slurp(dir + "/cli/" + name + ".amc") ==
+                test::slurp(dir + "/viewer/" + name + ".amc"))
+        << name;
+  EXPECT_FALSE(test::slurp(dir + "/cli/cleo.amc") == test::slurp(dir + "/viewer/cleo.amc"));
+}
+
 TEST_F(Window, ViewMenuTogglesLayers) {
   ASSERT_GE(go_to_fixated_frame(), 0);
   EXPECT_EQ(lines_of(scene::colors::gaze_ray).size(), 2u);
