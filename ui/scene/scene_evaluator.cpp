@@ -23,7 +23,8 @@ void SceneEvaluator::prepare(const Scene& scene, const GazeParams& params) {
   prepare(scene, std::vector<GazeParams>(scene.world.characters.size(), params));
 }
 
-void SceneEvaluator::prepare(const Scene& scene, const std::vector<GazeParams>& params) {
+void SceneEvaluator::prepare(const Scene& scene, const std::vector<GazeParams>& params,
+                             const SceneGazeOptions& options) {
   gaze_.reset();
   gaze_error_.clear();
   last_frame_ = -2;
@@ -33,7 +34,7 @@ void SceneEvaluator::prepare(const Scene& scene, const std::vector<GazeParams>& 
     gaze_error_ = "not a scene";
     return;
   }
-  auto g = SceneGaze::create(scene.world, params);
+  auto g = SceneGaze::create(scene.world, params, options);
   if (!g) {
     gaze_error_ = g.error().str();
     return;

@@ -21,8 +21,10 @@ class SceneEvaluator {
   // prepare()) with `params` for every character; allocates. Without gaze (gaze_error()
   // says why) the characters still move.
   void prepare(const Scene& scene, const GazeParams& params);
-  // The same with `params[c]` for character c (one per character).
-  void prepare(const Scene& scene, const std::vector<GazeParams>& params);
+  // The same with `params[c]` for character c (one per character); `options` say whether
+  // the characters are each other's targets.
+  void prepare(const Scene& scene, const std::vector<GazeParams>& params,
+               const SceneGazeOptions& options = {});
   // Evaluates scene frame `frame` (clamped) into `views`, resized to one per character;
   // objects go into views[0] only. Frames in order cost one step; after a jump a stateful
   // model is replayed from frame 0, as augment_scene() runs it.

@@ -40,9 +40,9 @@ Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
 }
 
 Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
-    const Scene& scene, const std::vector<GazeParams>& params) {
+    const Scene& scene, const std::vector<GazeParams>& params, const SceneGazeOptions& options) {
   if (!scene.is_multi()) return Error{"", 0, "not a scene"};
-  auto results = augment_scene(scene.world, params);
+  auto results = augment_scene(scene.world, params, options);
   if (!results) return results.error();
   std::vector<std::pair<std::string, std::string>> files;
   for (size_t c = 0; c < results->size(); ++c) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/augment/scene_augment.h"
 #include "core/gaze/gaze_params.h"
 #include "core/util/error.h"
 #include "ui/scene/scene.h"
@@ -22,8 +23,9 @@ Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params)
 // Fails without a scene or when the gaze cannot run.
 Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
     const Scene& scene, const GazeParams& params);
-// The same with `params[c]` for character c (one per character).
+// The same with `params[c]` for character c (one per character) and scene `options`.
 Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
-    const Scene& scene, const std::vector<GazeParams>& params);
+    const Scene& scene, const std::vector<GazeParams>& params,
+    const SceneGazeOptions& options = {});
 
 }  // namespace glance::scene

@@ -29,6 +29,7 @@ enum Action : long {
   kLayerObjects,
   kLayerFov,
   kLayerGrid,
+  kCharacterTargets,
   kFollow,
   kFrameCharacter,
   kFrameHead,
@@ -65,6 +66,8 @@ const MenuEntry kMenu[] = {
     {"&View/&Objects", '7', kLayerObjects, FL_MENU_TOGGLE},
     {"&View/Field of &view", '8', kLayerFov, FL_MENU_TOGGLE},
     {"&View/Gr&id", '9', kLayerGrid, FL_MENU_TOGGLE | FL_MENU_DIVIDER},
+    {"&View/Characters look at each other (scenes)", 't', kCharacterTargets,
+     FL_MENU_TOGGLE | FL_MENU_DIVIDER},
     {"&View/Fo&llow character", 'l', kFollow, FL_MENU_TOGGLE},
     {"&View/Frame &character", 'f', kFrameCharacter, 0},
     {"&View/Frame &head and eyes", 'h', kFrameHead, 0},
@@ -165,6 +168,7 @@ void MainWindow::sync_menu() {
     bool on = false;
     if (bool* flag = layer_flag(model_.layers, e.action)) on = *flag;
     if (e.action == kFollow) on = model_.follow;
+    if (e.action == kCharacterTargets) on = model_.character_targets();
     if (e.action == kLoop) on = model_.loop();
     on ? item->set() : item->clear();
   }
@@ -214,6 +218,9 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
       return;
     case kFollow:
       m.follow = checked;
+      break;
+    case kCharacterTargets:
+      m.set_character_targets(checked);
       break;
     case kFrameCharacter:
       m.frame_character(win->viewport_->aspect());

@@ -30,7 +30,9 @@ void ViewerModel::prepare_evaluators() {
     evaluators_.clear();
     if (!multi_) multi_ = std::make_unique<scene::SceneEvaluator>();
     character_params_.resize(scene_.world.characters.size(), params_);
-    multi_->prepare(scene_, character_params_);
+    SceneGazeOptions options;
+    options.character_targets = character_targets_;
+    multi_->prepare(scene_, character_params_, options);
     return;
   }
   multi_.reset();
@@ -133,6 +135,14 @@ void ViewerModel::reset_params() {
 void ViewerModel::select_character(int c) {
   selected_ =
       c >= 0 && c < static_cast<int>(character_params_.size()) && scene_.is_multi() ? c : -1;
+}
+
+void ViewerModel::set_character_targets(bool on) {
+  if (on == character_targets_) return;
+  character_targets_ = on;
+  prepare_evaluators();
+  dirty_ = dirty_ || scene_.is_multi();
+  stale_ = true;
 }
 
 std::vector<std::string> ViewerModel::character_names() const {
@@ -299,7 +309,9 @@ bool ViewerModel::write_output(const std::string& path, const std::string& data)
 
 bool ViewerModel::export_scene(const std::string& dir) {
   namespace fs = std::filesystem;
-  auto files = scene::scene_export_files(scene_, character_params_);
+  SceneGazeOptions options;
+  options.character_targets = character_targets_;
+  auto files = scene::scene_export_files(scene_, character_params_, options);
   if (!files) {
     if (dialogs_.alert) dialogs_.alert(files.error().str());
     return false;

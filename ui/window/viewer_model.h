@@ -49,6 +49,10 @@ class ViewerModel {
   int selected_character() const { return selected_; }
   // The scene's character names (empty without a .scene).
   std::vector<std::string> character_names() const;
+  // Whether a scene's characters are attention targets for each other (their heads); as
+  // glance-cli augment --scene without --no-character-targets when on (the default).
+  bool character_targets() const { return character_targets_; }
+  void set_character_targets(bool on);
   // True when the parameters changed since the last successful export (or load).
   bool unexported_changes() const { return dirty_; }
 
@@ -142,6 +146,7 @@ class ViewerModel {
   GazeParams params_;                         // for all characters
   std::vector<GazeParams> character_params_;  // per character of a .scene
   int selected_ = -1;
+  bool character_targets_ = true;
   int frame_ = 0;
   bool playing_ = false;
   bool loop_ = true;

@@ -252,6 +252,19 @@ TEST_F(Window, SceneFileShowsEveryCharacterAndExportsLikeTheCli) {
       EXPECT_TRUE(cli == test::slurp(dir + "/viewer/" + name + suffix)) << name << suffix;
     }
   }
+  // Without character targets the export matches --no-character-targets.
+  ASSERT_TRUE(win->pick("View/Characters look at each other (scenes)"));
+  EXPECT_FALSE(model.character_targets());
+  rec.next_file = dir + "/viewer2/x.csv";
+  ASSERT_TRUE(win->pick("File/Export Eye File..."));
+  const std::string cmd2 = std::string(GLANCE_CLI) + " augment --scene '" +
+                           demo("rolling-spheres.scene") + "' --k 0.7 --no-character-targets" +
+                           " --out-dir '" + dir + "/cli2'";
+  ASSERT_EQ(test::run(cmd2), 0) << cmd2;
+  for (const char* name : {"ana", "eli"})
+    EXPECT_TRUE(test::slurp(dir + "/cli2/" + name + "-eyes.csv") ==
+                test::slurp(dir + "/viewer2/" + name + "-eyes.csv"))
+        << name;
   // Exporting again asks once before replacing the ten files.
   rec.answer = false;
   ASSERT_TRUE(win->pick("File/Export Eye File..."));
