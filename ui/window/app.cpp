@@ -43,7 +43,7 @@ void usage(FILE* out) {
                "  --copies C            show C copies of the character side by side\n"
                "  --width W --height H  viewport size in pixels (default 1280x720)\n"
                "  --fps F               the clip's frame rate (default 120)\n"
-               "  --model M             gaze model: thesis (default) or natural\n"
+               "  --model M             gaze model: natural (default) or thesis\n"
                "  --print-status        print the status bar to stdout whenever it changes\n");
 }
 
@@ -53,7 +53,7 @@ struct Options {
   long copies = 1;
   long width = 1280, height = 720;
   double fps = GazeParams{}.fps;
-  GazeModel model = GazeParams{}.model;
+  GazeModel model = GazeModel::natural;  // issue 5: the viewer's default; thesis stays exact
   bool print_status = false;
 };
 
