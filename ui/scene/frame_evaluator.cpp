@@ -64,11 +64,14 @@ void FrameEvaluator::evaluate(const Scene& scene, int frame, FrameView& out) {
   if (solver_) {
     GazeFrame gf;
     if (frame != last_frame_ + 1) {
-      // A jump. Stateful models (saccades, head lag) depend on every earlier frame: replay
-      // them from frame 0, as augment does, so the viewer shows exactly what it exports.
-      solver_->reset();
+      // A jump. Stateful models (saccades, head lag) depend on every earlier frame, so the
+      // frames in between are stepped (forward jumps: playback skipping frames) or the model
+      // is replayed from frame 0 (backward jumps), as augment runs it: the viewer shows
+      // exactly what it exports.
+      const bool back = last_frame_ < 0 || frame <= last_frame_;
+      if (back) solver_->reset();
       if (stateful_) {
-        for (int f = 0; f < frame; ++f) {
+        for (int f = back ? 0 : last_frame_ + 1; f < frame; ++f) {
           const double* v = scene.motion.frame(f);
           std::copy(v, v + scene.motion.channel_count, replay_.begin());
           solver_->step(replay_.data(),

@@ -29,8 +29,9 @@ class FrameEvaluator {
   void prepare(const Scene& scene, const GazeParams& params);
   // Evaluates clip frame `frame` (0-based, clamped) into `out`, whose buffers are reused:
   // allocates nothing once `out` has been filled once for this scene. Frames in order cost
-  // one model step each; after a jump a stateful model is replayed from frame 0, so every
-  // frame shows what augment_motion() computes for it.
+  // one model step each; a stateful model steps the frames skipped by a forward jump and is
+  // replayed from frame 0 after a backward one, so every frame shows what augment_motion()
+  // computes for it.
   void evaluate(const Scene& scene, int frame, FrameView& out);
 
   // Why there is no gaze ("" when the model runs).

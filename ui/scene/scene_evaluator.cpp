@@ -50,10 +50,12 @@ void SceneEvaluator::evaluate(const Scene& scene, int frame, std::vector<FrameVi
   frame = n > 0 ? std::clamp(frame, 0, n - 1) : 0;
   if (gaze_) {
     if (frame != last_frame_ + 1) {
-      // A jump: stateful models depend on every earlier frame, so replay them from frame 0.
-      gaze_->reset();
+      // A jump: stateful models depend on every earlier frame; step the frames in between
+      // (forward) or replay from frame 0 (backward).
+      const bool back = last_frame_ < 0 || frame <= last_frame_;
+      if (back) gaze_->reset();
       if (stateful_)
-        for (int f = 0; f < frame; ++f) gaze_->step(f);
+        for (int f = back ? 0 : last_frame_ + 1; f < frame; ++f) gaze_->step(f);
     }
     gaze_->step(frame);
     last_frame_ = frame;

@@ -26,8 +26,9 @@ class SceneEvaluator {
   void prepare(const Scene& scene, const std::vector<GazeParams>& params,
                const SceneGazeOptions& options = {});
   // Evaluates scene frame `frame` (clamped) into `views`, resized to one per character;
-  // objects go into views[0] only. Frames in order cost one step; after a jump a stateful
-  // model is replayed from frame 0, as augment_scene() runs it.
+  // objects go into views[0] only. Frames in order cost one step; a stateful model steps
+  // the frames a forward jump skips and replays from frame 0 after a backward one, as
+  // augment_scene() runs it.
   void evaluate(const Scene& scene, int frame, std::vector<FrameView>& views);
 
   const std::string& gaze_error() const { return gaze_error_; }

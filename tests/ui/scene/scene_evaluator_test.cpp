@@ -21,42 +21,48 @@ TEST(SceneEvaluator, EveryCharacterShowsWhatAugmentSceneComputes) {
   EXPECT_EQ(s->frame_count(), s->world.frame_count());
   EXPECT_EQ(s->track.frame_count, s->frame_count());
 
-  GazeParams params;
-  SceneEvaluator evaluator;
-  evaluator.prepare(*s, params);
-  ASSERT_EQ(evaluator.gaze_error(), "");
-  auto batch = augment_scene(s->world, params);
-  ASSERT_TRUE(batch) << batch.error().str();
+  // Both models; the natural one carries state, so the forward jumps (2 -> 200 -> 450) and
+  // the backward one (-> 10) must step or replay it to agree with the batch run.
+  for (GazeModel model : {GazeModel::thesis, GazeModel::natural}) {
+    GazeParams params;
+    params.model = model;
+    SceneEvaluator evaluator;
+    evaluator.prepare(*s, params);
+    ASSERT_EQ(evaluator.gaze_error(), "");
+    auto batch = augment_scene(s->world, params);
+    ASSERT_TRUE(batch) << batch.error().str();
 
-  std::vector<FrameView> views;
-  int fixated = 0;
-  for (int f : {0, 1, 2, 200, 450, 10}) {
-    evaluator.evaluate(*s, f, views);
-    ASSERT_EQ(static_cast<int>(views.size()), characters);
-    for (int c = 0; c < characters; ++c) {
-      const SceneCharacter& ch = s->world.characters[static_cast<size_t>(c)];
-      const GazeFrame g = (*batch)[static_cast<size_t>(c)].track.get(f);
-      const FrameView& v = views[static_cast<size_t>(c)];
-      ASSERT_EQ(v.gaze.fixated, g.state == GazeState::fixated) << f << " " << c;
-      fixated += v.gaze.fixated;
-      EXPECT_EQ(v.gaze.fixation, g.fix);
-      EXPECT_EQ(v.gaze.eye_center[1], g.eye_centre[1]);
-      // The drawn pose is the gazed clip's forward kinematics, placed in the world.
-      Pose expect;
-      expect.resize(ch.skeleton.bone_count());
-      const Motion& m = (*batch)[static_cast<size_t>(c)].motion;
-      compute_pose(ch.skeleton, m.frame(f), m.angle_scale(), expect);
-      for (int b = 0; b < ch.skeleton.bone_count(); ++b)
-        EXPECT_NEAR(glm::distance(v.pose.end[b], ch.placement.to_world(expect.end[b])), 0.0, 1e-9);
+    std::vector<FrameView> views;
+    int fixated = 0;
+    for (int f : {0, 1, 2, 200, 450, 10}) {
+      evaluator.evaluate(*s, f, views);
+      ASSERT_EQ(static_cast<int>(views.size()), characters);
+      for (int c = 0; c < characters; ++c) {
+        const SceneCharacter& ch = s->world.characters[static_cast<size_t>(c)];
+        const GazeFrame g = (*batch)[static_cast<size_t>(c)].track.get(f);
+        const FrameView& v = views[static_cast<size_t>(c)];
+        ASSERT_EQ(v.gaze.fixated, g.state == GazeState::fixated) << f << " " << c;
+        fixated += v.gaze.fixated;
+        EXPECT_EQ(v.gaze.fixation, g.fix);
+        EXPECT_EQ(v.gaze.eye_center[1], g.eye_centre[1]);
+        // The drawn pose is the gazed clip's forward kinematics, placed in the world.
+        Pose expect;
+        expect.resize(ch.skeleton.bone_count());
+        const Motion& m = (*batch)[static_cast<size_t>(c)].motion;
+        compute_pose(ch.skeleton, m.frame(f), m.angle_scale(), expect);
+        for (int b = 0; b < ch.skeleton.bone_count(); ++b)
+          EXPECT_NEAR(glm::distance(v.pose.end[b], ch.placement.to_world(expect.end[b])), 0.0,
+                      1e-9);
+      }
+      // The scene's objects are drawn once, with the first view.
+      const EnvironmentFrame env = s->track.frame(f);
+      size_t present = 0;
+      for (int o = 0; o < env.count; ++o) present += env.present[o];
+      EXPECT_EQ(views[0].objects.size(), present);
+      EXPECT_TRUE(views[1].objects.empty());
     }
-    // The scene's objects are drawn once, with the first view.
-    const EnvironmentFrame env = s->track.frame(f);
-    size_t present = 0;
-    for (int o = 0; o < env.count; ++o) present += env.present[o];
-    EXPECT_EQ(views[0].objects.size(), present);
-    EXPECT_TRUE(views[1].objects.empty());
+    EXPECT_GT(fixated, 0);
   }
-  EXPECT_GT(fixated, 0);
 }
 
 TEST(SceneEvaluator, CharactersStandWhereTheSceneFilePlacesThem) {
