@@ -1,6 +1,7 @@
 // The per-frame gaze path allocates nothing: global operator new is counted while a solver
 // steps through a real clip with eight moving objects. (This file replaces the global
-// operator new/delete of the test executable; they forward to malloc/free.)
+// operator new/delete of the test executable, except under AddressSanitizer; they forward to
+// malloc/free.)
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,10 @@
 #include "core/io/environment_track.h"
 #include "tests/core/support/shared_data.h"
 
+// AddressSanitizer owns operator new (and pairs it with its own delete): counting is done only
+// in builds without it.
+#if !defined(__SANITIZE_ADDRESS__)
+#define GLANCE_COUNT_NEW 1
 namespace {
 std::atomic<long> g_allocations{0};
 }
@@ -28,6 +33,7 @@ std::atomic<long> g_allocations{0};
 }
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace glance {
 namespace {
@@ -56,12 +62,15 @@ TEST(GazeAllocation, SteppingTheThesisModelAllocatesNothing) {
   ASSERT_TRUE(solver);
   GazeFrame g;
   int fixated = 0;
+#ifdef GLANCE_COUNT_NEW
   const long before = g_allocations.load();
+#endif
   (*solver)->reset();
   for (int f = 0; f < m->frame_count(); ++f) {
     (*solver)->step(m->frame(f), objects.frame(f), g);
     fixated += g.state == GazeState::fixated;
   }
+#ifdef GLANCE_COUNT_NEW
   const long after = g_allocations.load();
   EXPECT_EQ(after - before, 0);
   {
@@ -69,6 +78,7 @@ TEST(GazeAllocation, SteppingTheThesisModelAllocatesNothing) {
     EXPECT_EQ(probe.size(), 3u);
   }
   EXPECT_EQ(g_allocations.load() - after, 1);
+#endif
   EXPECT_GT(fixated, 100);  // the fixated path (head rewrite, eyes) ran too
   EXPECT_LT(fixated, m->frame_count());
 }
