@@ -8,6 +8,7 @@
 #include "core/io/file_io.h"
 #include "core/io/number_parse.h"
 #include "core/io/text_lines.h"
+#include "core/util/prefault.h"
 
 namespace glance {
 
@@ -45,7 +46,7 @@ class AmcParser {
   }
 
   void run() {
-    const std::string& text = m_.source;
+    const std::string_view text = m_.source.view();
     if (text.size() >= (std::size_t{1} << 32)) fail(0, "file too large (over 4 GiB)");
     if (text.find('\0') != std::string::npos) {
       // Name the line the binary data sits on.
@@ -56,6 +57,7 @@ class AmcParser {
     }
     LineReader reader(text);
     m_.lines.reserve(text.size() / 24 + 16);
+    prefault(m_.lines.data(), m_.lines.capacity() * sizeof(AmcLine));
     std::string_view line;
     bool first_line = true;
     int prev_bone = -1;
@@ -67,7 +69,8 @@ class AmcParser {
       if (first_line) {
         first_line = false;
         if (reader.next_begin() > reader.line_end())
-          m_.line_ending = text.substr(reader.line_end(), reader.next_begin() - reader.line_end());
+          m_.line_ending =
+              std::string(text.substr(reader.line_end(), reader.next_begin() - reader.line_end()));
       }
       std::string_view rest = line;
       std::string_view tok = next_token(rest);
@@ -125,7 +128,9 @@ class AmcParser {
                               std::to_string(missing_[b]) + " frame(s) (first: frame " +
                               std::to_string(first_missing_[b]) +
                               "); kept at its neutral value there");
-    m_.original_values = m_.values;
+    m_.original_values.reserve(m_.values.size());
+    prefault(m_.original_values.data(), m_.values.size() * sizeof(double));
+    m_.original_values.assign(m_.values.begin(), m_.values.end());
   }
 
  private:
@@ -151,8 +156,10 @@ class AmcParser {
       // Estimate the frame count from the first frame's size to avoid regrowing.
       std::size_t used = m_.lines.back().next;
       std::size_t per_frame = used > first_frame_begin_ ? used - first_frame_begin_ : 1;
-      std::size_t guess = m_.source.size() / per_frame + 2;
+      // Frames vary in length (comments, number widths): a margin avoids a late regrowth.
+      std::size_t guess = m_.source.size() / per_frame + m_.source.size() / per_frame / 8 + 16;
       m_.values.reserve(guess * static_cast<std::size_t>(m_.channel_count));
+      prefault(m_.values.data(), m_.values.capacity() * sizeof(double));
       m_.frame_numbers.reserve(guess);
     }
     if (frame_ == 0) first_frame_begin_ = m_.lines.empty() ? 0 : m_.lines.back().next;
@@ -229,6 +236,10 @@ class AmcParser {
 }  // namespace
 
 Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std::string& file) {
+  return parse_amc(TextBuffer(std::move(text)), skeleton, file);
+}
+
+Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std::string& file) {
   Motion m;
   m.source = std::move(text);
   try {
@@ -241,7 +252,7 @@ Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std
 }
 
 Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton) {
-  auto text = read_file(path);
+  auto text = TextBuffer::map_file(path);
   if (!text) return text.error();
   return parse_amc(std::move(*text), skeleton, path);
 }

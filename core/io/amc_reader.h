@@ -6,12 +6,14 @@
 #include "core/kinematics/skeleton.h"
 #include "core/motion/motion.h"
 #include "core/util/error.h"
+#include "core/util/text_buffer.h"
 
 namespace glance {
 
 // Parses AMC text (moved into the Motion for exact writing). Fails with file:line on an
 // unknown bone, a wrong value count, a non-numeric or non-finite value, ...
 Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std::string& file);
+Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std::string& file);
 Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton);
 
 }  // namespace glance

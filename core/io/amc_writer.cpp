@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/io/text_lines.h"
+#include "core/util/prefault.h"
 
 namespace glance {
 
@@ -83,15 +84,21 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
   if (m.lines.empty()) return format_fresh(m, s);
   std::string out;
   out.reserve(m.source.size() + m.source.size() / 16);
-  std::string_view src = m.source;
+  prefault(out.data(), out.capacity());
+  std::string_view src = m.source.view();
   const int cc = m.channel_count;
   std::vector<int> has_line(s.bone_count(), -1);
   int frame = -1;
-  std::size_t line_index = 0;
-  const std::size_t line_total = m.lines.size();
 
-  // Bones that had no line in `frame` but whose values now differ get a line of their own.
-  auto add_missing = [&](int f) {
+  // Unchanged lines are copied in runs: `copied` is how far the source has been written.
+  std::size_t copied = 0;
+  auto flush = [&](std::size_t upto) {
+    if (upto > copied) out.append(src.substr(copied, upto - copied));
+    copied = upto > copied ? upto : copied;
+  };
+  // Bones that had no line in frame `f` but whose values now differ get a line of their own,
+  // written before source offset `at`.
+  auto add_missing = [&](int f, std::size_t at) {
     if (f < 0) return;
     const double* now = m.frame(f);
     const double* was = m.original_values.data() + static_cast<std::size_t>(f) * cc;
@@ -101,41 +108,36 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
       bool changed = false;
       for (int d = 0; d < ch.count; ++d)
         changed |= !bit_equal(now[ch.first + d], was[ch.first + d]);
-      if (changed) generated_line(out, s, b, now, m.force_3dof, m.line_ending);
+      if (!changed) continue;
+      flush(at);
+      // A source that ended without a line ending needs one before the added line.
+      if (!out.empty() && out.back() != '\n') out.append(m.line_ending);
+      generated_line(out, s, b, now, m.force_3dof, m.line_ending);
     }
   };
 
-  for (; line_index < line_total; ++line_index) {
-    const AmcLine& l = m.lines[line_index];
+  for (const AmcLine& l : m.lines) {
     if (l.bone < 0 && l.frame >= 0 && l.frame != frame) {
-      add_missing(frame);
+      add_missing(frame, l.begin);
       frame = l.frame;
     }
-    if (l.bone >= 0) {
-      has_line[l.bone] = l.frame;
-      const BoneChannels& ch = s.channels(l.bone);
-      std::size_t off = static_cast<std::size_t>(l.frame) * cc + ch.first;
-      const double* now = m.values.data() + off;
-      const double* was = m.original_values.data() + off;
-      bool changed = false;
-      for (int d = 0; d < ch.count; ++d) changed |= !bit_equal(now[d], was[d]);
-      if (changed) {
-        rewrite_line(out, src.substr(l.begin, l.end - l.begin), now, was, ch.count);
-        out.append(src.substr(l.end, l.next - l.end));
-        if (l.next == l.end) out.append(m.line_ending);
-        continue;
-      }
-    }
-    out.append(src.substr(l.begin, l.next - l.begin));
+    if (l.bone < 0) continue;
+    has_line[l.bone] = l.frame;
+    const BoneChannels& ch = s.channels(l.bone);
+    std::size_t off = static_cast<std::size_t>(l.frame) * cc + ch.first;
+    const double* now = m.values.data() + off;
+    const double* was = m.original_values.data() + off;
+    bool changed = false;
+    for (int d = 0; d < ch.count; ++d) changed |= !bit_equal(now[d], was[d]);
+    if (!changed) continue;
+    flush(l.begin);
+    rewrite_line(out, src.substr(l.begin, l.end - l.begin), now, was, ch.count);
+    out.append(src.substr(l.end, l.next - l.end));
+    if (l.next == l.end) out.append(m.line_ending);
+    copied = l.next;
   }
-  if (!out.empty() && out.back() != '\n') {
-    // The source ended without a line ending; lines added after it need one.
-    std::size_t before = out.size();
-    add_missing(frame);
-    if (out.size() != before) out.insert(before, m.line_ending);
-  } else {
-    add_missing(frame);
-  }
+  flush(src.size());
+  add_missing(frame, src.size());
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "core/io/eye_csv_writer.h"
 
+#include "core/util/prefault.h"
+
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -72,6 +74,7 @@ std::string format_eye_csv(const GazeTrack& t, const std::vector<int>& frame_num
   const double deg = 180.0 / M_PI;
   std::string out;
   out.reserve(64 + static_cast<size_t>(t.frame_count) * 300);
+  prefault(out.data(), out.capacity());
   out += kEyeCsvHeader;
   if (with_blink) out += ",blink";
   out.push_back('\n');

@@ -1,5 +1,7 @@
 #include "core/io/file_io.h"
 
+#include "core/util/prefault.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,9 +19,20 @@ Expected<std::string> read_file(const std::string& path) {
     return Error{path, 0, "is a directory, expected a file"};
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return Error{path, 0, std::string("cannot open: ") + std::strerror(errno)};
+  // Read in one go into a buffer of the file's size: growing a string chunk by chunk touches
+  // (and page-faults) about twice the memory, which costs more than the parse on a VM.
   std::string data;
+  struct stat st {};
+  if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    data.reserve(static_cast<std::size_t>(st.st_size));
+    prefault(data.data(), data.capacity());
+    data.resize(static_cast<std::size_t>(st.st_size));
+  }
+  std::size_t got = data.empty() ? 0 : std::fread(data.data(), 1, data.size(), f);
+  data.resize(got);
   char buf[1 << 16];
   std::size_t n;
+  // Files that grew meanwhile, pipes and the like: the rest chunk by chunk.
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
   bool failed = std::ferror(f) != 0;
   std::fclose(f);

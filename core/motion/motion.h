@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/kinematics/skeleton_desc.h"
+#include "core/util/text_buffer.h"
 
 namespace glance {
 
@@ -29,7 +30,7 @@ struct Motion {
   bool force_3dof = false;  // :FORCE-ALL-JOINTS-BE-3DOF: bone lines padded to 3 values
 
   // Kept for byte-exact writing.
-  std::string source;
+  TextBuffer source;  // the AMC text as read (shared by copies of the Motion)
   std::vector<AmcLine> lines;
   std::vector<double> original_values;  // `values` as read
   std::string line_ending = "\n";       // of the first line, for lines the writer adds

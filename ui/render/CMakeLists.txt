@@ -46,5 +46,7 @@ target_link_libraries(glance_render PUBLIC glm::glm glance_glad PRIVATE glance_w
 
 file(GLOB GLANCE_OFFSCREEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/*.cpp)
 add_library(glance_offscreen STATIC ${GLANCE_OFFSCREEN_SOURCES})
-target_link_libraries(glance_offscreen PUBLIC glance_render PRIVATE PkgConfig::OSMESA PNG::PNG
+# OSMesa's headers only: the library is opened at run time (see osmesa_context.cpp).
+target_include_directories(glance_offscreen SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(glance_offscreen PUBLIC glance_render PRIVATE PNG::PNG ${CMAKE_DL_LIBS}
                       glance_warnings)

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <utility>
 
+#include <dlfcn.h>
+
 // glad first: it defines the GL types and guards <GL/gl.h>, which osmesa.h would include.
 #include "ui/render/gl.h"
 // clang-format off
@@ -22,6 +24,42 @@ bool check_size(int width, int height, std::string& error) {
     return false;
   }
   return true;
+}
+
+// OSMesa is opened on first use instead of being linked: libOSMesa pulls in LLVM, whose
+// loading and static constructors cost ~100 ms at every start of every program that links it
+// (glance-cli inspect/fk/augment would pay it without rendering anything).
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+  std::string error;
+
+  OsMesaApi() {
+    void* lib = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"})
+      if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL)) != nullptr) break;
+    if (lib == nullptr) {
+      error = std::string("cannot load libOSMesa.so.8 (Debian package libosmesa6): ") + dlerror();
+      return;
+    }
+    create_context_attribs = reinterpret_cast<decltype(create_context_attribs)>(
+        dlsym(lib, "OSMesaCreateContextAttribs"));
+    destroy_context =
+        reinterpret_cast<decltype(destroy_context)>(dlsym(lib, "OSMesaDestroyContext"));
+    make_current = reinterpret_cast<decltype(make_current)>(dlsym(lib, "OSMesaMakeCurrent"));
+    get_proc_address =
+        reinterpret_cast<decltype(get_proc_address)>(dlsym(lib, "OSMesaGetProcAddress"));
+    if (!create_context_attribs || !destroy_context || !make_current || !get_proc_address)
+      error = "libOSMesa lacks OSMesaCreateContextAttribs (Mesa 11.2 or newer is needed)";
+  }
+  bool ok() const { return error.empty(); }
+};
+
+const OsMesaApi& osmesa() {
+  static const OsMesaApi api;
+  return api;
 }
 
 }  // namespace
@@ -47,7 +85,7 @@ OsMesaContext& OsMesaContext::operator=(OsMesaContext&& other) noexcept {
 
 void OsMesaContext::destroy() {
   if (context_ != nullptr) {
-    OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    osmesa().destroy_context(static_cast<OSMesaContext>(context_));
     context_ = nullptr;
   }
 }
@@ -70,7 +108,11 @@ bool OsMesaContext::create(int width, int height, std::string& error) {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!osmesa().ok()) {
+    error = osmesa().error;
+    return false;
+  }
+  context_ = osmesa().create_context_attribs(attributes, nullptr);
   if (context_ == nullptr) {
     error =
         "OSMesa could not create an OpenGL 3.3 core profile context (this needs Mesa's "
@@ -100,8 +142,8 @@ bool OsMesaContext::make_current() const {
   if (context_ == nullptr) return false;
   // OSMesaMakeCurrent takes a non-const buffer: GL writes the frame into it.
   auto* buffer = const_cast<std::uint8_t*>(buffer_.data());
-  return OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer, GL_UNSIGNED_BYTE, width_,
-                           height_) == GL_TRUE;
+  return osmesa().make_current(static_cast<OSMesaContext>(context_), buffer, GL_UNSIGNED_BYTE,
+                               width_, height_) == GL_TRUE;
 }
 
 void OsMesaContext::finish() const {
@@ -118,7 +160,8 @@ void OsMesaContext::read_top_down(std::vector<std::uint8_t>& rgba) const {
 }
 
 GlProc OsMesaContext::proc_address(const char* name) {
-  return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
+  if (!osmesa().ok()) return nullptr;
+  return reinterpret_cast<GlProc>(osmesa().get_proc_address(name));
 }
 
 }  // namespace glance::render
