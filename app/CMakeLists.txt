@@ -4,6 +4,9 @@ if(NOT GLANCE_BUILD_UI)
   list(FILTER GLANCE_CLI_SOURCES EXCLUDE REGEX "render_command\\.cpp$")
 endif()
 add_executable(glance-cli ${GLANCE_CLI_SOURCES})
+# A batch tool started once per clip: linking the C++ runtime in saves the dynamic loader's
+# symbol binding at every start (a few ms of a ~40 ms augment).
+target_link_options(glance-cli PRIVATE -static-libstdc++ -static-libgcc)
 target_link_libraries(glance-cli PRIVATE glance_core glance_warnings)
 if(GLANCE_BUILD_UI)
   target_link_libraries(glance-cli PRIVATE glance_offscreen glance_scene_draw)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "heap_warmup.h"
 
 namespace {
 
@@ -42,7 +43,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   for (const Command& c : kCommands)
-    if (cmd == c.name) return c.run(argc, argv);
+    if (cmd == c.name) {
+      glance::cli::warm_heap(glance::cli::heap_budget(argc, argv));
+      return c.run(argc, argv);
+    }
   std::fprintf(stderr, "glance-cli: unknown command '%s'\n", cmd.c_str());
   usage(stderr);
   return 2;
