@@ -17,6 +17,7 @@
 #include "core/io/environment_track.h"
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
+#include "gaze_flags.h"
 
 #include <glm/geometric.hpp>
 
@@ -61,48 +62,11 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-// "+x" / "-z" / "x" or "a,b,c" into a non-zero vector.
-bool parse_axis(const std::string& text, glm::dvec3& out) {
-  std::string t = text;
-  double sign = 1.0;
-  if (!t.empty() && (t[0] == '+' || t[0] == '-') && t.size() == 2) {
-    sign = t[0] == '-' ? -1.0 : 1.0;
-    t = t.substr(1);
-  }
-  if (t.size() == 1 &&
-      (t[0] == 'x' || t[0] == 'y' || t[0] == 'z' || t[0] == 'X' || t[0] == 'Y' || t[0] == 'Z')) {
-    out = glm::dvec3(0.0);
-    out[(t[0] | 0x20) - 'x'] = sign;
-    return true;
-  }
-  double v[3];
-  size_t pos = 0;
-  for (int i = 0; i < 3; ++i) {
-    size_t end = text.find(',', pos);
-    if ((i < 2) != (end != std::string::npos)) return false;
-    std::string item = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    try {
-      size_t used = 0;
-      v[i] = std::stod(item, &used);
-      if (used != item.size()) return false;
-    } catch (...) {
-      return false;
-    }
-    pos = end + 1;
-  }
-  out = glm::dvec3(v[0], v[1], v[2]);
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) &&
-         glm::dot(out, out) > 0;
-}
-
 }  // namespace
 
 int run_augment(int argc, char** argv) {
-  std::set<std::string> options = {"asf",     "amc",       "env",    "out-amc", "out-eyes",
-                                   "k",       "k1",        "k2",     "k3",      "fov-h",
-                                   "fov-v",   "eye-limit", "fps",    "model",   "head-forward",
-                                   "head-up", "scene",     "out-dir"};
-  for (const NaturalParamInfo& row : natural_param_table()) options.insert(row.flag);
+  std::set<std::string> options = {"asf", "amc", "env", "out-amc", "out-eyes", "scene", "out-dir"};
+  add_gaze_options(options);
   Args args(options, {"help", "no-character-targets"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
@@ -119,26 +83,7 @@ int run_augment(int argc, char** argv) {
       return usage_error(std::string("needs --") + required);
 
   GazeParams p;
-  const GazeParams defaults;
-  if (!args.number("k", defaults.k, p.k) || !args.number("k1", defaults.k1, p.k1) ||
-      !args.number("k2", defaults.k2, p.k2) || !args.number("k3", defaults.k3, p.k3) ||
-      !args.number("fov-h", defaults.fov_h, p.fov_h) ||
-      !args.number("fov-v", defaults.fov_v, p.fov_v) ||
-      !args.number("eye-limit", defaults.eye_limit, p.eye_limit) ||
-      !args.number("fps", defaults.fps, p.fps))
-    return usage_error(args.error());
-  for (const NaturalParamInfo& row : natural_param_table())
-    if (!args.number(row.flag, row.default_value, p.natural.*row.member))
-      return usage_error(args.error());
-  const std::string model_name = args.get_or("model", "thesis");
-  auto model = parse_gaze_model(model_name);
-  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis, natural)");
-  p.model = *model;
-  if (auto v = args.get("head-forward"); v && !parse_axis(*v, p.forward_axis))
-    return usage_error("--head-forward: expected x,y,z or +x/-x/+y/-y/+z/-z, got '" + *v + "'");
-  if (auto v = args.get("head-up"); v && !parse_axis(*v, p.up_axis))
-    return usage_error("--head-up: expected x,y,z or +x/-x/+y/-y/+z/-z, got '" + *v + "'");
-  if (std::string bad = validate_params(p); !bad.empty()) return usage_error(bad);
+  if (std::string error; !read_gaze_params(args, p, error)) return usage_error(error);
   if (args.get("scene")) return run_augment_scene(args, p);
 
   const std::string asf = *args.get("asf"), amc = *args.get("amc");
@@ -177,7 +122,7 @@ int run_augment(int argc, char** argv) {
     return 1;
   }
   auto w2 = write_file_atomic(out_eyes, format_eye_csv(*track, motion->frame_numbers, objects.names,
-                                                       p.model == GazeModel::natural));
+                                                       eye_csv_has_blink(p.model)));
   if (!w2) {
     report(w2.error().str());
     return 1;

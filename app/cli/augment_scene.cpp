@@ -86,7 +86,7 @@ int run_augment_scene(const Args& args, const GazeParams& params) {
     }
     auto w2 = write_file_atomic(eyes_out[c],
                                 format_eye_csv(r.track, sc.motion.frame_numbers, r.target_names,
-                                               params.model == GazeModel::natural));
+                                               eye_csv_has_blink(params.model)));
     if (!w2) {
       report(w2.error().str());
       return 1;

@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/natural/natural_params.h"
+#include "gaze_flags.h"
 #include "ui/render/offscreen/offscreen_renderer.h"
 #include "ui/render/offscreen/png_writer.h"
 #include "ui/scene/frame_evaluator.h"
@@ -36,8 +37,8 @@ const char* kHelp =
     "viewer's default framing of the first frame.\n"
     "\n"
     "  --width 1280 --height 720   image size in pixels\n"
-    "  --k --k1 --k2 --k3 --fov-h --fov-v --eye-limit --fps --model and the natural model's\n"
-    "  flags                as in glance-cli augment (glance-cli augment --help lists them)\n"
+    "  --k --k1 --k2 --k3 --fov-h --fov-v --eye-limit --fps --model --head-forward --head-up\n"
+    "  and the natural model's flags: as in glance-cli augment (its --help lists them)\n"
     "  --ghost            also draw the original, unmodified motion\n"
     "  --fov              draw the field-of-view outline\n"
     "  --copies C         C copies of the character side by side (as glance --copies)\n"
@@ -73,11 +74,10 @@ glm::dvec3 copy_offset(int c, int n, double height) {
 }  // namespace
 
 int run_render(int argc, char** argv) {
-  std::set<std::string> options = {
-      "asf",     "amc",   "env",       "scene", "frame", "out",    "frames",
-      "out-dir", "width", "height",    "k",     "k1",    "k2",     "k3",
-      "fov-h",   "fov-v", "eye-limit", "fps",   "model", "copies", "benchmark-frames"};
-  for (const NaturalParamInfo& row : natural_param_table()) options.insert(row.flag);
+  std::set<std::string> options = {"asf",   "amc",    "env",    "scene",
+                                   "frame", "out",    "frames", "out-dir",
+                                   "width", "height", "copies", "benchmark-frames"};
+  add_gaze_options(options);
   Args args(options, {"help", "ghost", "fov"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
@@ -103,27 +103,15 @@ int run_render(int argc, char** argv) {
     return usage_error("--frames and --out-dir go together");
 
   GazeParams p;
-  const GazeParams d;
+  if (std::string error; !read_gaze_params(args, p, error)) return usage_error(error);
   long width = 0, height = 0, copies = 1, bench_frames = 0;
-  if (!args.number("k", d.k, p.k) || !args.number("k1", d.k1, p.k1) ||
-      !args.number("k2", d.k2, p.k2) || !args.number("k3", d.k3, p.k3) ||
-      !args.number("fov-h", d.fov_h, p.fov_h) || !args.number("fov-v", d.fov_v, p.fov_v) ||
-      !args.number("eye-limit", d.eye_limit, p.eye_limit) || !args.number("fps", d.fps, p.fps) ||
-      !args.integer("width", 1280, width) || !args.integer("height", 720, height) ||
+  if (!args.integer("width", 1280, width) || !args.integer("height", 720, height) ||
       !args.integer("copies", 1, copies) || !args.integer("benchmark-frames", 0, bench_frames))
     return usage_error(args.error());
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     return usage_error("--width and --height must lie in [1, 16384]");
   if (copies < 1 || copies > 1024) return usage_error("--copies must lie in [1, 1024]");
   if (bench && bench_frames < 1) return usage_error("--benchmark-frames must be >= 1");
-  const std::string model_name = args.get_or("model", "thesis");
-  auto model = parse_gaze_model(model_name);
-  if (!model) return usage_error("--model: unknown model '" + model_name + "' (thesis, natural)");
-  p.model = *model;
-  for (const NaturalParamInfo& row : natural_param_table())
-    if (!args.number(row.flag, row.default_value, p.natural.*row.member))
-      return usage_error(args.error());
-  if (std::string bad = validate_params(p); !bad.empty()) return usage_error(bad);
 
   auto loaded = multi ? scene::load_scene({"", "", "", *args.get("scene")}, p.fps)
                       : scene::load_scene(

@@ -11,8 +11,9 @@
 
 namespace glance {
 
-// Steps params.model over every frame of `motion` in order (reset() first), rewriting the head
-// bone's rotation channels of `motion.values` in place; frames the model leaves idle, and
+// Steps params.model over every frame of `motion` in order (reset() first), rewriting the
+// rotation channels the model turns (thesis: the head bone's; natural: the neck chain's) of
+// `motion.values` in place; frames the model leaves idle, and
 // every other channel, keep their values, so format_amc() reproduces them byte for byte.
 // Buffers are sized once before the loop; the loop allocates nothing. Fails (motion unchanged)
 // when the parameters are invalid, the model is not implemented, the head frame cannot be

@@ -15,8 +15,9 @@ class GazeSolver {
   // Forgets any state carried between frames (call before frame 0 or after a jump).
   virtual void reset() = 0;
   // Runs the model on one frame. `channels` holds the frame's captured AMC values; the solver
-  // rewrites the head bone's rotation channels in place and leaves every other value alone.
-  // Allocates nothing.
+  // rewrites the rotation channels it turns in place (the head bone's for the thesis model, the
+  // neck chain's -- lowerneck, upperneck, head -- for the natural one) and leaves every other value
+  // alone. Allocates nothing.
   virtual void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) = 0;
 };
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/gaze/gaze_params.h"
 #include "core/gaze/gaze_track.h"
 
 namespace glance {
@@ -23,5 +24,9 @@ extern const char* const kEyeCsvHeader;
 // last column "blink": GazeTrack::blink, 0 open .. 1 closed, 6 decimals like the others.
 std::string format_eye_csv(const GazeTrack& track, const std::vector<int>& frame_numbers,
                            const std::vector<std::string>& names, bool with_blink = false);
+
+// Whether the eye file of `model` carries the blink column (the natural model's; the thesis'
+// columns stay exactly issue 3's). The one place the CLI, scenes and viewer exports ask.
+inline bool eye_csv_has_blink(GazeModel model) { return model == GazeModel::natural; }
 
 }  // namespace glance

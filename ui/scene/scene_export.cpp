@@ -31,7 +31,7 @@ Expected<std::string> eye_csv_text(const Scene& scene, const GazeParams& params)
   if (!track) return track.error();
   // The natural model's files carry its blink column, as glance-cli augment writes them.
   return format_eye_csv(*track, motion.frame_numbers, scene.track.names,
-                        params.model == GazeModel::natural);
+                        eye_csv_has_blink(params.model));
 }
 
 Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
@@ -51,7 +51,7 @@ Expected<std::vector<std::pair<std::string, std::string>>> scene_export_files(
     files.emplace_back(r.name + ".amc", format_amc(r.motion, ch.skeleton));
     files.emplace_back(r.name + "-eyes.csv",
                        format_eye_csv(r.track, r.motion.frame_numbers, r.target_names,
-                                      params[c].model == GazeModel::natural));
+                                      eye_csv_has_blink(params[c].model)));
   }
   return files;
 }

@@ -20,6 +20,7 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
 #include "tests/core/augment/augment_test_support.h"
+#include "tests/core/support/cli_fixture.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -27,31 +28,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class AugmentCli : public ::testing::Test {
+class AugmentCli : public test::CliFixture {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("glance_augment_cli_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    CliFixture::SetUp();
     asf_ = test::shared_path("mocap/07-walk.asf");
     amc_ = test::shared_path("mocap/07_05-walk.amc");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  // Runs glance-cli with `args`; returns the exit status, stdout and stderr in out_/err_.
-  int run(const std::string& args) {
-    const std::string cmd = std::string(GLANCE_CLI) + " augment " + args + " >" +
-                            path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(cmd.c_str());
-    out_ = read_file(path("stdout.txt")).value();
-    err_ = read_file(path("stderr.txt")).value();
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
   std::string write_environment() {
     auto s = load_asf(asf_);
     auto m = load_amc(amc_, *s);
@@ -80,8 +63,7 @@ class AugmentCli : public ::testing::Test {
            path("out.csv");
   }
 
-  fs::path dir_;
-  std::string asf_, amc_, out_, err_;
+  std::string asf_, amc_;
 };
 
 TEST_F(AugmentCli, WritesWhatTheCoreComputes) {

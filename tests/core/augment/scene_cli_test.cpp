@@ -17,6 +17,7 @@
 #include "core/io/file_io.h"
 #include "core/io/scene_reader.h"
 #include "tests/core/augment/augment_test_support.h"
+#include "tests/core/support/cli_fixture.h"
 #include "tests/core/augment/scene_test_support.h"
 
 namespace glance {
@@ -24,31 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class SceneCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("glance_scene_cli_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  // Runs glance-cli augment with `args`; returns the exit status, stderr in err_.
-  int run(const std::string& args) {
-    const std::string cmd = std::string(GLANCE_CLI) + " augment " + args + " >" +
-                            path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(cmd.c_str());
-    err_ = read_file(path("stderr.txt")).value();
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  fs::path dir_;
-  std::string err_;
-};
+class SceneCli : public test::CliFixture {};
 
 TEST_F(SceneCli, WritesOneAmcAndOneEyeFilePerCharacter) {
   const std::string scene_path = test::demo_dir() + "/rolling-spheres.scene";

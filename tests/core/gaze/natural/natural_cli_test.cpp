@@ -21,6 +21,7 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
 #include "tests/core/augment/augment_test_support.h"
+#include "tests/core/support/cli_fixture.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -28,14 +29,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class NaturalCli : public ::testing::Test {
+class NaturalCli : public test::CliFixture {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("glance_natural_cli_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    CliFixture::SetUp();
     asf_ = test::shared_path("mocap/07-walk.asf");
     amc_ = test::shared_path("mocap/07_05-walk.amc");
     auto s = load_asf(asf_);
@@ -44,19 +41,6 @@ class NaturalCli : public ::testing::Test {
     env_ = path("scene.environment");
     EXPECT_TRUE(write_file_atomic(env_, test::orbit_environment(*s, *m, *h)));
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  int run(const std::string& args) {
-    const std::string cmd = std::string(GLANCE_CLI) + " augment " + args + " >" +
-                            path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(cmd.c_str());
-    out_ = read_file(path("stdout.txt")).value();
-    err_ = read_file(path("stderr.txt")).value();
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
   std::string common(const std::string& tag) const {
     return "--asf " + asf_ + " --amc " + amc_ + " --env " + env_ + " --out-amc " +
            path(tag + ".amc") + " --out-eyes " + path(tag + ".csv") + " --model natural";
@@ -74,8 +58,7 @@ class NaturalCli : public ::testing::Test {
     csv = format_eye_csv(*track, m->frame_numbers, objects.names, true);
   }
 
-  fs::path dir_;
-  std::string asf_, amc_, env_, out_, err_;
+  std::string asf_, amc_, env_;
 };
 
 TEST_F(NaturalCli, WritesWhatTheCoreComputesAndTheSameBytesTwice) {
