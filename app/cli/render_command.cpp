@@ -217,6 +217,7 @@ int run_render(int argc, char** argv) {
     }
   }
   std::vector<std::uint8_t> rgba;
+  const bool progress = stderr_is_terminal() && frames.size() > 10;
   for (size_t i = 0; i < frames.size(); ++i) {
     build(frames[i]);
     renderer.render(list, camera);
@@ -225,7 +226,9 @@ int run_render(int argc, char** argv) {
       report("render: " + error);
       return 1;
     }
+    if (progress) std::fprintf(stderr, "\rrender: %zu / %zu frames", i + 1, frames.size());
   }
+  if (progress) std::fprintf(stderr, "\n");
 
   if (bench) {
     build(0);
