@@ -103,6 +103,11 @@ int run_fk(int argc, char** argv) {
       }
       frames.push_back(f);
     }
+    // Rows are sorted by frame whatever order --frames lists them in; a frame listed twice
+    // is printed once.
+    std::sort(frames.begin(), frames.end(),
+              [&](int a, int b) { return motion->frame_numbers[a] < motion->frame_numbers[b]; });
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   } else {
     frames.resize(motion->frame_count());
     std::iota(frames.begin(), frames.end(), 0);

@@ -79,6 +79,18 @@ TEST(CliFk, HeaderRowsAndSixDecimalsMatchTheReference) {
   EXPECT_EQ(matched, 62u);
 }
 
+TEST(CliFk, FramesAreSortedAndListedOnce) {
+  CliResult a = cli("fk --asf " + mocap("09-run.asf") + " --amc " + mocap("09_06-run.amc") +
+                    " --frames 25,1,25");
+  CliResult b = cli("fk --asf " + mocap("09-run.asf") + " --amc " + mocap("09_06-run.amc") +
+                    " --frames 1,25");
+  ASSERT_EQ(a.status, 0);
+  EXPECT_EQ(a.out, b.out);
+  CliResult range =
+      cli("fk --asf " + mocap("09-run.asf") + " --amc " + mocap("09_06-run.amc") + " --frames 3-5");
+  EXPECT_EQ(std::count(range.out.begin(), range.out.end(), '\n'), 1 + 3 * 31);
+}
+
 TEST(CliFk, AllFramesByDefault) {
   CliResult r = cli("fk --asf " + mocap("nonCMU-tabs.asf") + " --amc " + mocap("nonCMU-tabs.amc"));
   ASSERT_EQ(r.status, 0);
