@@ -116,7 +116,7 @@ int run_augment(int argc, char** argv) {
     report("augment: " + track.error().str());
     return 2;
   }
-  auto w1 = write_file_atomic(out_amc, format_amc(*motion, *skeleton));
+  auto w1 = write_amc_file(out_amc, *motion, *skeleton);
   if (!w1) {
     report(w1.error().str());
     return 1;

@@ -79,7 +79,7 @@ int run_augment_scene(const Args& args, const GazeParams& params) {
   for (size_t c = 0; c < results->size(); ++c) {
     const SceneCharacterTrack& r = (*results)[c];
     const SceneCharacter& sc = scene->characters[c];
-    auto w1 = write_file_atomic(amc_out[c], format_amc(sc.motion, sc.skeleton));
+    auto w1 = write_amc_file(amc_out[c], sc.motion, sc.skeleton);
     if (!w1) {
       report(w1.error().str());
       return 1;

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/io/file_io.h"
 #include "core/io/text_lines.h"
 #include "core/util/prefault.h"
 
@@ -80,21 +81,39 @@ std::string format_fresh(const Motion& m, const Skeleton& s) {
 
 }  // namespace
 
-std::string format_amc(const Motion& m, const Skeleton& s) {
-  if (m.lines.empty()) return format_fresh(m, s);
-  std::string out;
-  out.reserve(m.source.size() + m.source.size() / 16);
-  prefault(out.data(), out.capacity());
+void format_amc_pieces(const Motion& m, const Skeleton& s, std::string& generated,
+                       std::vector<std::string_view>& pieces) {
+  generated.clear();
+  pieces.clear();
   std::string_view src = m.source.view();
+  if (m.lines.empty()) {
+    generated = format_fresh(m, s);
+    pieces.push_back(generated);
+    return;
+  }
   const int cc = m.channel_count;
   std::vector<int> has_line(s.bone_count(), -1);
   int frame = -1;
 
-  // Unchanged lines are copied in runs: `copied` is how far the source has been written.
-  std::size_t copied = 0;
-  auto flush = [&](std::size_t upto) {
-    if (upto > copied) out.append(src.substr(copied, upto - copied));
+  // A piece is a run of the source (copied as it is) or a stretch of `generated` (rewritten
+  // and added lines); offsets first, views at the end, as `generated` may still grow.
+  struct Piece {
+    bool from_source;
+    std::size_t begin, end;
+  };
+  std::vector<Piece> parts;
+  std::size_t copied = 0;  // how far the source has been taken
+  auto take_source = [&](std::size_t upto) {
+    if (upto > copied) parts.push_back({true, copied, upto});
     copied = upto > copied ? upto : copied;
+  };
+  auto take_generated = [&](std::size_t from) {
+    if (generated.size() > from) parts.push_back({false, from, generated.size()});
+  };
+  auto ends_with_newline = [&] {
+    if (parts.empty()) return true;
+    const Piece& last = parts.back();
+    return (last.from_source ? src[last.end - 1] : generated[last.end - 1]) == '\n';
   };
   // Bones that had no line in frame `f` but whose values now differ get a line of their own,
   // written before source offset `at`.
@@ -109,10 +128,12 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
       for (int d = 0; d < ch.count; ++d)
         changed |= !bit_equal(now[ch.first + d], was[ch.first + d]);
       if (!changed) continue;
-      flush(at);
+      take_source(at);
+      const std::size_t from = generated.size();
       // A source that ended without a line ending needs one before the added line.
-      if (!out.empty() && out.back() != '\n') out.append(m.line_ending);
-      generated_line(out, s, b, now, m.force_3dof, m.line_ending);
+      if (!ends_with_newline()) generated.append(m.line_ending);
+      generated_line(generated, s, b, now, m.force_3dof, m.line_ending);
+      take_generated(from);
     }
   };
 
@@ -130,15 +151,41 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
     bool changed = false;
     for (int d = 0; d < ch.count; ++d) changed |= !bit_equal(now[d], was[d]);
     if (!changed) continue;
-    flush(l.begin);
-    rewrite_line(out, src.substr(l.begin, l.end - l.begin), now, was, ch.count);
-    out.append(src.substr(l.end, l.next - l.end));
-    if (l.next == l.end) out.append(m.line_ending);
+    take_source(l.begin);
+    const std::size_t from = generated.size();
+    rewrite_line(generated, src.substr(l.begin, l.end - l.begin), now, was, ch.count);
+    generated.append(src.substr(l.end, l.next - l.end));
+    if (l.next == l.end) generated.append(m.line_ending);
+    take_generated(from);
     copied = l.next;
   }
-  flush(src.size());
+  take_source(src.size());
   add_missing(frame, src.size());
+
+  pieces.reserve(parts.size());
+  for (const Piece& p : parts)
+    pieces.push_back(p.from_source ? src.substr(p.begin, p.end - p.begin)
+                                   : std::string_view(generated).substr(p.begin, p.end - p.begin));
+}
+
+std::string format_amc(const Motion& m, const Skeleton& s) {
+  std::string generated;
+  std::vector<std::string_view> pieces;
+  format_amc_pieces(m, s, generated, pieces);
+  std::size_t total = 0;
+  for (std::string_view p : pieces) total += p.size();
+  std::string out;
+  out.reserve(total);
+  prefault(out.data(), out.capacity());
+  for (std::string_view p : pieces) out.append(p);
   return out;
+}
+
+Expected<bool> write_amc_file(const std::string& path, const Motion& m, const Skeleton& s) {
+  std::string generated;
+  std::vector<std::string_view> pieces;
+  format_amc_pieces(m, s, generated, pieces);
+  return write_file_atomic(path, pieces);
 }
 
 }  // namespace glance

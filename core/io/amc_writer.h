@@ -3,6 +3,8 @@
 // read and written without change is byte-identical to its source.
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/kinematics/skeleton.h"
 #include "core/motion/motion.h"
@@ -11,5 +13,15 @@
 namespace glance {
 
 std::string format_amc(const Motion& motion, const Skeleton& skeleton);
+
+// The same text as pieces: runs of the motion's source (views into it) and stretches of
+// `generated` (changed and added lines). Valid while both live and neither changes.
+void format_amc_pieces(const Motion& motion, const Skeleton& skeleton, std::string& generated,
+                       std::vector<std::string_view>& pieces);
+
+// Writes format_amc()'s text to `path` atomically, straight from the pieces (the unchanged
+// source is never copied in memory). Fails like write_file_atomic().
+Expected<bool> write_amc_file(const std::string& path, const Motion& motion,
+                              const Skeleton& skeleton);
 
 }  // namespace glance

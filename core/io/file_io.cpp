@@ -9,7 +9,14 @@
 #include <random>
 #include <system_error>
 
+#include <fcntl.h>
+#include <limits.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace glance {
 
@@ -41,6 +48,12 @@ Expected<std::string> read_file(const std::string& path) {
 }
 
 Expected<bool> write_file_atomic(const std::string& path, const std::string& data) {
+  const std::string_view one[] = {data};
+  return write_file_atomic(path, one);
+}
+
+Expected<bool> write_file_atomic(const std::string& path,
+                                 std::span<const std::string_view> pieces) {
   namespace fs = std::filesystem;
   fs::path target(path);
   fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -48,12 +61,41 @@ Expected<bool> write_file_atomic(const std::string& path, const std::string& dat
   if (!fs::is_directory(dir, ec)) return Error{path, 0, "folder does not exist: " + dir.string()};
   if (fs::is_directory(target, ec)) return Error{path, 0, "is a directory"};
   std::random_device rd;
-  fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return Error{path, 0, std::string("cannot write: ") + std::strerror(errno)};
-  bool ok = std::fwrite(data.data(), 1, data.size(), f) == data.size();
-  ok = (std::fflush(f) == 0) && ok;
-  ok = (std::fclose(f) == 0) && ok;
+  fs::path tmp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
+    tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) return Error{path, 0, std::string("cannot write: ") + std::strerror(errno)};
+  bool ok = true;
+  // writev in batches of up to IOV_MAX pieces, resuming after partial writes.
+  std::vector<iovec> iov;
+  iov.reserve(std::min<std::size_t>(pieces.size(), IOV_MAX));
+  std::size_t next = 0;
+  while (ok && next < pieces.size()) {
+    iov.clear();
+    for (; next < pieces.size() && iov.size() < IOV_MAX; ++next)
+      if (!pieces[next].empty())
+        iov.push_back({const_cast<char*>(pieces[next].data()), pieces[next].size()});
+    std::size_t at = 0;
+    while (at < iov.size()) {
+      ssize_t w = ::writev(fd, iov.data() + at, static_cast<int>(iov.size() - at));
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        ok = false;
+        break;
+      }
+      auto left = static_cast<std::size_t>(w);
+      while (at < iov.size() && left >= iov[at].iov_len) left -= iov[at++].iov_len;
+      if (at < iov.size()) {
+        iov[at].iov_base = static_cast<char*>(iov[at].iov_base) + left;
+        iov[at].iov_len -= left;
+      }
+    }
+  }
+  ok = (::close(fd) == 0) && ok;
   if (!ok) {
     fs::remove(tmp, ec);
     return Error{path, 0, "write failed (disk full?)"};

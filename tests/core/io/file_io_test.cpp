@@ -1,0 +1,65 @@
+// Atomic writes, from one buffer or from many pieces, and the AMC writer's piecewise form.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "core/io/amc_reader.h"
+#include "core/io/amc_writer.h"
+#include "core/io/asf_reader.h"
+#include "core/io/file_io.h"
+#include "tests/core/support/shared_data.h"
+
+namespace glance {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  fs::path d = fs::temp_directory_path() / ("glance_file_io_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(WriteFileAtomic, ManyPiecesMoreThanOneWritevBatch) {
+  fs::path d = temp_dir();
+  std::vector<std::string> owned;
+  std::string expect;
+  for (int i = 0; i < 5000; ++i) {
+    owned.push_back(i % 7 == 0 ? std::string() : std::to_string(i) + (i % 3 ? "," : "\n"));
+    expect += owned.back();
+  }
+  std::vector<std::string_view> pieces(owned.begin(), owned.end());
+  const std::string path = (d / "pieces.txt").string();
+  ASSERT_TRUE(write_file_atomic(path, pieces));
+  EXPECT_EQ(*read_file(path), expect);
+  // Replacing leaves no temporary file behind.
+  ASSERT_TRUE(write_file_atomic(path, std::string("second")));
+  EXPECT_EQ(*read_file(path), "second");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1);
+  auto bad = write_file_atomic((d / "missing" / "x.txt").string(), std::string("x"));
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("folder does not exist"), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(WriteAmcFile, SameBytesAsFormatAmcWithChangesAndAddedLines) {
+  auto s = load_asf(test::shared_path("mocap/nonCMU-tabs.asf"));
+  ASSERT_TRUE(s);
+  auto m = load_amc(test::shared_path("mocap/nonCMU-tabs.amc"), *s);
+  ASSERT_TRUE(m);
+  const int head = s->find("Head");
+  for (int f = 0; f < m->frame_count(); f += 3) m->frame(f)[s->channels(head).first + 1] += 2.5;
+  fs::path d = temp_dir();
+  const std::string path = (d / "out.amc").string();
+  ASSERT_TRUE(write_amc_file(path, *m, *s));
+  EXPECT_EQ(*read_file(path), format_amc(*m, *s));
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace glance
