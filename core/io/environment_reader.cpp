@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/io/file_io.h"
+#include "core/io/number_parse.h"
 
 namespace glance {
 
@@ -30,12 +31,9 @@ int split_words(std::string_view line, std::string_view (&words)[8]) {
 }
 
 double parse_number(std::string_view w, const char* what, int line) {
-  const char* b = w.data();
-  const char* e = b + w.size();
-  if (b != e && *b == '+') ++b;
+  if (!w.empty() && w.front() == '+') w.remove_prefix(1);
   double v = 0.0;
-  auto [p, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || p != e || !std::isfinite(v))
+  if (!parse_double(w, v))  // exact and fast; rejects nan, inf and junk
     throw ParseFailure{line, std::string("expected a finite number for ") + what + ", got '" +
                                  std::string(w) + "'"};
   return v;
@@ -68,6 +66,7 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
   std::vector<std::vector<KeyLine>> lines_of;  // per object, with source lines for messages
   try {
     int line_no = 0;
+    int last_object = -1;
     size_t pos = 0;
     while (pos < text.size()) {
       size_t end = text.find('\n', pos);
@@ -90,19 +89,29 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
       k.key.radius = parse_number(w[5], "size", line_no);
       if (k.key.radius < 0.0)
         throw ParseFailure{line_no, "size must be >= 0, got '" + std::string(w[5]) + "'"};
-      std::string name(w[1]);
-      auto [it, added] = index.emplace(name, static_cast<int>(env.objects.size()));
-      if (added) {
-        env.objects.push_back({name, {}});
-        lines_of.emplace_back();
+      // Lines usually cycle through the same few objects: try the one after the last first.
+      int object = -1;
+      if (!env.objects.empty()) {
+        int guess = last_object + 1 < static_cast<int>(env.objects.size()) ? last_object + 1 : 0;
+        if (env.objects[guess].name == w[1]) object = guess;
       }
-      lines_of[it->second].push_back(k);
+      if (object < 0) {
+        std::string name(w[1]);
+        auto [it, added] = index.emplace(name, static_cast<int>(env.objects.size()));
+        if (added) {
+          env.objects.push_back({name, {}});
+          lines_of.emplace_back();
+        }
+        object = it->second;
+      }
+      last_object = object;
+      lines_of[object].push_back(k);
     }
     for (size_t o = 0; o < env.objects.size(); ++o) {
       auto& ks = lines_of[o];
-      std::stable_sort(ks.begin(), ks.end(), [](const KeyLine& a, const KeyLine& b) {
-        return a.key.frame < b.key.frame;
-      });
+      auto by_frame = [](const KeyLine& a, const KeyLine& b) { return a.key.frame < b.key.frame; };
+      if (!std::is_sorted(ks.begin(), ks.end(), by_frame))
+        std::stable_sort(ks.begin(), ks.end(), by_frame);
       for (size_t i = 1; i < ks.size(); ++i)
         if (ks[i].key.frame == ks[i - 1].key.frame)
           throw ParseFailure{std::max(ks[i].line, ks[i - 1].line),
