@@ -29,6 +29,7 @@ struct ClipCase {
   const char* asf;
   const char* amc;
 };
+void PrintTo(const ClipCase& c, std::ostream* os) { *os << c.amc << " on " << c.asf; }
 
 class AugmentClip : public ::testing::TestWithParam<ClipCase> {};
 

@@ -2,6 +2,7 @@
 // Where the real motion capture and reference positions live (../shared, never copied),
 // and which skeleton each clip plays on (../shared/mocap/README.md).
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct Clip {
   std::string asf;
   int frames;
 };
+
+// gtest prints parameters with this (test names and failure messages), not as raw bytes.
+inline void PrintTo(const Clip& c, std::ostream* os) { *os << c.amc << " on " << c.asf; }
 
 inline const std::vector<Clip>& shared_clips() {
   static const std::vector<Clip> clips = {
