@@ -25,7 +25,7 @@ std::optional<Skeleton> load_skeleton_or_report(const std::string& path) {
 }
 
 std::optional<Motion> load_motion_or_report(const std::string& path, const Skeleton& skeleton) {
-  auto m = load_amc(path, skeleton);
+  auto m = load_amc(path, skeleton, FileAccess::map);  // a batch command: short-lived
   if (!m) {
     report(m.error().str());
     return std::nullopt;

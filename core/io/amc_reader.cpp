@@ -251,8 +251,13 @@ Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std:
   return m;
 }
 
-Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton) {
-  auto text = TextBuffer::map_file(path);
+Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton, FileAccess access) {
+  if (access == FileAccess::map) {
+    auto text = TextBuffer::map_file(path);
+    if (!text) return text.error();
+    return parse_amc(std::move(*text), skeleton, path);
+  }
+  auto text = read_file(path);
   if (!text) return text.error();
   return parse_amc(std::move(*text), skeleton, path);
 }

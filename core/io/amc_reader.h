@@ -14,6 +14,11 @@ namespace glance {
 // unknown bone, a wrong value count, a non-numeric or non-finite value, ...
 Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std::string& file);
 Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std::string& file);
-Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton);
+// How load_amc() holds the file's text. `map` reads it straight from the page cache (fastest,
+// for short-lived batch commands); a mapped file truncated by another program while the clip
+// is alive would fault, so long-lived programs (the viewer) use `copy`.
+enum class FileAccess { copy, map };
+Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton,
+                          FileAccess access = FileAccess::copy);
 
 }  // namespace glance
