@@ -25,22 +25,26 @@ inline void right_rotate(glm::dmat3& x, int axis, double s, double c) {
 
 // M applied on the right of `x`: M = R_last ... R_first, so the last dof multiplies first.
 // Sines and cosines either precomputed for the whole frame or computed on the spot.
-struct Trig {
-  const double* channels;
-  double scale;
-  const double* sines;  // null: compute on the spot
+// Sines and cosines precomputed for the whole frame (compute_pose).
+struct TableTrig {
+  const double* sines;
   const double* cosines;
   void at(int channel, double& s, double& c) const {
-    if (sines) {
-      s = sines[channel];
-      c = cosines[channel];
-    } else {
-      fast_sincos(channels[channel] * scale, s, c);
-    }
+    s = sines[channel];
+    c = cosines[channel];
   }
 };
 
-inline void apply_motion(glm::dmat3& x, const BoneChannels& ch, const Trig& trig) {
+// Sines and cosines computed on the spot (a chain of a few bones).
+struct DirectTrig {
+  const double* channels;
+  double scale;
+  void at(int channel, double& s, double& c) const { fast_sincos(channels[channel] * scale, s, c); }
+};
+
+template <class Trig>
+[[gnu::always_inline]] inline void apply_motion(glm::dmat3& x, const BoneChannels& ch,
+                                                const Trig& trig) {
   for (int r = ch.rot_count - 1; r >= 0; --r) {
     double s, c;
     trig.at(ch.rot_channel[r], s, c);
@@ -48,11 +52,11 @@ inline void apply_motion(glm::dmat3& x, const BoneChannels& ch, const Trig& trig
   }
 }
 
-inline void bone_pose(const Skeleton& sk, int b, const double* channels, const Trig& trig,
-                      Pose& pose) {
+template <class Trig>
+[[gnu::always_inline]] inline void root_pose(const Skeleton& sk, int b, const double* channels,
+                                             const Trig& trig, Pose& pose) {
   const BoneChannels& ch = sk.channels(b);
-  const int p = sk.parent(b);
-  if (p == kNoParent) {
+  {
     glm::dmat3 x = sk.axis(b);
     apply_motion(x, ch, trig);
     pose.frame[b] = x;
@@ -62,8 +66,14 @@ inline void bone_pose(const Skeleton& sk, int b, const double* channels, const T
       if (ch.trans_channel[a] >= 0) t[a] = channels[ch.trans_channel[a]];
     pose.start[b] = t;
     pose.end[b] = t;
-    return;
   }
+}
+
+template <class Trig>
+[[gnu::always_inline]] inline void child_pose(const Skeleton& sk, int b, const double* channels,
+                                              const Trig& trig, Pose& pose) {
+  const BoneChannels& ch = sk.channels(b);
+  const int p = sk.parent(b);
   // W = R * C is what propagates: W_child = W_parent * (C_parent^-1 * C_child) * M, and the
   // parenthesis is precomputed (often the identity: bones of a limb share their axes).
   const glm::dmat3& wp = pose.frame[p];
@@ -78,6 +88,11 @@ inline void bone_pose(const Skeleton& sk, int b, const double* channels, const T
   }
   glm::dvec3 start = pose.end[p];
   const glm::dmat3& r = pose.rotation[b];
+  if (!ch.moves) {
+    pose.start[b] = start;
+    pose.end[b] = start + r * sk.bone_vector(b);
+    return;
+  }
   double length = sk.length(b);
   if (ch.length_channel >= 0) length += channels[ch.length_channel];
   if (ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0) {
@@ -89,6 +104,15 @@ inline void bone_pose(const Skeleton& sk, int b, const double* channels, const T
   }
   pose.start[b] = start;
   pose.end[b] = start + r * (sk.direction(b) * length);
+}
+
+template <class Trig>
+[[gnu::always_inline]] inline void bone_pose(const Skeleton& sk, int b, const double* channels,
+                                             const Trig& trig, Pose& pose) {
+  if (sk.parent(b) == kNoParent)
+    root_pose(sk, b, channels, trig, pose);
+  else
+    child_pose(sk, b, channels, trig, pose);
 }
 
 }  // namespace
@@ -103,20 +127,22 @@ void compute_pose(const Skeleton& skeleton, const double* channels, double angle
   }
   // All sines and cosines in one vectorisable pass (translations too: cheaper than a gather).
   fast_sincos_batch(channels, angle_scale, cc, pose.sines.data(), pose.cosines.data());
-  Trig trig{channels, angle_scale, pose.sines.data(), pose.cosines.data()};
-  for (int b = 0; b < n; ++b) bone_pose(skeleton, b, channels, trig, pose);
+  const TableTrig trig{pose.sines.data(), pose.cosines.data()};
+  // Bone 0 is the root (parents first); every other bone has a parent.
+  if (n > 0) root_pose(skeleton, 0, channels, trig, pose);
+  for (int b = 1; b < n; ++b) child_pose(skeleton, b, channels, trig, pose);
 }
 
 void compute_chain_pose(const Skeleton& skeleton, const std::vector<int>& chain,
                         const double* channels, double angle_scale, Pose& pose) {
-  Trig trig{channels, angle_scale, nullptr, nullptr};
+  const DirectTrig trig{channels, angle_scale};
   for (int b : chain) bone_pose(skeleton, b, channels, trig, pose);
 }
 
 glm::dmat3 bone_motion_rotation(const Skeleton& skeleton, int bone, const double* channels,
                                 double angle_scale) {
   glm::dmat3 m(1.0);
-  apply_motion(m, skeleton.channels(bone), Trig{channels, angle_scale, nullptr, nullptr});
+  apply_motion(m, skeleton.channels(bone), DirectTrig{channels, angle_scale});
   return m;
 }
 

@@ -134,6 +134,7 @@ Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
     s.c_.push_back(c);
     s.cinv_.push_back(glm::transpose(c));
     s.local_offset_.push_back(glm::transpose(c) * (s.direction_.back() * s.length_.back()));
+    s.bone_vector_.push_back(s.direction_.back() * s.length_.back());
 
     BoneChannels ch;
     ch.first = s.channel_count_;
@@ -153,6 +154,8 @@ Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
       s.channel_bone_.push_back(k);
       s.channel_dof_.push_back(dof);
     }
+    ch.moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 ||
+               ch.trans_channel[2] >= 0;
     s.channel_count_ += ch.count;
     s.channels_.push_back(ch);
     s.dofs_.push_back(std::move(dofs));

@@ -29,6 +29,7 @@ struct BoneChannels {
   std::array<std::uint8_t, 3> rot_axis{0, 0, 0};
   std::array<int, 3> trans_channel{-1, -1, -1};  // per axis x, y, z; -1 when absent
   int length_channel = -1;                       // the 'l' dof, -1 when absent
+  bool moves = false;  // has a translation or length dof (its start or length varies)
 };
 
 class Skeleton {
@@ -43,6 +44,8 @@ class Skeleton {
   int find(std::string_view name) const;
 
   const glm::dvec3& direction(int bone) const { return direction_[bone]; }  // unit, world
+  // length * direction: the bone's vector in the rest pose, world.
+  const glm::dvec3& bone_vector(int bone) const { return bone_vector_[bone]; }
   double length(int bone) const { return length_[bone]; }
   const glm::dmat3& axis(int bone) const { return c_[bone]; }             // C
   const glm::dmat3& axis_inverse(int bone) const { return cinv_[bone]; }  // C^-1
@@ -79,7 +82,7 @@ class Skeleton {
   std::vector<double> length_;
   std::vector<glm::dmat3> c_, cinv_, k_;
   std::vector<unsigned char> k_identity_, c_identity_;
-  std::vector<glm::dvec3> local_offset_;
+  std::vector<glm::dvec3> local_offset_, bone_vector_;
   std::vector<BoneChannels> channels_;
   std::vector<std::vector<Dof>> dofs_;
   std::vector<std::vector<DofLimit>> limits_;
