@@ -10,20 +10,9 @@
 #include "core/gaze/head_frame.h"
 #include "core/kinematics/pose.h"
 #include "core/motion/motion.h"
+#include "tests/core/support/text.h"
 
 namespace glance::test {
-
-inline std::vector<std::string> split_lines(const std::string& s) {
-  std::vector<std::string> out;
-  size_t b = 0;
-  while (b < s.size()) {
-    size_t e = s.find('\n', b);
-    if (e == std::string::npos) e = s.size();
-    out.push_back(s.substr(b, e - b));
-    b = e + 1;
-  }
-  return out;
-}
 
 // True when `line` is an AMC line of bone `bone` (its first word).
 inline bool is_bone_line(const std::string& line, const std::string& bone) {

@@ -10,23 +10,14 @@
 #include "core/io/asf_reader.h"
 #include "core/io/file_io.h"
 #include "tests/core/support/shared_data.h"
+#include "tests/core/support/text.h"
 
 namespace glance {
 namespace {
 
 class AmcRoundTrip : public ::testing::TestWithParam<test::Clip> {};
 
-std::vector<std::string> split_lines(const std::string& s) {
-  std::vector<std::string> out;
-  size_t b = 0;
-  while (b < s.size()) {
-    size_t e = s.find('\n', b);
-    if (e == std::string::npos) e = s.size();
-    out.push_back(s.substr(b, e - b));
-    b = e + 1;
-  }
-  return out;
-}
+using test::split_lines;
 
 TEST_P(AmcRoundTrip, UnchangedClipIsByteIdentical) {
   const test::Clip& clip = GetParam();
