@@ -1,33 +1,31 @@
-// glance-cli augment: adds the thesis' head and eye gaze to a clip (issue 3).
+// glance-cli augment: adds head and eye gaze to a clip or to every character of a scene, and
+// writes the outputs of the core's output list.
 
-#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <set>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "args.h"
-#include "augment_scene.h"
 #include "clip_loader.h"
 #include "commands.h"
-#include "core/augment/augment.h"
+#include "core/evaluate/augment.h"
 #include "core/gaze/gaze_params.h"
-#include "core/io/amc_writer.h"
-#include "core/io/environment_reader.h"
-#include "core/io/environment_track.h"
-#include "core/io/eye_csv_writer.h"
-#include "core/io/file_io.h"
+#include "core/output/output_files.h"
+#include "core/output/output_formats.h"
 #include "gaze_flags.h"
-
-#include <glm/geometric.hpp>
+#include "scene_args.h"
 
 namespace glance::cli {
 
 namespace {
 
-const char* kHelp =
+const char* kUsage =
     "usage: glance-cli augment --asf A.asf --amc M.amc [--env E.environment]\n"
     "                          --out-amc O.amc --out-eyes O.csv [options]\n"
+    "       glance-cli augment --scene S.scene --out-dir D [options]\n"
     "\n"
     "Adds head and eye gaze toward the objects of an environment file to a clip: the output\n"
     "AMC differs from the input only on the head bone's lines (natural model: the neck\n"
@@ -35,26 +33,38 @@ const char* kHelp =
     "frame (angles in degrees, yaw positive to the character's left, pitch positive up).\n"
     "Without --env, or with nothing ever in view, the output AMC equals the input.\n"
     "\n"
-    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n"
-    "  --k 0.5            fraction of the gaze shift taken by the head, in [0, 1]\n"
-    "  --k1 1 --k2 1 --k3 1   attention weights of size, nearness and speed (eq. 2.1)\n"
-    "  --fov-h 100        field of view, degrees left and right of the head's forward axis\n"
-    "  --fov-v 60         field of view, degrees up and down\n"
-    "  --eye-limit 45     eye yaw and pitch relative to the head are clamped to +-this\n"
-    "  --fps 120          clip frame rate, for object velocities\n"
-    "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n"
+    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n";
+
+const char* kGazeOptions =
     "  --head-forward V   override the head's forward axis in its local frame: x,y,z or +z, -x..\n"
-    "  --head-up V        override the head's up axis in its local frame (same forms)\n"
+    "  --head-up V        override the head's up axis in its local frame (same forms)\n";
+
+const char* kScenes =
     "\n"
-    "Scenes (issue 5): glance-cli augment --scene S.scene --out-dir D [options]\n"
+    "Scenes: glance-cli augment --scene S.scene --out-dir D [options]\n"
     "  runs the model for every character of the scene, with the options above, and writes\n"
-    "  D/<character>.amc (the character's clip, gaze applied) and D/<character>-eyes.csv\n"
-    "  (the eye CSV; positions in the scene's world coordinates); D is created if missing.\n"
-    "  Other characters' heads are attention targets, named after them in the target column.\n"
-    "  --no-character-targets   only the environment's objects are targets\n"
+    "  every output below as D/<character><suffix>: D/<character>.amc (the character's clip,\n"
+    "  gaze applied) and D/<character>-eyes.csv (the eye CSV; positions in the scene's world\n"
+    "  coordinates); D is created if missing. Other characters' heads are attention\n"
+    "  targets, named after them in the target column.\n"
+    "  --no-character-targets   only the environment's objects are targets\n";
+
+const char* kExit =
     "\n"
     "Outputs are written atomically; an output path equal to an input is refused.\n"
     "Exit status: 0 done, 1 a write failed, 2 bad usage or bad input.\n";
+
+// The --out-* lines, from the output list.
+std::string outputs_help() {
+  std::string out = "\nOutputs (a lone clip needs the first two):\n";
+  char line[256];
+  for (const OutputFormat& f : output_formats()) {
+    std::snprintf(line, sizeof line, "  --%-16s %s; in a scene D/<character>%s\n",
+                  (std::string(f.flag) + " F").c_str(), f.help, f.suffix);
+    out += line;
+  }
+  return out;
+}
 
 int usage_error(const std::string& message) {
   report("augment: " + message);
@@ -62,69 +72,97 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
+// A lone clip's outputs: the --out-* flags given.
+std::vector<OutputFile> clip_outputs(const Args& args) {
+  std::vector<OutputFile> outputs;
+  for (const OutputFormat& f : output_formats())
+    if (auto path = args.get(f.flag)) outputs.push_back({*path, &f, 0});
+  return outputs;
+}
+
 }  // namespace
 
 int run_augment(int argc, char** argv) {
-  std::set<std::string> options = {"asf", "amc", "env", "out-amc", "out-eyes", "scene", "out-dir"};
+  std::set<std::string> options = {"out-dir"};
+  add_scene_options(options);
+  for (const OutputFormat& f : output_formats()) options.insert(f.flag);
   add_gaze_options(options);
   Args args(options, {"help", "no-character-targets"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs(kUsage, stdout);
+    std::fputs(gaze_options_help().c_str(), stdout);
+    std::fputs(kGazeOptions, stdout);
+    std::fputs(outputs_help().c_str(), stdout);
+    std::fputs(kScenes, stdout);
+    std::fputs(kExit, stdout);
     std::fputs(natural_params_help().c_str(), stdout);
     return 0;
   }
   if (!args.positional().empty())
     return usage_error("unexpected argument '" + args.positional().front() + "'");
-  if (!args.get("scene") && (args.get("out-dir") || args.has("no-character-targets")))
+  const bool multi = args.has("scene");
+  if (!multi && (args.get("out-dir") || args.has("no-character-targets")))
     return usage_error("--out-dir and --no-character-targets need --scene");
-  for (const char* required : {"asf", "amc", "out-amc", "out-eyes"})
-    if (!args.get("scene") && !args.get(required))
-      return usage_error(std::string("needs --") + required);
+  if (!multi) {
+    for (const char* required : {"asf", "amc"})
+      if (!args.get(required)) return usage_error(std::string("needs --") + required);
+    for (const OutputFormat& f : output_formats())
+      if (f.required && !args.get(f.flag)) return usage_error(std::string("needs --") + f.flag);
+  }
 
   GazeParams p;
   if (std::string error; !read_gaze_params(args, p, error)) return usage_error(error);
-  if (args.get("scene")) return run_augment_scene(args, p);
-
-  const std::string asf = *args.get("asf"), amc = *args.get("amc");
-  const std::string out_amc = *args.get("out-amc"), out_eyes = *args.get("out-eyes");
-  const std::string env_path = args.get_or("env", "");
-  std::vector<std::string> inputs = {asf, amc};
-  if (!env_path.empty()) inputs.push_back(env_path);
-  for (const std::string* out : {&out_amc, &out_eyes})
-    for (const std::string& in : inputs)
-      if (same_file(*out, in)) return usage_error("output " + *out + " is an input (" + in + ")");
-  if (same_file(out_amc, out_eyes))
-    return usage_error("--out-amc and --out-eyes are the same file");
-
-  auto skeleton = load_skeleton_or_report(asf);
-  if (!skeleton) return 2;
-  auto motion = load_motion_or_report(amc, *skeleton);
-  if (!motion) return 2;
-  EnvironmentTrack objects = empty_environment_track(motion->frame_count());
-  if (!env_path.empty()) {
-    auto env = load_environment(env_path);
-    if (!env) {
-      report(env.error().str());
-      return 2;
-    }
-    objects = sample_environment(*env, motion->frame_numbers, p.fps);
+  std::vector<OutputFile> outputs;
+  if (multi) {
+    std::vector<std::string> single = {"asf", "amc", "env"};
+    for (const OutputFormat& f : output_formats()) single.push_back(f.flag);
+    for (const std::string& flag : single)
+      if (args.get(flag))
+        return usage_error("--" + flag +
+                           " cannot be used with --scene (the scene file names the files)");
+    if (!args.get("out-dir")) return usage_error("--scene needs --out-dir");
+  } else {
+    // A clip's outputs are checked against its inputs before anything is read.
+    outputs = clip_outputs(args);
+    const SceneFiles files = scene_files(args);
+    if (auto guard = guard_outputs(outputs, {files.asf, files.amc, files.environment}); !guard)
+      return usage_error(guard.error().str());
   }
 
-  auto track = augment_motion(*skeleton, objects, p, *motion);
-  if (!track) {
-    report("augment: " + track.error().str());
+  auto scene = load_scene_or_report(scene_files(args), p, FileAccess::map);  // short-lived
+  if (!scene) return 2;
+  const std::string out_dir = args.get_or("out-dir", "");
+  if (multi) {
+    scene->options.character_targets = !args.has("no-character-targets");
+    outputs = scene_output_files(*scene, out_dir);
+    if (auto guard = guard_outputs(outputs, scene->input_paths()); !guard)
+      return usage_error(guard.error().str());
+  }
+
+  // The scene was loaded for this run only: its motions are rewritten in place.
+  auto results = augment_scene_in_place(*scene);
+  if (!results) {
+    report("augment: " + results.error().str());
     return 2;
   }
-  auto w1 = write_amc_file(out_amc, *motion, *skeleton);
-  if (!w1) {
-    report(w1.error().str());
-    return 1;
+
+  if (multi) {
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir, ec)) {
+      report(out_dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+      return 1;
+    }
   }
-  auto w2 = write_file_atomic(out_eyes, format_eye_csv(*track, motion->frame_numbers, objects.names,
-                                                       eye_csv_has_blink(p.model)));
-  if (!w2) {
-    report(w2.error().str());
+  std::vector<const Motion*> motions;
+  std::vector<const CharacterGaze*> gaze;
+  for (std::size_t c = 0; c < scene->characters.size(); ++c) {
+    motions.push_back(&scene->characters[c].motion);
+    gaze.push_back(&(*results)[c]);
+  }
+  if (auto written = write_outputs(*scene, motions, gaze, outputs); !written) {
+    report(written.error().str());
     return 1;
   }
   return 0;

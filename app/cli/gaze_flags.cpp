@@ -16,6 +16,16 @@ void add_gaze_options(std::set<std::string>& options) {
   for (const NaturalParamInfo& row : natural_param_table()) options.insert(row.flag);
 }
 
+std::string gaze_options_help() {
+  return "  --k 0.5            fraction of the gaze shift taken by the head, in [0, 1]\n"
+         "  --k1 1 --k2 1 --k3 1   attention weights of size, nearness and speed (eq. 2.1)\n"
+         "  --fov-h 100        field of view, degrees left and right of the head's forward axis\n"
+         "  --fov-v 60         field of view, degrees up and down\n"
+         "  --eye-limit 45     eye yaw and pitch relative to the head are clamped to +-this\n"
+         "  --fps 120          clip frame rate, for object velocities\n"
+         "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n";
+}
+
 bool parse_axis(const std::string& text, glm::dvec3& out) {
   std::string t = text;
   double sign = 1.0;

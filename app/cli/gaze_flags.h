@@ -16,6 +16,8 @@ void add_gaze_options(std::set<std::string>& options);
 // Reads the gaze flags of `args` into `params` (defaults for absent ones) and validates them;
 // false with `error` set on a malformed or out-of-range value.
 bool read_gaze_params(Args& args, GazeParams& params, std::string& error);
+// The --help lines of the thesis parameters and --model.
+std::string gaze_options_help();
 // "+x" / "-z" / "x" or "a,b,c" into a non-zero vector; false for anything else.
 bool parse_axis(const std::string& text, glm::dvec3& out);
 

@@ -12,15 +12,15 @@
 #include "args.h"
 #include "clip_loader.h"
 #include "commands.h"
+#include "core/evaluate/gaze_evaluator.h"
 #include "core/gaze/gaze_params.h"
-#include "core/gaze/natural/natural_params.h"
 #include "gaze_flags.h"
+#include "scene_args.h"
 #include "ui/render/offscreen/offscreen_renderer.h"
 #include "ui/render/offscreen/png_writer.h"
-#include "ui/scene/frame_evaluator.h"
-#include "ui/scene/scene.h"
+#include "ui/scene/frame_views.h"
+#include "ui/scene/framing.h"
 #include "ui/scene/scene_draw.h"
-#include "ui/scene/scene_evaluator.h"
 
 namespace glance::cli {
 
@@ -64,162 +64,152 @@ bool parse_range(const std::string& text, long& a, long& b) {
   return a <= b;
 }
 
-// Offsets of side-by-side copies: the same grid as the viewer's.
-glm::dvec3 copy_offset(int c, int n, double height) {
-  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const double gap = 1.1 * height;
-  return {(c % cols - (cols - 1) * 0.5) * gap, 0.0, -(c / cols) * gap};
-}
-
 }  // namespace
 
-int run_render(int argc, char** argv) {
-  std::set<std::string> options = {"asf",   "amc",    "env",    "scene",
-                                   "frame", "out",    "frames", "out-dir",
-                                   "width", "height", "copies", "benchmark-frames"};
-  add_gaze_options(options);
-  Args args(options, {"help", "ghost", "fov"});
-  if (!args.parse(argc, argv, 2)) return usage_error(args.error());
-  if (args.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+namespace {
+
+// What to draw and where, from the command line.
+struct RenderRequest {
+  bool multi = false;  // --scene
+  bool one = false;    // --frame N --out FILE
+  bool many = false;   // --frames A:B --out-dir DIR
+  bool bench = false;  // --benchmark-frames N
+  long width = 1280, height = 720, copies = 1, bench_frames = 0;
+  GazeParams params;
+  scene::Layers layers;
+};
+
+// Reads and checks the flags; 0 to go on, else the exit status (after printing why).
+int read_request(Args& args, RenderRequest& r) {
   if (!args.positional().empty())
     return usage_error("unexpected argument '" + args.positional().front() + "'");
-  const bool multi = args.has("scene");
-  if (multi && (args.has("asf") || args.has("amc") || args.has("env") || args.has("copies")))
+  r.multi = args.has("scene");
+  if (r.multi && (args.has("asf") || args.has("amc") || args.has("env") || args.has("copies")))
     return usage_error("--scene names its own files (no --asf, --amc, --env or --copies)");
-  if (!multi)
+  if (!r.multi)
     for (const char* required : {"asf", "amc"})
       if (!args.get(required)) return usage_error(std::string("needs --") + required);
-  const bool bench = args.has("benchmark-frames");
-  const bool one = args.has("frame") || args.has("out");
-  const bool many = args.has("frames") || args.has("out-dir");
-  if (!bench && one == many)
+  r.bench = args.has("benchmark-frames");
+  r.one = args.has("frame") || args.has("out");
+  r.many = args.has("frames") || args.has("out-dir");
+  if (!r.bench && r.one == r.many)
     return usage_error("needs either --frame N --out FILE or --frames A:B --out-dir DIR");
-  if (one && (!args.get("frame") || !args.get("out")))
+  if (r.one && (!args.get("frame") || !args.get("out")))
     return usage_error("--frame and --out go together");
-  if (many && (!args.get("frames") || !args.get("out-dir")))
+  if (r.many && (!args.get("frames") || !args.get("out-dir")))
     return usage_error("--frames and --out-dir go together");
-
-  GazeParams p;
-  if (std::string error; !read_gaze_params(args, p, error)) return usage_error(error);
-  long width = 0, height = 0, copies = 1, bench_frames = 0;
-  if (!args.integer("width", 1280, width) || !args.integer("height", 720, height) ||
-      !args.integer("copies", 1, copies) || !args.integer("benchmark-frames", 0, bench_frames))
+  if (std::string error; !read_gaze_params(args, r.params, error)) return usage_error(error);
+  if (!args.integer("width", 1280, r.width) || !args.integer("height", 720, r.height) ||
+      !args.integer("copies", 1, r.copies) || !args.integer("benchmark-frames", 0, r.bench_frames))
     return usage_error(args.error());
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+  if (r.width < 1 || r.height < 1 || r.width > 16384 || r.height > 16384)
     return usage_error("--width and --height must lie in [1, 16384]");
-  if (copies < 1 || copies > 1024) return usage_error("--copies must lie in [1, 1024]");
-  if (bench && bench_frames < 1) return usage_error("--benchmark-frames must be >= 1");
+  if (r.copies < 1 || r.copies > 1024) return usage_error("--copies must lie in [1, 1024]");
+  if (r.bench && r.bench_frames < 1) return usage_error("--benchmark-frames must be >= 1");
+  r.layers.ghost = args.has("ghost");
+  r.layers.field_of_view = args.has("fov");
+  return 0;
+}
 
-  auto loaded = multi ? scene::load_scene({"", "", "", *args.get("scene")}, p.fps)
-                      : scene::load_scene(
-                            {*args.get("asf"), *args.get("amc"), args.get_or("env", "")}, p.fps);
-  if (!loaded) {
-    report(loaded.error().str());
-    return 2;
+// The scene frames to draw and the file of each; 0 or the exit status.
+int plan_frames(Args& args, const RenderRequest& r, const Scene& scene, std::vector<int>& frames,
+                std::vector<std::string>& outputs) {
+  if (!r.one && !r.many) return 0;
+  long a = 0, b = 0;
+  if (r.one) {
+    if (!args.integer("frame", 0, a)) return usage_error(args.error());
+    b = a;
+  } else if (!parse_range(*args.get("frames"), a, b)) {
+    return usage_error("--frames: expected A:B with A <= B, got '" + *args.get("frames") + "'");
   }
-  const scene::Scene& sc = *loaded;
-  const int n = sc.frame_count();
-
-  // Which clip frames to draw, and where.
-  std::vector<int> frames;
-  std::vector<std::string> outputs;
-  if (one || many) {
-    long a = 0, b = 0;
-    if (one) {
-      if (!args.integer("frame", 0, a)) return usage_error(args.error());
-      b = a;
-    } else if (!parse_range(*args.get("frames"), a, b)) {
-      return usage_error("--frames: expected A:B with A <= B, got '" + *args.get("frames") + "'");
+  const int n = scene.frame_count();
+  for (long f = a; f <= b; ++f) {
+    // A clip's frames by their AMC numbers; a scene's counted from 1.
+    const int index =
+        r.multi ? (f >= 1 && f <= n ? static_cast<int>(f) - 1 : -1)
+                : scene.characters.front().motion.find_frame(static_cast<int>(f));
+    if (index < 0) return usage_error("no frame numbered " + std::to_string(f) + " in the clip");
+    frames.push_back(index);
+    if (r.one) {
+      outputs.push_back(*args.get("out"));
+    } else {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%05ld.png", f);
+      outputs.push_back(*args.get("out-dir") + name);
     }
-    for (long f = a; f <= b; ++f) {
-      // A clip's frames by their AMC numbers; a scene's counted from 1.
-      const int index = multi ? (f >= 1 && f <= n ? static_cast<int>(f) - 1 : -1)
-                              : sc.motion.find_frame(static_cast<int>(f));
-      if (index < 0) return usage_error("no frame numbered " + std::to_string(f) + " in the clip");
-      frames.push_back(index);
-      if (one) {
-        outputs.push_back(*args.get("out"));
+  }
+  return 0;
+}
+
+// What one image shows: every character of a scene, or side-by-side copies of a clip's
+// character, each copy with its own evaluator at its own frame (as the viewer's --copies).
+class Shot {
+ public:
+  Shot(const Scene& scene, const RenderRequest& r) : scene_(scene), request_(r) {
+    scale_ = scene::draw_scale(scene);
+    const int copies = r.multi ? 1 : static_cast<int>(r.copies);
+    for (int c = 0; c < copies; ++c) {
+      auto g = GazeEvaluator::create(scene);
+      if (!g) {
+        if (c == 0) report("render: no gaze (" + g.error().str() + "); drawing the motion only");
+        gaze_.push_back(nullptr);
       } else {
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame_%05ld.png", f);
-        outputs.push_back(*args.get("out-dir") + name);
+        gaze_.push_back(std::make_unique<GazeEvaluator>(std::move(*g)));
       }
+      if (!r.multi) offsets_.push_back(scene::copy_offset(c, copies, scale_.height));
+    }
+    views_.resize(r.multi ? std::max<std::size_t>(scene.characters.size(), 1) : copies);
+    if (r.copies == 1) offsets_.clear();
+  }
+
+  // The viewer's default camera: framed on the first frame (all characters of a scene; all
+  // copies from the first one's view).
+  render::OrbitCamera default_camera(float aspect) {
+    evaluate(0);
+    const std::span<const scene::FrameView> shown(views_.data(), request_.multi ? views_.size() : 1);
+    return scene::default_camera(shown, offsets_, aspect);
+  }
+
+  // The draw list of scene frame `frame`.
+  void build(int frame, render::DrawList& list) {
+    evaluate(frame);
+    scene::begin_draw_list(scene_, scale_, request_.layers, list);
+    for (std::size_t v = 0; v < views_.size(); ++v)
+      scene::append_frame(scene_, views_[v], scale_, request_.layers, request_.params.fov_h,
+                          request_.params.fov_v, v < offsets_.size() ? offsets_[v] : glm::dvec3(0.0),
+                          list);
+  }
+
+ private:
+  void evaluate(int frame) {
+    if (request_.multi) return scene::scene_views(scene_, gaze_[0].get(), frame, views_);
+    const int n = std::max(scene_.frame_count(), 1);
+    for (std::size_t c = 0; c < views_.size(); ++c) {
+      const int f = (frame + static_cast<int>(c) * 37) % n;
+      if (gaze_[c]) gaze_[c]->evaluate(f);
+      scene::character_view(scene_, gaze_[c].get(), 0, f, views_[c]);
+      scene::object_views(scene_, f, std::span<const scene::FrameView>(&views_[c], 1),
+                          views_[c].objects);
     }
   }
 
-  scene::FrameEvaluator evaluator;
-  scene::SceneEvaluator scene_evaluator;
-  multi ? scene_evaluator.prepare(sc, p) : evaluator.prepare(sc, p);
-  const std::string& gaze_error = multi ? scene_evaluator.gaze_error() : evaluator.gaze_error();
-  if (!gaze_error.empty()) report("render: no gaze (" + gaze_error + "); drawing the motion only");
-  scene::Layers layers;
-  layers.ghost = args.has("ghost");
-  layers.field_of_view = args.has("fov");
-  const scene::DrawScale scale = scene::draw_scale(sc);
-  std::vector<scene::FrameView> views(static_cast<size_t>(copies));
+  const Scene& scene_;
+  const RenderRequest& request_;
+  scene::DrawScale scale_;
+  std::vector<std::unique_ptr<GazeEvaluator>> gaze_;  // one per copy (null: no gaze)
+  std::vector<glm::dvec3> offsets_;
+  std::vector<scene::FrameView> views_;
+};
 
-  // The viewer's default camera: framed on the first frame (all copies, when several; all
-  // characters of a scene).
-  multi ? scene_evaluator.evaluate(sc, 0, views) : evaluator.evaluate(sc, 0, views[0]);
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  render::OrbitCamera camera = scene::default_camera(views[0], aspect);
-  if (multi) {
-    glm::vec3 lo, hi, a, b;
-    bool any = false;
-    for (const scene::FrameView& v : views) {
-      if (!scene::frame_bounds(v, 0.0, a, b)) continue;
-      lo = any ? glm::min(lo, a) : a;
-      hi = any ? glm::max(hi, b) : b;
-      any = true;
-    }
-    if (any) camera.frame(lo, hi, aspect);
-  } else if (glm::vec3 lo0, hi0; copies > 1 && scene::frame_bounds(views[0], 0.0, lo0, hi0)) {
-    glm::vec3 lo = lo0, hi = hi0;
-    for (int c = 0; c < copies; ++c) {
-      const glm::vec3 off(copy_offset(c, static_cast<int>(copies), scale.height));
-      lo = glm::min(lo, lo0 + off);
-      hi = glm::max(hi, hi0 + off);
-    }
-    camera.frame(lo, hi, aspect);
-  }
-
-  render::OffscreenRenderer renderer;
-  std::string error;
-  if (!renderer.init(static_cast<int>(width), static_cast<int>(height), error)) {
-    report("render: " + error);
-    return 1;
-  }
+// Renders `frames` into `outputs`; 0 or the exit status.
+int write_frames(Shot& shot, const render::OrbitCamera& camera, render::OffscreenRenderer& renderer,
+                 const std::vector<int>& frames, const std::vector<std::string>& outputs) {
   render::DrawList list;
-  auto build = [&](int frame) {
-    scene::begin_draw_list(sc, scale, layers, list);
-    if (multi) {
-      scene_evaluator.evaluate(sc, frame, views);
-      for (const scene::FrameView& v : views)
-        scene::append_frame(sc, v, scale, layers, p.fov_h, p.fov_v, glm::dvec3(0.0), list);
-      return;
-    }
-    for (int c = 0; c < copies; ++c) {
-      evaluator.evaluate(sc, (frame + c * 37) % n, views[static_cast<size_t>(c)]);
-      scene::append_frame(sc, views[static_cast<size_t>(c)], scale, layers, p.fov_h, p.fov_v,
-                          copy_offset(c, static_cast<int>(copies), scale.height), list);
-    }
-  };
-
-  if (many) {
-    std::error_code ec;
-    std::filesystem::create_directories(*args.get("out-dir"), ec);
-    if (ec) {
-      report("render: cannot create " + *args.get("out-dir") + ": " + ec.message());
-      return 1;
-    }
-  }
   std::vector<std::uint8_t> rgba;
+  std::string error;
   const bool progress = stderr_is_terminal() && frames.size() > 10;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    build(frames[i]);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    shot.build(frames[i], list);
     renderer.render(list, camera);
     renderer.read_pixels(rgba);
     if (!render::write_png(outputs[i], rgba.data(), renderer.width(), renderer.height(), error)) {
@@ -229,20 +219,68 @@ int run_render(int argc, char** argv) {
     if (progress) std::fprintf(stderr, "\rrender: %zu / %zu frames", i + 1, frames.size());
   }
   if (progress) std::fprintf(stderr, "\n");
+  return 0;
+}
 
-  if (bench) {
-    build(0);
-    renderer.render(list, camera);  // warm up
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long i = 0; i < bench_frames; ++i) {
-      build(static_cast<int>(i % n));
-      renderer.render(list, camera);
-    }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("benchmark: %ld frames, %zu %s, %ldx%ld, %s: %.1f frames/s\n", bench_frames,
-                views.size(), multi ? "characters" : "copies", width, height,
-                renderer.renderer().context_description().c_str(), bench_frames / s);
+// Renders frames as fast as it can, gaze recomputed for each, and prints the rate.
+void benchmark(Shot& shot, const render::OrbitCamera& camera, render::OffscreenRenderer& renderer,
+               const RenderRequest& r, int frame_count, std::size_t shown) {
+  render::DrawList list;
+  shot.build(0, list);
+  renderer.render(list, camera);  // warm up
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < r.bench_frames; ++i) {
+    shot.build(static_cast<int>(i % std::max(frame_count, 1)), list);
+    renderer.render(list, camera);
   }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("benchmark: %ld frames, %zu %s, %ldx%ld, %s: %.1f frames/s\n", r.bench_frames, shown,
+              r.multi ? "characters" : "copies", r.width, r.height,
+              renderer.renderer().context_description().c_str(), r.bench_frames / s);
+}
+
+}  // namespace
+
+int run_render(int argc, char** argv) {
+  std::set<std::string> options = {"frame", "out",    "frames", "out-dir",
+                                   "width", "height", "copies", "benchmark-frames"};
+  add_scene_options(options);
+  add_gaze_options(options);
+  Args args(options, {"help", "ghost", "fov"});
+  if (!args.parse(argc, argv, 2)) return usage_error(args.error());
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  RenderRequest r;
+  if (int rc = read_request(args, r); rc != 0) return rc;
+  auto scene = load_scene_or_report(scene_files(args), r.params, FileAccess::copy);
+  if (!scene) return 2;
+  std::vector<int> frames;
+  std::vector<std::string> outputs;
+  if (int rc = plan_frames(args, r, *scene, frames, outputs); rc != 0) return rc;
+
+  Shot shot(*scene, r);
+  const float aspect = static_cast<float>(r.width) / static_cast<float>(r.height);
+  const render::OrbitCamera camera = shot.default_camera(aspect);
+  render::OffscreenRenderer renderer;
+  std::string error;
+  if (!renderer.init(static_cast<int>(r.width), static_cast<int>(r.height), error)) {
+    report("render: " + error);
+    return 1;
+  }
+  if (r.many) {
+    std::error_code ec;
+    std::filesystem::create_directories(*args.get("out-dir"), ec);
+    if (ec) {
+      report("render: cannot create " + *args.get("out-dir") + ": " + ec.message());
+      return 1;
+    }
+  }
+  if (int rc = write_frames(shot, camera, renderer, frames, outputs); rc != 0) return rc;
+  if (r.bench)
+    benchmark(shot, camera, renderer, r, scene->frame_count(),
+              r.multi ? scene->characters.size() : static_cast<std::size_t>(r.copies));
   return 0;
 }
 

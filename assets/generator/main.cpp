@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   }
   for (const glance::demo::DemoFile& file : *files) {
     const std::string path = folder + "/" + file.name;
-    glance::Expected<bool> written = glance::write_file_atomic(path, file.text);
+    glance::Expected<void> written = glance::write_file_atomic(path, file.text);
     if (!written) {
       std::fprintf(stderr, "glance-make-demo: %s\n", written.error().str().c_str());
       return 1;

@@ -181,11 +181,16 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
   return out;
 }
 
-Expected<bool> write_amc_file(const std::string& path, const Motion& m, const Skeleton& s) {
-  std::string generated;
-  std::vector<std::string_view> pieces;
-  format_amc_pieces(m, s, generated, pieces);
-  return write_file_atomic(path, pieces);
+FileContent amc_file_content(const Motion& m, const Skeleton& s) {
+  FileContent c;
+  c.storage = std::make_unique<std::string>();
+  format_amc_pieces(m, s, *c.storage, c.pieces);
+  return c;
+}
+
+Expected<void> write_amc_file(const std::string& path, const Motion& m, const Skeleton& s) {
+  FileWrite file{path, amc_file_content(m, s)};
+  return write_files_atomic(std::span<FileWrite>(&file, 1));
 }
 
 }  // namespace glance

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/file_io.h"
 #include "core/kinematics/skeleton.h"
 #include "core/motion/motion.h"
 #include "core/util/error.h"
@@ -19,9 +20,13 @@ std::string format_amc(const Motion& motion, const Skeleton& skeleton);
 void format_amc_pieces(const Motion& motion, const Skeleton& skeleton, std::string& generated,
                        std::vector<std::string_view>& pieces);
 
-// Writes format_amc()'s text to `path` atomically, straight from the pieces (the unchanged
-// source is never copied in memory). Fails like write_file_atomic().
-Expected<bool> write_amc_file(const std::string& path, const Motion& motion,
+// format_amc()'s text as a file content, straight from the pieces (the unchanged source is
+// never copied in memory); valid while `motion` lives and does not change.
+FileContent amc_file_content(const Motion& motion, const Skeleton& skeleton);
+
+// Writes format_amc()'s text to `path` atomically, straight from the pieces. Fails like
+// write_file_atomic().
+Expected<void> write_amc_file(const std::string& path, const Motion& motion,
                               const Skeleton& skeleton);
 
 }  // namespace glance

@@ -380,12 +380,7 @@ class AsfParser {
 }  // namespace
 
 Expected<SkeletonDesc> parse_asf(std::string_view text, const std::string& file) {
-  try {
-    AsfParser p(text, file);
-    return p.run();
-  } catch (const ParseFailure& f) {
-    return Error{file, f.line, f.message};
-  }
+  return parse_reporting(file, [&] { return AsfParser(text, file).run(); });
 }
 
 Expected<Skeleton> load_asf(const std::string& path) {

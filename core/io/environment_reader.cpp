@@ -64,7 +64,7 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
   env.file = file;
   std::unordered_map<std::string, int> index;  // name -> object
   std::vector<std::vector<KeyLine>> lines_of;  // per object, with source lines for messages
-  try {
+  auto parsed = parse_reporting(file, [&] {
     int line_no = 0;
     int last_object = -1;
     size_t pos = 0;
@@ -121,9 +121,8 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
       env.objects[o].keys.reserve(ks.size());
       for (const KeyLine& k : ks) env.objects[o].keys.push_back(k.key);
     }
-  } catch (const ParseFailure& f) {
-    return Error{file, f.line, f.message};
-  }
+  });
+  if (!parsed) return parsed.error();
   return env;
 }
 

@@ -47,34 +47,46 @@ Expected<std::string> read_file(const std::string& path) {
   return data;
 }
 
-Expected<bool> write_file_atomic(const std::string& path, const std::string& data) {
-  const std::string_view one[] = {data};
-  return write_file_atomic(path, one);
+FileContent FileContent::of_text(std::string text) {
+  FileContent c;
+  c.storage = std::make_unique<std::string>(std::move(text));
+  c.pieces.push_back(*c.storage);
+  return c;
 }
 
-Expected<bool> write_file_atomic(const std::string& path,
-                                 std::span<const std::string_view> pieces) {
-  namespace fs = std::filesystem;
-  fs::path target(path);
-  fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return Error{path, 0, "folder does not exist: " + dir.string()};
-  if (fs::is_directory(target, ec)) return Error{path, 0, "is a directory"};
-  std::random_device rd;
-  fs::path tmp;
+namespace {
+
+namespace fs = std::filesystem;
+
+// A temporary file beside its target, open for writing.
+struct Temporary {
+  fs::path target, path;
   int fd = -1;
-  for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
-    tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0 && errno != EEXIST) break;
+};
+
+Expected<void> open_temporary(const std::string& target_path, Temporary& t) {
+  t.target = fs::path(target_path);
+  const fs::path dir = t.target.has_parent_path() ? t.target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return Error{target_path, 0, "folder does not exist: " + dir.string()};
+  if (fs::is_directory(t.target, ec)) return Error{target_path, 0, "is a directory"};
+  std::random_device rd;
+  for (int attempt = 0; attempt < 16 && t.fd < 0; ++attempt) {
+    t.path = dir / ("." + t.target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+    t.fd = ::open(t.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (t.fd < 0 && errno != EEXIST) break;
   }
-  if (fd < 0) return Error{path, 0, std::string("cannot write: ") + std::strerror(errno)};
-  bool ok = true;
-  // writev in batches of up to IOV_MAX pieces, resuming after partial writes.
+  if (t.fd < 0) return Error{target_path, 0, std::string("cannot write: ") + std::strerror(errno)};
+  return {};
+}
+
+// writev in batches of up to IOV_MAX pieces, resuming after partial writes.
+bool write_pieces(int fd, std::span<const std::string_view> pieces) {
   std::vector<iovec> iov;
   iov.reserve(std::min<std::size_t>(pieces.size(), IOV_MAX));
   std::size_t next = 0;
-  while (ok && next < pieces.size()) {
+  while (next < pieces.size()) {
     iov.clear();
     for (; next < pieces.size() && iov.size() < IOV_MAX; ++next)
       if (!pieces[next].empty())
@@ -84,8 +96,7 @@ Expected<bool> write_file_atomic(const std::string& path,
       ssize_t w = ::writev(fd, iov.data() + at, static_cast<int>(iov.size() - at));
       if (w < 0) {
         if (errno == EINTR) continue;
-        ok = false;
-        break;
+        return false;
       }
       auto left = static_cast<std::size_t>(w);
       while (at < iov.size() && left >= iov[at].iov_len) left -= iov[at++].iov_len;
@@ -95,17 +106,57 @@ Expected<bool> write_file_atomic(const std::string& path,
       }
     }
   }
-  ok = (::close(fd) == 0) && ok;
-  if (!ok) {
-    fs::remove(tmp, ec);
-    return Error{path, 0, "write failed (disk full?)"};
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return Error{path, 0, "cannot replace file: " + ec.message()};
-  }
   return true;
+}
+
+void remove_temporaries(std::vector<Temporary>& temps) {
+  std::error_code ec;
+  for (Temporary& t : temps) {
+    if (t.fd >= 0) ::close(t.fd);
+    t.fd = -1;
+    if (!t.path.empty()) fs::remove(t.path, ec);
+  }
+}
+
+}  // namespace
+
+Expected<void> write_files_atomic(std::span<FileWrite> files) {
+  std::vector<Temporary> temps(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (auto opened = open_temporary(files[i].path, temps[i]); !opened) {
+      remove_temporaries(temps);
+      return opened.error();
+    }
+    const bool written = write_pieces(temps[i].fd, files[i].content.pieces);
+    const bool closed = ::close(temps[i].fd) == 0;
+    temps[i].fd = -1;
+    if (!written || !closed) {
+      remove_temporaries(temps);
+      return Error{files[i].path, 0, "write failed (disk full?)"};
+    }
+  }
+  for (std::size_t i = 0; i < temps.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i].path, temps[i].target, ec);
+    if (ec) {
+      std::vector<Temporary> rest(temps.begin() + static_cast<std::ptrdiff_t>(i), temps.end());
+      remove_temporaries(rest);
+      return Error{files[i].path, 0, "cannot replace file: " + ec.message()};
+    }
+  }
+  return {};
+}
+
+Expected<void> write_file_atomic(const std::string& path, const std::string& data) {
+  const std::string_view one[] = {data};
+  return write_file_atomic(path, one);
+}
+
+Expected<void> write_file_atomic(const std::string& path,
+                                 std::span<const std::string_view> pieces) {
+  FileWrite file{path, {}};
+  file.content.pieces.assign(pieces.begin(), pieces.end());
+  return write_files_atomic(std::span<FileWrite>(&file, 1));
 }
 
 bool same_file(const std::string& a, const std::string& b) {

@@ -1,19 +1,45 @@
 #pragma once
-// Whole-file reads and atomic writes (temporary file in the same folder, then rename).
+// Whole-file reads and atomic writes. Every file Glance writes goes through
+// write_files_atomic(): each file is written to a temporary beside it and only then renamed
+// over its name, so a reader (or a crash) sees the old file or the new one, never a part.
 
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/util/error.h"
 
 namespace glance {
 
 Expected<std::string> read_file(const std::string& path);
-// Writes `data` to `path` atomically; an existing file is replaced only by the rename.
-Expected<bool> write_file_atomic(const std::string& path, const std::string& data);
-// The same for data given in pieces, written one after the other (no copy into one buffer).
-Expected<bool> write_file_atomic(const std::string& path, std::span<const std::string_view> pieces);
+
+// What to write into one file: `pieces`, one after the other (no copy into one buffer).
+// Pieces may point into `storage`, which the content owns (a heap string, so moving the
+// content keeps them valid), or into data that outlives the write (a motion's source text).
+struct FileContent {
+  std::unique_ptr<std::string> storage;
+  std::vector<std::string_view> pieces;
+
+  // A content that is just `text`.
+  static FileContent of_text(std::string text);
+};
+
+// One file to write.
+struct FileWrite {
+  std::string path;
+  FileContent content;
+};
+
+// Writes every file to a temporary beside it, then renames all of them in one short sequence
+// (so outputs of one command are replaced together). Fails, removing every temporary and
+// leaving every target as it was, when a folder is missing, a target is a folder, or a write
+// fails; a rename that fails after others succeeded is reported, the renamed files stay new.
+Expected<void> write_files_atomic(std::span<FileWrite> files);
+// One file: `data`, or data given in pieces.
+Expected<void> write_file_atomic(const std::string& path, const std::string& data);
+Expected<void> write_file_atomic(const std::string& path, std::span<const std::string_view> pieces);
 // True when `a` and `b` name the same existing file (or the same path when neither exists).
 bool same_file(const std::string& a, const std::string& b);
 

@@ -11,8 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/io/scene.h"
-#include "core/io/scene_placement.h"
+#include "core/scene/scene_placement.h"
 #include "core/util/error.h"
 
 namespace glance {
@@ -39,15 +38,5 @@ struct SceneDesc {
 // starting with '.'), a name used twice, or a second environment line; with file alone when
 // there is no character line.
 Expected<SceneDesc> parse_scene(std::string_view text, const std::string& file);
-
-// Loads every file `desc` names: each ASF, each AMC (against its ASF) and the environment. Fails
-// whole, with the scene file and the line naming the file, when a file is missing or does not
-// load (the message then carries the file's own error), or when a character's name is also the
-// name of an environment object (targets are named after characters, see scene_augment.h).
-Expected<Scene> load_scene(const SceneDesc& desc);
-
-// Reads, parses and loads the scene file at `path`; fails as parse_scene() and load_scene() do,
-// or when the file cannot be read.
-Expected<Scene> load_scene_file(const std::string& path);
 
 }  // namespace glance

@@ -3,6 +3,7 @@
 // return these instead of crashing; internal invariants are asserts.
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -17,7 +18,8 @@ struct Error {
   std::string str() const;
 };
 
-// A value or an Error. Small on purpose: enough for parsers and loaders.
+// A value or an Error. Small on purpose: enough for parsers and loaders. Expected<void> is
+// "done, or why not" for operations with no value (writes, edits).
 template <class T>
 class Expected {
  public:
@@ -39,10 +41,41 @@ class Expected {
   std::variant<T, Error> v_;
 };
 
+template <>
+class Expected<void> {
+ public:
+  Expected() = default;
+  Expected(Error error) : error_(std::move(error)), ok_(false) {}
+
+  bool ok() const { return ok_; }
+  explicit operator bool() const { return ok_; }
+  const Error& error() const { return error_; }
+
+ private:
+  Error error_;
+  bool ok_ = true;
+};
+
 // Thrown inside parsers only and turned into an Error at their boundary.
 struct ParseFailure {
   int line;
   std::string message;
 };
+
+// Runs a reader's parse `body` (which throws ParseFailure on bad input) and turns a failure
+// into the "file:line: message" Error every reader reports; the body's value otherwise.
+template <class Body>
+auto parse_reporting(const std::string& file, Body&& body) -> Expected<decltype(body())> {
+  try {
+    if constexpr (std::is_void_v<decltype(body())>) {
+      body();
+      return {};
+    } else {
+      return body();
+    }
+  } catch (const ParseFailure& f) {
+    return Error{file, f.line, f.message};
+  }
+}
 
 }  // namespace glance

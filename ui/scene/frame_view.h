@@ -42,6 +42,7 @@ struct GazeView {
 
 struct FrameView {
   int frame = 0;
+  int character = 0;   // which character of the scene
   Pose pose;           // with the gaze applied
   Pose original_pose;  // the captured motion, for the ghost
   GazeView gaze;

@@ -69,9 +69,9 @@ void append_fov(const GazeView& g, const DrawScale& s, double h_deg, double v_de
 
 DrawScale draw_scale(const Scene& scene) {
   DrawScale s;
-  if (scene.has_skeleton && scene.skeleton.bone_count() > 0) {
-    // The rest pose: all channels zero.
-    const Skeleton& sk = scene.skeleton;
+  if (!scene.characters.empty() && scene.characters.front().skeleton.bone_count() > 0) {
+    // The first character's rest pose: all channels zero.
+    const Skeleton& sk = scene.characters.front().skeleton;
     Pose rest;
     rest.resize(sk.bone_count());
     std::vector<double> zeros(static_cast<size_t>(std::max(sk.channel_count(), 1)), 0.0);
@@ -104,13 +104,15 @@ void begin_draw_list(const Scene& scene, const DrawScale& scale, const Layers& l
 void append_frame(const Scene& scene, const FrameView& view, const DrawScale& scale,
                   const Layers& layers, double fov_h_deg, double fov_v_deg,
                   const glm::dvec3& offset, render::DrawList& out) {
-  if (scene.has_skeleton) {
+  if (view.character >= 0 && view.character < static_cast<int>(scene.characters.size()) &&
+      !view.pose.start.empty()) {
+    const Skeleton& skeleton = scene.characters[static_cast<std::size_t>(view.character)].skeleton;
     if (layers.ghost)
-      append_skeleton(scene.skeleton, view.original_pose, scale, colors::ghost, colors::ghost,
-                      offset, layers.skeleton ? &view.pose : nullptr, out);
+      append_skeleton(skeleton, view.original_pose, scale, colors::ghost, colors::ghost, offset,
+                      layers.skeleton ? &view.pose : nullptr, out);
     if (layers.skeleton)
-      append_skeleton(scene.skeleton, view.pose, scale, colors::bone, colors::joint, offset,
-                      nullptr, out);
+      append_skeleton(skeleton, view.pose, scale, colors::bone, colors::joint, offset, nullptr,
+                      out);
   }
   if (layers.objects) {
     for (const ObjectView& o : view.objects) {
@@ -146,52 +148,6 @@ void append_frame(const Scene& scene, const FrameView& view, const DrawScale& sc
                            static_cast<float>(0.6 * scale.eye_radius + 0.004 * scale.height),
                            colors::fixation});
   if (layers.field_of_view) append_fov(g, scale, fov_h_deg, fov_v_deg, head, out);
-}
-
-bool frame_bounds(const FrameView& view, double objects_within, glm::vec3& lo, glm::vec3& hi) {
-  bool any = false;
-  glm::dvec3 a{0.0}, b{0.0};
-  auto add = [&](const glm::dvec3& p, double r) {
-    a = any ? glm::min(a, p - glm::dvec3(r)) : p - glm::dvec3(r);
-    b = any ? glm::max(b, p + glm::dvec3(r)) : p + glm::dvec3(r);
-    any = true;
-  };
-  for (size_t i = 0; i < view.pose.end.size(); ++i) {
-    add(view.pose.start[i], 0.0);
-    add(view.pose.end[i], 0.0);
-  }
-  if (objects_within > 0.0) {
-    const glm::dvec3 char_lo = a, char_hi = b;
-    const bool have_character = any;
-    for (const ObjectView& o : view.objects) {
-      // Distance from the object's surface to the character's box.
-      const glm::dvec3 nearest = glm::clamp(o.center, char_lo, char_hi);
-      if (!have_character || glm::distance(nearest, o.center) - o.radius <= objects_within)
-        add(o.center, o.radius);
-    }
-  }
-  lo = glm::vec3(a);
-  hi = glm::vec3(b);
-  return any;
-}
-
-render::OrbitCamera default_camera(const FrameView& view, float aspect) {
-  render::OrbitCamera cam;
-  glm::vec3 lo, hi;
-  // Objects within one character height are part of the shot; far ones would shrink it.
-  glm::vec3 clo, chi;
-  const double height = frame_bounds(view, 0.0, clo, chi) ? double(chi.y - clo.y) : 1.0;
-  if (!frame_bounds(view, std::max(height, 1e-9), lo, hi)) return cam;
-  // Face the character: yaw 0 looks along -Z, so a character facing +Z is seen from the
-  // front; a quarter turn off-axis shows the head's turn and the eyes together.
-  if (view.gaze.valid) {
-    const glm::dvec3 f = view.gaze.captured_forward;
-    if (std::abs(f.x) + std::abs(f.z) > 1e-6)
-      cam.yaw = static_cast<float>(std::atan2(f.x, f.z)) + 0.55f;
-  }
-  cam.pitch = -0.22f;
-  cam.frame(lo, hi, aspect);
-  return cam;
 }
 
 }  // namespace glance::scene

@@ -4,10 +4,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "ui/render/camera.h"
 #include "ui/render/draw_list.h"
 #include "ui/scene/frame_view.h"
-#include "ui/scene/scene.h"
+#include "core/scene/scene.h"
 
 namespace glance::scene {
 
@@ -34,7 +33,7 @@ struct DrawScale {
   double ray_overshoot = 0.0;  // rays reach the fixation point; this extends idle rays
 };
 
-// Measures the skeleton's rest pose; a scene without skeleton gets unit sizes.
+// Measures the first character's rest pose; a scene without characters gets unit sizes.
 DrawScale draw_scale(const Scene& scene);
 
 // Colours, named once so tests can look for them.
@@ -62,14 +61,5 @@ void begin_draw_list(const Scene& scene, const DrawScale& scale, const Layers& l
 void append_frame(const Scene& scene, const FrameView& view, const DrawScale& scale,
                   const Layers& layers, double fov_h_deg, double fov_v_deg,
                   const glm::dvec3& offset, render::DrawList& out);
-
-// Axis-aligned box around the character of `view` and, when `objects_within` > 0, the
-// environment objects whose surface lies within that distance of the character's box.
-// False when there is nothing to frame.
-bool frame_bounds(const FrameView& view, double objects_within, glm::vec3& lo, glm::vec3& hi);
-
-// The camera the viewer starts with and glance-cli render uses: the character of `view` and
-// the objects within one character height of it, seen from the front-left, slightly above.
-render::OrbitCamera default_camera(const FrameView& view, float aspect);
 
 }  // namespace glance::scene

@@ -13,7 +13,7 @@
 #include "core/augment/augment.h"
 #include "core/augment/scene_augment.h"
 #include "core/io/environment_track.h"
-#include "core/io/scene_environment.h"
+#include "core/scene/scene_environment.h"
 #include "core/io/scene_reader.h"
 #include "tests/core/augment/scene_test_support.h"
 

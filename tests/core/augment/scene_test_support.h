@@ -10,7 +10,7 @@
 #include "core/gaze/head_frame.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
-#include "core/io/scene.h"
+#include "core/scene/scene.h"
 #include "core/kinematics/pose.h"
 
 namespace glance::test {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/io/scene_placement.h"
+#include "core/scene/scene_placement.h"
 
 namespace glance {
 namespace {

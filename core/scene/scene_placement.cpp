@@ -1,4 +1,4 @@
-#include "core/io/scene_placement.h"
+#include "core/scene/scene_placement.h"
 
 #include <cmath>
 
@@ -7,11 +7,11 @@
 namespace glance {
 
 glm::dvec3 ScenePlacement::to_local(const glm::dvec3& world) const {
-  return glm::transpose(rotation) * (world - offset);
+  return identity ? world : glm::transpose(rotation) * (world - offset);
 }
 
 glm::dvec3 ScenePlacement::dir_to_local(const glm::dvec3& world) const {
-  return glm::transpose(rotation) * world;
+  return identity ? world : glm::transpose(rotation) * world;
 }
 
 ScenePlacement make_placement(const glm::dvec3& offset, double heading_deg) {
@@ -33,6 +33,7 @@ ScenePlacement make_placement(const glm::dvec3& offset, double heading_deg) {
   }
   // Columns: Ry maps x to (c, 0, -s), y to y, z to (s, 0, c).
   p.rotation = glm::dmat3(glm::dvec3(c, 0.0, -s), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(s, 0.0, c));
+  p.identity = offset == glm::dvec3(0.0) && s == 0.0 && c == 1.0;
   return p;
 }
 

@@ -1,4 +1,4 @@
-#include "core/io/scene_environment.h"
+#include "core/scene/scene_environment.h"
 
 namespace glance {
 

@@ -13,11 +13,18 @@ struct ScenePlacement {
   glm::dvec3 offset{0.0};    // world ASF units
   double heading_deg = 0.0;  // about +Y, degrees, as the scene file writes it
   glm::dmat3 rotation{1.0};  // Ry(heading), kept in step with heading_deg by make_placement()
+  // No offset and no turn (a lone clip): points and directions pass through untouched, so a
+  // clip gives the same bits alone as in a scene (I * p + 0 would turn -0.0 into +0.0).
+  bool identity = true;
 
   // A point of the character's ASF space in the world.
-  glm::dvec3 to_world(const glm::dvec3& local) const { return rotation * local + offset; }
+  glm::dvec3 to_world(const glm::dvec3& local) const {
+    return identity ? local : rotation * local + offset;
+  }
   // A direction (or velocity) of the character's ASF space in the world.
-  glm::dvec3 dir_to_world(const glm::dvec3& local) const { return rotation * local; }
+  glm::dvec3 dir_to_world(const glm::dvec3& local) const {
+    return identity ? local : rotation * local;
+  }
   // A world point in the character's ASF space (the inverse placement).
   glm::dvec3 to_local(const glm::dvec3& world) const;
   // A world direction (or velocity) in the character's ASF space.

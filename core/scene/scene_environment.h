@@ -3,7 +3,7 @@
 // that the per-character gaze code runs unchanged on placed characters.
 
 #include "core/io/environment.h"
-#include "core/io/scene_placement.h"
+#include "core/scene/scene_placement.h"
 
 namespace glance {
 

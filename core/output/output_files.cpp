@@ -1,0 +1,61 @@
+#include "core/output/output_files.h"
+
+#include <filesystem>
+
+#include "core/io/file_io.h"
+
+namespace glance {
+
+std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string& dir) {
+  std::vector<OutputFile> files;
+  for (std::size_t c = 0; c < scene.characters.size(); ++c)
+    for (const OutputFormat& f : output_formats())
+      files.push_back({(std::filesystem::path(dir) / (scene.characters[c].name + f.suffix)).string(),
+                       &f, static_cast<int>(c)});
+  return files;
+}
+
+Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
+                             const std::vector<std::string>& inputs,
+                             const ConfirmReplace& confirm) {
+  for (const OutputFile& out : outputs)
+    for (const std::string& in : inputs)
+      if (!in.empty() && same_file(out.path, in))
+        return Error{"", 0, "output " + out.path + " is an input (" + in + ")"};
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (same_file(outputs[i].path, outputs[j].path))
+        return Error{"", 0,
+                     std::string("--") + outputs[i].format->flag + " and --" +
+                         outputs[j].format->flag + " are the same file"};
+  if (!confirm) return {};
+  std::vector<std::string> existing;
+  std::error_code ec;
+  for (const OutputFile& out : outputs)
+    if (std::filesystem::exists(out.path, ec)) existing.push_back(out.path);
+  if (existing.empty()) return {};
+  const std::string question =
+      outputs.size() == 1
+          ? existing.front() + " exists. Replace it?"
+          : std::to_string(existing.size()) + " of the " + std::to_string(outputs.size()) +
+                " files in " +
+                std::filesystem::path(outputs.front().path).parent_path().string() +
+                " exist. Replace them?";
+  if (!confirm(question)) return Error{"", 0, "not replaced"};
+  return {};
+}
+
+Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
+                             const std::vector<const CharacterGaze*>& gaze,
+                             const std::vector<OutputFile>& outputs) {
+  std::vector<FileWrite> files;
+  files.reserve(outputs.size());
+  for (const OutputFile& out : outputs) {
+    const OutputContext context{scene, out.character, *motions[out.character],
+                                *gaze[out.character]};
+    files.push_back({out.path, out.format->write(context)});
+  }
+  return write_files_atomic(files);
+}
+
+}  // namespace glance

@@ -1,0 +1,47 @@
+#pragma once
+// Writing a scene's outputs: which files, the one guard every export passes (never an input,
+// never one file twice, ask before replacing), and one atomic write of them all.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/evaluate/augment.h"
+#include "core/motion/motion.h"
+#include "core/output/output_formats.h"
+#include "core/scene/scene.h"
+#include "core/util/error.h"
+
+namespace glance {
+
+// One file to write: a format's output for one character.
+struct OutputFile {
+  std::string path;
+  const OutputFormat* format = nullptr;
+  int character = 0;
+};
+
+// Every format of every character into folder `dir`: <dir>/<character name><suffix>, in
+// character order, formats in list order.
+std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string& dir);
+
+// Asks a yes/no question; true means go ahead.
+using ConfirmReplace = std::function<bool(const std::string& question)>;
+
+// The guard of every export. Fails when an output is one of `inputs` ("output O is an input
+// (I)") or two outputs are one file ("--F1 and --F2 are the same file"). When `confirm` is set
+// and outputs exist already, asks it once ("O exists. Replace it?" or "N of the M files in D
+// exist. Replace them?") and fails with "not replaced" on a no; without `confirm` existing
+// files are replaced.
+Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
+                             const std::vector<std::string>& inputs,
+                             const ConfirmReplace& confirm = nullptr);
+
+// Writes every output with its format's writer from the gaze results: `motions[c]` and
+// `gaze[c]` are character c's gazed motion and track. All files are written to temporaries
+// first and then renamed together (file_io.h). Fails as write_files_atomic() does.
+Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
+                             const std::vector<const CharacterGaze*>& gaze,
+                             const std::vector<OutputFile>& outputs);
+
+}  // namespace glance

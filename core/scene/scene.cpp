@@ -1,0 +1,63 @@
+#include "core/scene/scene.h"
+
+#include <algorithm>
+
+#include "core/io/environment_track.h"
+
+namespace glance {
+
+int Scene::frame_count() const {
+  int n = 0;
+  for (const SceneCharacter& c : characters) n = std::max(n, c.motion.frame_count());
+  return n;
+}
+
+std::vector<int> Scene::frame_numbers() const {
+  const SceneCharacter* longest = nullptr;
+  for (const SceneCharacter& c : characters)
+    if (!longest || c.motion.frame_count() > longest->motion.frame_count()) longest = &c;
+  std::vector<int> numbers = longest ? longest->motion.frame_numbers : std::vector<int>{};
+  const std::size_t have = numbers.size();
+  numbers.resize(static_cast<std::size_t>(frame_count()));
+  for (std::size_t i = std::max<std::size_t>(have, 1); i < numbers.size(); ++i)
+    numbers[i] = numbers[i - 1] + 1;
+  return numbers;
+}
+
+int Scene::find(std::string_view name) const {
+  for (std::size_t i = 0; i < characters.size(); ++i)
+    if (characters[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> Scene::input_paths() const {
+  std::vector<std::string> paths;
+  auto add = [&](const std::string& p) {
+    if (!p.empty() && std::find(paths.begin(), paths.end(), p) == paths.end()) paths.push_back(p);
+  };
+  add(file);
+  add(environment_path);
+  for (const SceneCharacter& c : characters) {
+    add(c.asf_path);
+    add(c.amc_path);
+  }
+  return paths;
+}
+
+bool Scene::has_motion() const {
+  for (const SceneCharacter& c : characters)
+    if (c.has_motion) return true;
+  return false;
+}
+
+void sample_scene_environment(Scene& scene) {
+  scene.objects = sample_environment(scene.environment, scene.frame_numbers(), scene.fps);
+}
+
+void set_scene_fps(Scene& scene, double fps) {
+  scene.fps = fps;
+  for (SceneCharacter& c : scene.characters) c.params.fps = fps;
+  sample_scene_environment(scene);
+}
+
+}  // namespace glance

@@ -1,0 +1,151 @@
+#include "core/scene/scene_loader.h"
+
+#include <filesystem>
+#include <map>
+#include <utility>
+
+#include "core/io/asf_reader.h"
+#include "core/io/environment_reader.h"
+#include "core/io/file_io.h"
+
+namespace glance {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// "<what> file '<path>' not found" when `path` is not a readable regular file, else "".
+std::string missing(const char* what, const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return "";
+  return std::string(what) + " file '" + path + "' " +
+         (fs::exists(path, ec) ? "is not a regular file" : "not found");
+}
+
+// One neutral frame (all channels zero), so a skeleton without motion still has a pose.
+Motion neutral_motion(const Skeleton& skeleton) {
+  Motion m;
+  m.channel_count = skeleton.channel_count();
+  m.values.assign(static_cast<std::size_t>(m.channel_count), 0.0);
+  m.original_values = m.values;
+  m.frame_numbers = {1};
+  m.angle_unit = skeleton.asf_angle_unit();
+  return m;
+}
+
+// The file name without folders and extension ("walk" for "/a/b/walk.amc").
+std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+void finish(Scene& scene, const SceneLoadOptions& options) {
+  scene.fps = options.params.fps;
+  for (SceneCharacter& c : scene.characters) c.params = options.params;
+  sample_scene_environment(scene);
+}
+
+Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& options) {
+  Scene scene;
+  if (!files.amc.empty() && files.asf.empty())
+    return Error{files.amc, 0, "a motion needs a skeleton: open an ASF file first"};
+  if (!files.asf.empty()) {
+    SceneCharacter c;
+    c.name = stem_of(files.amc.empty() ? files.asf : files.amc);
+    c.asf_path = files.asf;
+    c.amc_path = files.amc;
+    auto skeleton = load_asf(files.asf);
+    if (!skeleton) return skeleton.error();
+    c.skeleton = std::move(*skeleton);
+    if (!files.amc.empty()) {
+      auto motion = load_amc(files.amc, c.skeleton, options.access);
+      if (!motion) return motion.error();
+      c.motion = std::move(*motion);
+    } else {
+      c.motion = neutral_motion(c.skeleton);
+      c.has_motion = false;
+    }
+    scene.characters.push_back(std::move(c));
+  }
+  if (!files.environment.empty()) {
+    auto env = load_environment(files.environment);
+    if (!env) return env.error();
+    scene.environment_path = files.environment;
+    scene.environment = std::move(*env);
+  }
+  finish(scene, options);
+  return scene;
+}
+
+}  // namespace
+
+Expected<Scene> load_scene(const SceneFiles& files, const SceneLoadOptions& options) {
+  if (files.scene.empty()) return load_clip(files, options);
+  auto text = read_file(files.scene);
+  if (!text) return text.error();
+  auto desc = parse_scene(*text, files.scene);
+  if (!desc) return desc.error();
+  return load_scene(*desc, options);
+}
+
+Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& options) {
+  Scene scene;
+  scene.file = desc.file;
+  // Characters often share an ASF and a clip: each file is read once and copied.
+  std::map<std::string, int> skeleton_of;  // asf path -> first character with it
+  std::map<std::pair<std::string, std::string>, int> motion_of;  // (asf, amc) -> character
+  scene.characters.reserve(desc.characters.size());
+  for (const SceneCharacterLine& line : desc.characters) {
+    auto fail = [&](const std::string& message) {
+      return Error{desc.file, line.line, "character '" + line.name + "': " + message};
+    };
+    SceneCharacter c;
+    c.name = line.name;
+    c.asf_path = line.asf_path;
+    c.amc_path = line.amc_path;
+    c.line = line.line;
+    c.placement = line.placement;
+    if (auto it = skeleton_of.find(line.asf_path); it != skeleton_of.end()) {
+      c.skeleton = scene.characters[it->second].skeleton;
+    } else {
+      if (std::string m = missing("ASF", line.asf_path); !m.empty()) return fail(m);
+      auto s = load_asf(line.asf_path);
+      if (!s) return fail(s.error().str());
+      c.skeleton = std::move(*s);
+      skeleton_of.emplace(line.asf_path, static_cast<int>(scene.characters.size()));
+    }
+    const auto key = std::make_pair(line.asf_path, line.amc_path);
+    if (auto it = motion_of.find(key); it != motion_of.end()) {
+      c.motion = scene.characters[it->second].motion;
+    } else {
+      if (std::string m = missing("AMC", line.amc_path); !m.empty()) return fail(m);
+      auto m = load_amc(line.amc_path, c.skeleton, options.access);
+      if (!m) return fail(m.error().str());
+      c.motion = std::move(*m);
+      motion_of.emplace(key, static_cast<int>(scene.characters.size()));
+    }
+    scene.characters.push_back(std::move(c));
+  }
+  if (!desc.environment_path.empty()) {
+    auto fail = [&](const std::string& message) {
+      return Error{desc.file, desc.environment_line, message};
+    };
+    if (std::string m = missing("environment", desc.environment_path); !m.empty()) return fail(m);
+    auto env = load_environment(desc.environment_path);
+    if (!env) return fail("environment: " + env.error().str());
+    for (const EnvironmentObject& o : env->objects) {
+      const int c = scene.find(o.name);
+      if (c >= 0)
+        return Error{desc.file, scene.characters[c].line,
+                     "character '" + o.name + "' has the name of an object of " +
+                         desc.environment_path + " (character targets are named after characters)"};
+    }
+    scene.environment_path = desc.environment_path;
+    scene.environment = std::move(*env);
+  }
+  finish(scene, options);
+  return scene;
+}
+
+Expected<Scene> load_scene_file(const std::string& path) {
+  return load_scene(SceneFiles{"", "", "", path});
+}
+
+}  // namespace glance
