@@ -15,8 +15,15 @@ add_dependencies(glance_core_tests glance-cli)
 gtest_discover_tests(glance_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(GLANCE_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(app)
   add_subdirectory(ui)
 endif()
+
+# The bytes of glance-cli's outputs, pinned (tests/pinned/outputs.sha256).
+add_test(NAME pinned_outputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned/pinned_outputs.sh $<TARGET_FILE:glance-cli>
+                 ${PROJECT_SOURCE_DIR} ${GLANCE_SHARED_DIR})
+set_tests_properties(pinned_outputs PROPERTIES TIMEOUT 300)
 if(GLANCE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -6,14 +6,14 @@
 #include <memory>
 #include <string>
 
-#include "core/augment/scene_augment.h"
+#include "core/evaluate/augment.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/head_frame.h"
 #include "core/gaze/solver_factory.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_track.h"
-#include "core/io/scene_reader.h"
+#include "core/scene/scene_loader.h"
 
 namespace glance {
 namespace {
@@ -77,16 +77,17 @@ BENCHMARK(BM_NaturalGazeFrame);
 
 // The whole street scene (16 characters, a car, characters as targets), batch.
 void street(benchmark::State& state, GazeModel model) {
-  static Scene scene = *load_scene_file(kDemo + "street.scene");
   GazeParams params;
   params.model = model;
+  const Scene scene = *load_scene(SceneFiles{"", "", "", kDemo + "street.scene"}, {params});
   long character_frames = 0;
   for (const auto& c : scene.characters) character_frames += c.motion.frame_count();
   for (auto _ : state) {
     state.PauseTiming();
     Scene copy = scene;  // augment_scene_in_place rewrites the motions
     state.ResumeTiming();
-    auto r = augment_scene_in_place(copy, params);
+    sample_scene_environment(copy);  // timed, as it was when augment sampled it
+    auto r = augment_scene_in_place(copy);
     benchmark::DoNotOptimize(r);
   }
   state.SetItemsProcessed(state.iterations() * character_frames);  // items = character-frames

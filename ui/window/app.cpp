@@ -117,7 +117,7 @@ int parse_options(int argc, char** argv, Options& o) {
   return 0;
 }
 
-int run_benchmark(MainWindow& win, ViewerModel& model, long frames) {
+int run_benchmark(MainWindow& win, ViewerSession& model, long frames) {
   Viewport* vp = win.viewport();
   // Wait until the viewport has drawn once: its GL context exists and the renderer is up.
   for (int i = 0; i < 200 && vp->draw_count() == 0 && vp->gl_error().empty(); ++i) Fl::wait(0.02);
@@ -125,12 +125,12 @@ int run_benchmark(MainWindow& win, ViewerModel& model, long frames) {
     std::fprintf(stderr, "glance: no OpenGL 3.3 core context: %s\n", vp->gl_error().c_str());
     return 1;
   }
-  model.frame_all(vp->aspect());
-  const int n = std::max(model.frame_count(), 1);
+  model.view_state().frame_all(model.frames(), vp->aspect());
+  const int n = std::max(model.playback().frame_count(), 1);
   const long before = vp->draw_count();
   const auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i < frames; ++i) {
-    model.set_frame(static_cast<int>(i % n));
+    model.playback().set_frame(static_cast<int>(i % n));
     model.recompute();  // gaze for every copy, every frame
     win.refresh();
     Fl::flush();
@@ -139,7 +139,7 @@ int run_benchmark(MainWindow& win, ViewerModel& model, long frames) {
   glFinish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long drawn = vp->draw_count() - before;
-  std::printf("benchmark: %ld frames, %d %s, %dx%d, %s: %.1f frames/s\n", drawn, model.copies(),
+  std::printf("benchmark: %ld frames, %d %s, %dx%d, %s: %.1f frames/s\n", drawn, model.frames().count(),
               model.scene().is_multi() ? "characters" : "copies", vp->pixel_w(), vp->pixel_h(),
               vp->renderer().context_description().c_str(), drawn / s);
   return drawn == frames ? 0 : 1;
@@ -173,7 +173,7 @@ int run_app(int argc, char** argv) {
   theme::apply();
   Fl::visible_focus(0);  // buttons and sliders leave the keyboard to the shortcuts
 
-  ViewerModel model(fltk_dialogs());
+  ViewerSession model(fltk_dialogs());
   model.set_copies(static_cast<int>(opt.copies));
   GazeParams params = model.params();
   params.fps = opt.fps;
@@ -196,7 +196,7 @@ int run_app(int argc, char** argv) {
   win.show();
   if (!files.empty()) {
     if (model.open_files(files)) {
-      model.reset_camera(win.viewport()->aspect());
+      model.view_state().reset_camera(model.frames(), win.viewport()->aspect());
       win.panel()->sync_from_model();
     } else if (opt.benchmark_frames > 0) {
       return 2;

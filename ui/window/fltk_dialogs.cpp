@@ -1,7 +1,7 @@
 #include <FL/Fl_Native_File_Chooser.H>
 #include <FL/fl_ask.H>
 
-#include "ui/window/dialogs.h"
+#include "ui/app/dialogs.h"
 
 namespace glance::ui {
 

@@ -4,6 +4,7 @@
 
 #include <FL/Fl.H>
 
+#include "core/output/output_formats.h"
 #include "ui/window/theme.h"
 
 namespace glance::ui {
@@ -17,9 +18,9 @@ enum Action : long {
   kOpenMotion,
   kOpenEnvironment,
   kOpenScene,
-  kExportAmc,
-  kExportEyes,
   kQuit,
+  kUndo,
+  kRedo,
   kLayerSkeleton,
   kLayerGhost,
   kLayerHeadAxes,
@@ -40,6 +41,8 @@ enum Action : long {
   kFirst,
   kLast,
   kLoop,
+  // File > Export entries, one per row of the core output list: kExport + row index.
+  kExport = 1000,
 };
 
 struct MenuEntry {
@@ -54,9 +57,9 @@ const MenuEntry kMenu[] = {
     {"&File/Open &Motion (AMC)...", FL_COMMAND + 'o', kOpenMotion, 0},
     {"&File/Open &Environment...", FL_COMMAND + 'e', kOpenEnvironment, 0},
     {"&File/Open S&cene (several characters)...", FL_COMMAND + 'k', kOpenScene, FL_MENU_DIVIDER},
-    {"&File/E&xport Modified AMC...", FL_COMMAND + 's', kExportAmc, 0},
-    {"&File/Export E&ye File...", FL_COMMAND + FL_SHIFT + 's', kExportEyes, FL_MENU_DIVIDER},
     {"&File/&Quit", FL_COMMAND + 'q', kQuit, 0},
+    {"&Edit/&Undo", FL_COMMAND + 'z', kUndo, 0},
+    {"&Edit/&Redo", FL_COMMAND + FL_SHIFT + 'z', kRedo, 0},
     {"&View/&Skeleton", '1', kLayerSkeleton, FL_MENU_TOGGLE},
     {"&View/&Ghost of original motion", '2', kLayerGhost, FL_MENU_TOGGLE},
     {"&View/&Head axes", '3', kLayerHeadAxes, FL_MENU_TOGGLE},
@@ -115,7 +118,7 @@ std::string strip_ampersands(const char* s) {
 
 }  // namespace
 
-MainWindow::MainWindow(int w, int h, ViewerModel& model)
+MainWindow::MainWindow(int w, int h, ViewerSession& model)
     : Fl_Double_Window(w, h, "Glance"), model_(model) {
   color(theme::panel);
   menu_ = new Fl_Menu_Bar(0, 0, w, kMenuH);
@@ -153,10 +156,30 @@ MainWindow::MainWindow(int w, int h, ViewerModel& model)
 
 MainWindow::~MainWindow() { Fl::remove_timeout(tick, this); }
 
+// Shortcuts of the export entries, by output format (the others have none).
+int export_shortcut(const OutputFormat& f) {
+  const std::string name = f.name;
+  if (name == "amc") return FL_COMMAND + 's';
+  if (name == "eyes") return FL_COMMAND + FL_SHIFT + 's';
+  return 0;
+}
+
+std::string export_path(const OutputFormat& f) { return std::string("&File/") + f.menu_label; }
+
 void MainWindow::build_menu() {
-  for (const MenuEntry& e : kMenu)
-    menu_->add(e.path, e.shortcut, menu_cb, reinterpret_cast<void*>(static_cast<long>(e.action)),
-               e.flags);
+  auto add = [this](const char* path, int shortcut, long action, int flags) {
+    menu_->add(path, shortcut, menu_cb, reinterpret_cast<void*>(action), flags);
+  };
+  for (const MenuEntry& e : kMenu) {
+    if (e.action == kQuit) {
+      // The export entries, generated from the output list, come before Quit.
+      const auto formats = output_formats();
+      for (std::size_t i = 0; i < formats.size(); ++i)
+        add(export_path(formats[i]).c_str(), export_shortcut(formats[i]),
+            kExport + static_cast<long>(i), i + 1 == formats.size() ? FL_MENU_DIVIDER : 0);
+    }
+    add(e.path, e.shortcut, e.action, e.flags);
+  }
   sync_menu();
 }
 
@@ -166,16 +189,23 @@ void MainWindow::sync_menu() {
     auto* item = const_cast<Fl_Menu_Item*>(menu_->find_item(e.path));
     if (!item) continue;
     bool on = false;
-    if (bool* flag = layer_flag(model_.layers, e.action)) on = *flag;
-    if (e.action == kFollow) on = model_.follow;
-    if (e.action == kCharacterTargets) on = model_.character_targets();
-    if (e.action == kLoop) on = model_.loop();
+    if (bool* flag = layer_flag(model_.view_state().layers, e.action)) on = *flag;
+    if (e.action == kFollow) on = model_.view_state().follow;
+    if (e.action == kCharacterTargets) on = model_.document().state().character_targets;
+    if (e.action == kLoop) on = model_.playback().loop();
     on ? item->set() : item->clear();
   }
 }
 
 bool MainWindow::pick(const char* path) {
   const std::string want = strip_ampersands(path);
+  for (const OutputFormat& f : output_formats()) {
+    if (strip_ampersands(export_path(f).c_str()) != want) continue;
+    const Fl_Menu_Item* item = menu_->find_item(export_path(f).c_str());
+    if (!item) return false;
+    menu_->picked(item);
+    return true;
+  }
   for (const MenuEntry& e : kMenu) {
     if (strip_ampersands(e.path) != want) continue;
     const Fl_Menu_Item* item = menu_->find_item(e.path);
@@ -189,11 +219,11 @@ bool MainWindow::pick(const char* path) {
 
 void MainWindow::menu_cb(Fl_Widget* w, void* data) {
   auto* win = static_cast<MainWindow*>(w->window());
-  ViewerModel& m = win->model_;
+  ViewerSession& m = win->model_;
   const auto action = static_cast<Action>(reinterpret_cast<long>(data));
   const Fl_Menu_Item* item = static_cast<Fl_Menu_Bar*>(w)->mvalue();
   const bool checked = item && item->value();
-  if (bool* flag = layer_flag(m.layers, action)) *flag = checked;
+  if (bool* flag = layer_flag(m.view_state().layers, action)) *flag = checked;
   switch (action) {
     case kOpenSkeleton:
       win->open_dialog("Open Skeleton (ASF)", "Acclaim skeleton\t*.{asf,ASF}");
@@ -207,49 +237,53 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
     case kOpenScene:
       win->open_dialog("Open Scene", "Glance scene\t*.scene");
       break;
-    case kExportAmc:
-      win->export_dialog(true);
+    case kUndo:
+      m.undo();
+      win->panel_->sync_from_model();
       break;
-    case kExportEyes:
-      win->export_dialog(false);
+    case kRedo:
+      m.redo();
+      win->panel_->sync_from_model();
       break;
     case kQuit:
       if (m.may_quit()) win->hide();
       return;
     case kFollow:
-      m.follow = checked;
+      m.view_state().follow = checked;
       break;
     case kCharacterTargets:
       m.set_character_targets(checked);
       break;
     case kFrameCharacter:
-      m.frame_character(win->viewport_->aspect());
+      m.view_state().frame_character(m.frames(), win->viewport_->aspect());
       break;
     case kFrameHead:
-      m.frame_head(win->viewport_->aspect());
+      m.view_state().frame_head(m.frames(), win->viewport_->aspect());
       break;
     case kResetCamera:
-      m.reset_camera(win->viewport_->aspect());
+      m.view_state().reset_camera(m.frames(), win->viewport_->aspect());
       break;
     case kPlayPause:
-      m.toggle_playing();
+      m.playback().toggle_playing();
       break;
     case kStepBack:
-      m.step(-1);
+      m.playback().step(-1);
       break;
     case kStepForward:
-      m.step(1);
+      m.playback().step(1);
       break;
     case kFirst:
-      m.first();
+      m.playback().first();
       break;
     case kLast:
-      m.last();
+      m.playback().last();
       break;
     case kLoop:
-      m.set_loop(checked);
+      m.playback().set_loop(checked);
       break;
     default:
+      if (action >= kExport && action < kExport + static_cast<long>(output_formats().size()))
+        win->export_dialog(output_formats()[static_cast<std::size_t>(action - kExport)]);
       break;
   }
   win->start_or_stop_timer();
@@ -264,22 +298,23 @@ void MainWindow::open_dialog(const char* title, const char* pattern) {
 
 void MainWindow::open_paths(const std::vector<std::string>& paths) {
   if (paths.empty()) return;
-  model_.set_playing(false);
+  model_.playback().set_playing(false);
   if (model_.open_files(paths)) {
-    model_.reset_camera(viewport_->aspect());
+    model_.view_state().reset_camera(model_.frames(), viewport_->aspect());
     panel_->sync_from_model();
   }
   start_or_stop_timer();
   refresh();
 }
 
-void MainWindow::export_dialog(bool amc) {
+void MainWindow::export_dialog(const OutputFormat& format) {
   if (!model_.dialogs().choose_file) return;
-  const std::string path =
-      amc ? model_.dialogs().choose_file("Export Modified AMC", "Acclaim motion\t*.amc", true)
-          : model_.dialogs().choose_file("Export Eye File", "Eye CSV\t*.csv", true);
+  std::string title = format.menu_label;
+  if (title.size() > 3 && title.compare(title.size() - 3, 3, "...") == 0)
+    title.resize(title.size() - 3);
+  const std::string path = model_.dialogs().choose_file(title, format.file_filter, true);
   if (path.empty()) return;
-  amc ? model_.export_amc(path) : model_.export_eyes(path);
+  model_.exports().export_format(format, path);
 }
 
 void MainWindow::close_cb(Fl_Widget*, void* data) {
@@ -307,18 +342,18 @@ int MainWindow::handle(int event) {
 }
 
 double MainWindow::timer_period() const {
-  return 1.0 / (model_.fps() * std::max(model_.speed(), 0.01));
+  return 1.0 / (model_.playback().fps() * std::max(model_.playback().speed(), 0.01));
 }
 
 void MainWindow::start_or_stop_timer() {
-  if (model_.playing() && !timer_on_) {
+  if (model_.playback().playing() && !timer_on_) {
     last_tick_ = fps_window_start_ = std::chrono::steady_clock::now();
     fps_window_draws_ = viewport_->draw_count();
-    model_.set_playback_fps(0.0);
+    model_.playback().set_playback_fps(0.0);
     // At most 240 ticks a second: faster clips skip frames to stay in real time.
     Fl::add_timeout(std::max(timer_period(), 1.0 / 240.0), tick, this);
     timer_on_ = true;
-  } else if (!model_.playing() && timer_on_) {
+  } else if (!model_.playback().playing() && timer_on_) {
     Fl::remove_timeout(tick, this);
     timer_on_ = false;
   }
@@ -326,19 +361,19 @@ void MainWindow::start_or_stop_timer() {
 
 void MainWindow::tick(void* data) {
   auto* win = static_cast<MainWindow*>(data);
-  ViewerModel& m = win->model_;
+  ViewerSession& m = win->model_;
   const auto now = std::chrono::steady_clock::now();
   const double dt = std::chrono::duration<double>(now - win->last_tick_).count();
   win->last_tick_ = now;
   // Real time: advance by the time that passed, whatever the timer's jitter.
-  m.advance(dt);
+  m.playback().advance(dt);
   const double window_s = std::chrono::duration<double>(now - win->fps_window_start_).count();
   if (window_s >= 0.5) {
-    m.set_playback_fps((win->viewport_->draw_count() - win->fps_window_draws_) / window_s);
+    m.playback().set_playback_fps((win->viewport_->draw_count() - win->fps_window_draws_) / window_s);
     win->fps_window_start_ = now;
     win->fps_window_draws_ = win->viewport_->draw_count();
   }
-  if (m.playing()) {
+  if (m.playback().playing()) {
     Fl::repeat_timeout(std::max(win->timer_period(), 1.0 / 240.0), tick, data);
   } else {
     win->timer_on_ = false;
@@ -353,7 +388,7 @@ void MainWindow::refresh() {
     copy_label(title_.c_str());
   }
   model_.view();  // the status reads the evaluated gaze
-  model_.update_follow();
+  model_.view_state().update_follow(model_.frames());
   timeline_->sync_from_model();
   sync_menu();
   const std::string status = model_.status();

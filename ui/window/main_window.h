@@ -1,6 +1,6 @@
 #pragma once
 // Glance's main window: menu bar, OpenGL viewport, gaze parameter panel, timeline and status
-// bar around one ViewerModel. Every callback changes the model and then refresh()es.
+// bar around one ViewerSession. Every callback changes the model and then refresh()es.
 
 #include <chrono>
 #include <functional>
@@ -12,7 +12,8 @@
 
 #include "ui/window/param_panel.h"
 #include "ui/window/timeline.h"
-#include "ui/window/viewer_model.h"
+#include "core/output/output_formats.h"
+#include "ui/app/viewer_session.h"
 #include "ui/window/viewport.h"
 
 namespace glance::ui {
@@ -20,7 +21,7 @@ namespace glance::ui {
 class MainWindow : public Fl_Double_Window {
  public:
   // The model must outlive the window.
-  MainWindow(int w, int h, ViewerModel& model);
+  MainWindow(int w, int h, ViewerSession& model);
   ~MainWindow() override;
 
   // Shows the model's state everywhere: title, panel, timeline, status, viewport.
@@ -51,10 +52,10 @@ class MainWindow : public Fl_Double_Window {
   void sync_menu();
   void start_or_stop_timer();
   void open_dialog(const char* title, const char* pattern);
-  void export_dialog(bool amc);
+  void export_dialog(const OutputFormat& format);
   void open_paths(const std::vector<std::string>& paths);
 
-  ViewerModel& model_;
+  ViewerSession& model_;
   Fl_Menu_Bar* menu_ = nullptr;
   Viewport* viewport_ = nullptr;
   ParamPanel* panel_ = nullptr;

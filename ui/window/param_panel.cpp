@@ -63,7 +63,7 @@ constexpr int kPad = 12, kRowH = 46, kScrollbar = 14;
 
 }  // namespace
 
-ParamPanel::ParamPanel(int x, int y, int w, int h, ViewerModel& model)
+ParamPanel::ParamPanel(int x, int y, int w, int h, ViewerSession& model)
     : Fl_Group(x, y, w, h), model_(model), rows_(param_rows()) {
   box(FL_FLAT_BOX);
   color(theme::panel);

@@ -1,7 +1,7 @@
 #pragma once
 // The gaze parameter panel: the model (thesis or natural), then one slider with a numeric
 // entry per parameter, in a scrolling list, and Reset. Rows the chosen model ignores are
-// greyed out. Each change goes to the ViewerModel at once; `on_change` then lets the window
+// greyed out. Each change goes to the ViewerSession at once; `on_change` then lets the window
 // redraw.
 
 #include <functional>
@@ -16,7 +16,7 @@
 #include <FL/Fl_Value_Input.H>
 
 #include "core/gaze/gaze_params.h"
-#include "ui/window/viewer_model.h"
+#include "ui/app/viewer_session.h"
 
 namespace glance::ui {
 
@@ -54,7 +54,7 @@ std::vector<ParamRow> param_rows();
 
 class ParamPanel : public Fl_Group {
  public:
-  ParamPanel(int x, int y, int w, int h, ViewerModel& model);
+  ParamPanel(int x, int y, int w, int h, ViewerSession& model);
 
   // Shows the model's current values and model choice (after a reset or a load).
   void sync_from_model();
@@ -80,7 +80,7 @@ class ParamPanel : public Fl_Group {
   // The row whose slider or entry `w` is; -1 for none.
   int index_of(const Fl_Widget* w) const;
 
-  ViewerModel& model_;
+  ViewerSession& model_;
   std::vector<ParamRow> rows_;
   std::vector<Fl_Slider*> sliders_;
   std::vector<Fl_Value_Input*> inputs_;

@@ -20,7 +20,7 @@ Fl_Button* bar_button(int x, int y, int w, int h, const char* label, const char*
 
 }  // namespace
 
-Timeline::Timeline(int x, int y, int w, int h, ViewerModel& model)
+Timeline::Timeline(int x, int y, int w, int h, ViewerSession& model)
     : Fl_Group(x, y, w, h), model_(model) {
   box(FL_FLAT_BOX);
   color(theme::panel);
@@ -64,28 +64,28 @@ Timeline::Timeline(int x, int y, int w, int h, ViewerModel& model)
 }
 
 void Timeline::sync_from_model() {
-  const int n = model_.frame_count();
+  const int n = model_.playback().frame_count();
   slider_->bounds(0, std::max(n - 1, 0));
-  slider_->value(model_.frame());
-  play_->label(model_.playing() ? "@||" : "@>");
-  loop_->value(model_.loop() ? 1 : 0);
+  slider_->value(model_.playback().frame());
+  play_->label(model_.playback().playing() ? "@||" : "@>");
+  loop_->value(model_.playback().loop() ? 1 : 0);
   int best = 0;
   for (int i = 0; i < static_cast<int>(std::size(kSpeeds)); ++i)
-    if (std::abs(kSpeeds[i] - model_.speed()) < std::abs(kSpeeds[best] - model_.speed())) best = i;
+    if (std::abs(kSpeeds[i] - model_.playback().speed()) < std::abs(kSpeeds[best] - model_.playback().speed())) best = i;
   speed_->value(best);
 }
 
 void Timeline::button_cb(Fl_Widget* w, void* data) {
   auto* t = static_cast<Timeline*>(data);
-  ViewerModel& m = t->model_;
-  if (w == t->first_) m.first();
-  if (w == t->back_) m.step(-1);
-  if (w == t->play_) m.toggle_playing();
-  if (w == t->forward_) m.step(1);
-  if (w == t->last_) m.last();
-  if (w == t->slider_) m.set_frame(static_cast<int>(std::lround(t->slider_->value())));
-  if (w == t->loop_) m.set_loop(t->loop_->value() != 0);
-  if (w == t->speed_ && t->speed_->value() >= 0) m.set_speed(kSpeeds[t->speed_->value()]);
+  ViewerSession& m = t->model_;
+  if (w == t->first_) m.playback().first();
+  if (w == t->back_) m.playback().step(-1);
+  if (w == t->play_) m.playback().toggle_playing();
+  if (w == t->forward_) m.playback().step(1);
+  if (w == t->last_) m.playback().last();
+  if (w == t->slider_) m.playback().set_frame(static_cast<int>(std::lround(t->slider_->value())));
+  if (w == t->loop_) m.playback().set_loop(t->loop_->value() != 0);
+  if (w == t->speed_ && t->speed_->value() >= 0) m.playback().set_speed(kSpeeds[t->speed_->value()]);
   t->changed();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The timeline bar: first, step back, play/pause, step forward, last, the frame slider,
-// loop and speed. It changes the ViewerModel; `on_change` lets the window redraw.
+// loop and speed. It changes the ViewerSession; `on_change` lets the window redraw.
 
 #include <functional>
 
@@ -10,13 +10,13 @@
 #include <FL/Fl_Group.H>
 #include <FL/Fl_Slider.H>
 
-#include "ui/window/viewer_model.h"
+#include "ui/app/viewer_session.h"
 
 namespace glance::ui {
 
 class Timeline : public Fl_Group {
  public:
-  Timeline(int x, int y, int w, int h, ViewerModel& model);
+  Timeline(int x, int y, int w, int h, ViewerSession& model);
 
   // Shows the model's frame, clip length, playing state, loop and speed.
   void sync_from_model();
@@ -33,7 +33,7 @@ class Timeline : public Fl_Group {
   static void button_cb(Fl_Widget* w, void* data);
   void changed();
 
-  ViewerModel& model_;
+  ViewerSession& model_;
   Fl_Button* first_ = nullptr;
   Fl_Button* back_ = nullptr;
   Fl_Button* play_ = nullptr;

@@ -58,7 +58,7 @@ std::vector<std::string> dropped_paths(const std::string& text) {
   return paths;
 }
 
-Viewport::Viewport(int x, int y, int w, int h, ViewerModel& model)
+Viewport::Viewport(int x, int y, int w, int h, ViewerSession& model)
     : Fl_Gl_Window(x, y, w, h), model_(model) {
   // A 3.3+ core context (FLTK asks for 3.2 and gets the newest core profile); see
   // single_sample_gl.h for why the config it picks is single-sample.
@@ -77,12 +77,14 @@ Viewport::~Viewport() {
 }
 
 void Viewport::build_draw_list() {
-  const scene::Scene& sc = model_.scene();
+  const Scene& sc = model_.scene();
   const GazeParams& p = model_.params();
-  scene::begin_draw_list(sc, model_.draw_scale(), model_.layers, list_);
-  for (int c = 0; c < model_.copies(); ++c)
-    scene::append_frame(sc, model_.copy_view(c), model_.draw_scale(), model_.layers, p.fov_h,
-                        p.fov_v, model_.copy_offset(c), list_);
+  const FrameCache& frames = model_.frames();
+  const scene::Layers& layers = model_.view_state().layers;
+  scene::begin_draw_list(sc, frames.draw_scale(), layers, list_);
+  for (int c = 0; c < frames.count(); ++c)
+    scene::append_frame(sc, frames.view(c), frames.draw_scale(), layers, p.fov_h, p.fov_v,
+                        frames.offset(c), list_);
 }
 
 void Viewport::draw() {
@@ -96,7 +98,7 @@ void Viewport::draw() {
     gl_error_.clear();
   }
   build_draw_list();
-  renderer_.draw(list_, model_.camera, pixel_w(), pixel_h());
+  renderer_.draw(list_, model_.view_state().camera, pixel_w(), pixel_h());
   ++draws_;
 }
 
@@ -116,11 +118,11 @@ int Viewport::handle(int event) {
       // Left orbits (Shift+left pans), middle pans, right zooms; with or without Alt, as in
       // Maya.
       if (button_ == FL_MIDDLE_MOUSE || (button_ == FL_LEFT_MOUSE && Fl::event_shift()))
-        model_.camera.pan(dx, dy, static_cast<float>(h()));
+        model_.view_state().camera.pan(dx, dy, static_cast<float>(h()));
       else if (button_ == FL_RIGHT_MOUSE)
-        model_.camera.zoom(std::exp((dx - dy) * 0.01f));
+        model_.view_state().camera.zoom(std::exp((dx - dy) * 0.01f));
       else
-        model_.camera.orbit(dx, dy);
+        model_.view_state().camera.orbit(dx, dy);
       redraw();
       if (on_camera) on_camera();
       return 1;
@@ -129,7 +131,7 @@ int Viewport::handle(int event) {
       button_ = 0;
       return 1;
     case FL_MOUSEWHEEL:
-      model_.camera.zoom(std::pow(1.15f, -static_cast<float>(Fl::event_dy())));
+      model_.view_state().camera.zoom(std::pow(1.15f, -static_cast<float>(Fl::event_dy())));
       redraw();
       if (on_camera) on_camera();
       return 1;

@@ -12,13 +12,13 @@
 
 #include "ui/render/draw_list.h"
 #include "ui/render/renderer.h"
-#include "ui/window/viewer_model.h"
+#include "ui/app/viewer_session.h"
 
 namespace glance::ui {
 
 class Viewport : public Fl_Gl_Window {
  public:
-  Viewport(int x, int y, int w, int h, ViewerModel& model);
+  Viewport(int x, int y, int w, int h, ViewerSession& model);
   ~Viewport() override;
 
   void draw() override;
@@ -41,7 +41,7 @@ class Viewport : public Fl_Gl_Window {
   std::function<void()> on_camera;
 
  private:
-  ViewerModel& model_;
+  ViewerSession& model_;
   render::Renderer renderer_;
   render::DrawList list_;
   std::string gl_error_;

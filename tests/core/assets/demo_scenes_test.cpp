@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/scene/scene_loader.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"

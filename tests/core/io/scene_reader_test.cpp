@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/io/file_io.h"
-#include "core/io/scene_reader.h"
+#include "core/scene/scene_loader.h"
 
 namespace glance {
 namespace {

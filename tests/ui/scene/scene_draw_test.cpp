@@ -7,9 +7,11 @@
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "core/augment/augment.h"
+#include "core/evaluate/augment.h"
 #include "tests/ui/scene/scene_test_paths.h"
-#include "ui/scene/frame_evaluator.h"
+#include "core/scene/scene_loader.h"
+#include "tests/ui/scene/evaluate_support.h"
+#include "ui/scene/framing.h"
 #include "ui/scene/scene_draw.h"
 
 namespace glance::scene {
@@ -18,7 +20,7 @@ namespace {
 class SceneDraw : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto s = load_scene({test::demo_asf(), test::demo_amc(), test::demo_env()}, 120.0);
+    auto s = load_scene(SceneFiles{test::demo_asf(), test::demo_amc(), test::demo_env()});
     ASSERT_TRUE(s) << s.error().str();
     scene = std::move(s.value());
     evaluator.prepare(scene, params);
@@ -39,7 +41,7 @@ class SceneDraw : public ::testing::Test {
   }
   int bones_with_length() const {
     int n = 0;
-    for (int b = 1; b < scene.skeleton.bone_count(); ++b) n += scene.skeleton.length(b) > 0.0;
+    for (int b = 1; b < scene.characters[0].skeleton.bone_count(); ++b) n += scene.characters[0].skeleton.length(b) > 0.0;
     return n;
   }
   static int count_color(const std::vector<render::DrawSphere>& v, const glm::vec4& c) {
@@ -50,7 +52,7 @@ class SceneDraw : public ::testing::Test {
 
   Scene scene;
   GazeParams params;
-  FrameEvaluator evaluator;
+  test::ViewEvaluator evaluator;
   FrameView view;
   DrawScale scale;
   render::DrawList list;
@@ -68,7 +70,7 @@ TEST_F(SceneDraw, DefaultLayersDrawBonesJointsEyesRaysAndTheFixationBall) {
   ASSERT_GE(f, 0) << "the demo never fixates";
   Layers layers;
   build(layers);
-  const int bones = scene.skeleton.bone_count();
+  const int bones = scene.characters[0].skeleton.bone_count();
   EXPECT_EQ(static_cast<int>(list.bones.size()), bones_with_length());
   EXPECT_EQ(count_color(list.spheres, colors::joint), bones);
   ASSERT_EQ(list.eyes.size(), 2u);
@@ -107,11 +109,11 @@ TEST_F(SceneDraw, EachLayerToggleRemovesExactlyItsPrimitives) {
   // bone below it), never the body below the neck.
   size_t moved = 0, moved_with_length = 0;
   const double same = 1e-6 * scale.height;
-  for (int b = 0; b < scene.skeleton.bone_count(); ++b) {
+  for (int b = 0; b < scene.characters[0].skeleton.bone_count(); ++b) {
     const bool differs = glm::distance(view.pose.start[b], view.original_pose.start[b]) > same ||
                          glm::distance(view.pose.end[b], view.original_pose.end[b]) > same;
     moved += differs;
-    moved_with_length += differs && b != 0 && scene.skeleton.length(b) > 0.0;
+    moved_with_length += differs && b != 0 && scene.characters[0].skeleton.length(b) > 0.0;
   }
   EXPECT_GE(moved, 1u);
   EXPECT_LT(moved, 6u);
@@ -129,7 +131,7 @@ TEST_F(SceneDraw, EachLayerToggleRemovesExactlyItsPrimitives) {
   l.skeleton = false;
   build(l);
   EXPECT_EQ(list.bones.size(), static_cast<size_t>(bones_with_length()));
-  EXPECT_EQ(count_color(list.spheres, colors::ghost), scene.skeleton.bone_count());
+  EXPECT_EQ(count_color(list.spheres, colors::ghost), scene.characters[0].skeleton.bone_count());
 
   l = all;
   l.gaze_rays = false;
@@ -222,11 +224,11 @@ TEST_F(SceneDraw, EvaluatorMatchesAugmentFrameForFrame) {
   params.k = 0.8;
   params.eye_limit = 30.0;
   evaluator.prepare(scene, params);
-  Motion modified = scene.motion;
-  auto track = augment_motion(scene.skeleton, scene.track, params, modified);
+  Motion modified = scene.characters[0].motion;
+  auto track = augment_motion(scene.characters[0].skeleton, scene.objects, params, modified);
   ASSERT_TRUE(track) << track.error().str();
   Pose expect;
-  expect.resize(scene.skeleton.bone_count());
+  expect.resize(scene.characters[0].skeleton.bone_count());
   int fixated = 0;
   for (int f = 0; f < scene.frame_count(); f += 7) {
     evaluator.evaluate(scene, f, view);
@@ -239,8 +241,8 @@ TEST_F(SceneDraw, EvaluatorMatchesAugmentFrameForFrame) {
       EXPECT_EQ(view.gaze.eye_center[e], g.eye_centre[e]);
       EXPECT_EQ(view.gaze.eye_dir[e], g.eye_dir[e]);
     }
-    compute_pose(scene.skeleton, modified.frame(f), modified.angle_scale(), expect);
-    for (int b = 0; b < scene.skeleton.bone_count(); ++b)
+    compute_pose(scene.characters[0].skeleton, modified.frame(f), modified.angle_scale(), expect);
+    for (int b = 0; b < scene.characters[0].skeleton.bone_count(); ++b)
       EXPECT_NEAR(glm::distance(view.pose.end[b], expect.end[b]), 0.0, 1e-9) << f << " " << b;
   }
   EXPECT_GT(fixated, 0);
@@ -252,8 +254,8 @@ TEST_F(SceneDraw, StatefulModelShowsWhatAugmentComputesAfterAJump) {
   params.model = GazeModel::natural;
   evaluator.prepare(scene, params);
   ASSERT_EQ(evaluator.gaze_error(), "");
-  Motion modified = scene.motion;
-  auto track = augment_motion(scene.skeleton, scene.track, params, modified);
+  Motion modified = scene.characters[0].motion;
+  auto track = augment_motion(scene.characters[0].skeleton, scene.objects, params, modified);
   ASSERT_TRUE(track) << track.error().str();
   for (int f : {300, 301, 302, 120, 599, 0, 1}) {  // jumps, steps in order, backwards
     evaluator.evaluate(scene, f, view);
@@ -274,7 +276,7 @@ TEST_F(SceneDraw, EyesLookAtTheFixationPointWhenNotClamped) {
     const glm::dvec3 want = glm::normalize(view.gaze.fixation - view.gaze.eye_center[e]);
     EXPECT_LT(glm::degrees(std::acos(std::min(1.0, glm::dot(want, view.gaze.eye_dir[e])))), 0.1);
   }
-  EXPECT_EQ(view.gaze.target_name, scene.track.names[static_cast<size_t>(view.gaze.target)]);
+  EXPECT_EQ(view.gaze.target_name, scene.objects.names[static_cast<size_t>(view.gaze.target)]);
 }
 
 }  // namespace

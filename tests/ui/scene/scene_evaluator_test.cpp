@@ -4,32 +4,34 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "core/augment/scene_augment.h"
+#include "core/evaluate/augment.h"
 #include "tests/ui/scene/scene_test_paths.h"
 #include "ui/scene/scene_draw.h"
-#include "ui/scene/scene_evaluator.h"
+#include "core/scene/scene_loader.h"
+#include "tests/ui/scene/evaluate_support.h"
+#include "ui/scene/framing.h"
 
 namespace glance::scene {
 namespace {
 
 TEST(SceneEvaluator, EveryCharacterShowsWhatAugmentSceneComputes) {
-  auto s = load_scene({"", "", "", test::demo("rolling-spheres.scene")}, 120.0);
+  auto s = load_scene(SceneFiles{"", "", "", test::demo("rolling-spheres.scene")});
   ASSERT_TRUE(s) << s.error().str();
   ASSERT_TRUE(s->is_multi());
-  const int characters = static_cast<int>(s->world.characters.size());
+  const int characters = static_cast<int>(s->characters.size());
   ASSERT_EQ(characters, 5);
-  EXPECT_EQ(s->frame_count(), s->world.frame_count());
-  EXPECT_EQ(s->track.frame_count, s->frame_count());
+  EXPECT_EQ(s->frame_count(), s->frame_count());
+  EXPECT_EQ(s->objects.frame_count, s->frame_count());
 
   // Both models; the natural one carries state, so the forward jumps (2 -> 200 -> 450) and
   // the backward one (-> 10) must step or replay it to agree with the batch run.
   for (GazeModel model : {GazeModel::thesis, GazeModel::natural}) {
     GazeParams params;
     params.model = model;
-    SceneEvaluator evaluator;
+    test::ViewEvaluator evaluator;
     evaluator.prepare(*s, params);
     ASSERT_EQ(evaluator.gaze_error(), "");
-    auto batch = augment_scene(s->world, params);
+    auto batch = augment_scene(test::configured(*s, params));
     ASSERT_TRUE(batch) << batch.error().str();
 
     std::vector<FrameView> views;
@@ -38,7 +40,7 @@ TEST(SceneEvaluator, EveryCharacterShowsWhatAugmentSceneComputes) {
       evaluator.evaluate(*s, f, views);
       ASSERT_EQ(static_cast<int>(views.size()), characters);
       for (int c = 0; c < characters; ++c) {
-        const SceneCharacter& ch = s->world.characters[static_cast<size_t>(c)];
+        const SceneCharacter& ch = s->characters[static_cast<size_t>(c)];
         const GazeFrame g = (*batch)[static_cast<size_t>(c)].track.get(f);
         const FrameView& v = views[static_cast<size_t>(c)];
         ASSERT_EQ(v.gaze.fixated, g.state == GazeState::fixated) << f << " " << c;
@@ -55,7 +57,7 @@ TEST(SceneEvaluator, EveryCharacterShowsWhatAugmentSceneComputes) {
                       1e-9);
       }
       // The scene's objects are drawn once, with the first view.
-      const EnvironmentFrame env = s->track.frame(f);
+      const EnvironmentFrame env = s->objects.frame(f);
       size_t present = 0;
       for (int o = 0; o < env.count; ++o) present += env.present[o];
       EXPECT_EQ(views[0].objects.size(), present);
@@ -66,9 +68,9 @@ TEST(SceneEvaluator, EveryCharacterShowsWhatAugmentSceneComputes) {
 }
 
 TEST(SceneEvaluator, CharactersStandWhereTheSceneFilePlacesThem) {
-  auto s = load_scene({"", "", "", test::demo("rolling-spheres.scene")}, 120.0);
+  auto s = load_scene(SceneFiles{"", "", "", test::demo("rolling-spheres.scene")});
   ASSERT_TRUE(s) << s.error().str();
-  SceneEvaluator evaluator;
+  test::ViewEvaluator evaluator;
   evaluator.prepare(*s, GazeParams{});
   std::vector<FrameView> views;
   evaluator.evaluate(*s, 0, views);

@@ -16,6 +16,7 @@ gtest_discover_tests(glance_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 if(TARGET glance_ui)
   set(GLANCE_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh)
   file(GLOB GLANCE_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  list(APPEND GLANCE_UI_TEST_SOURCES ${PROJECT_SOURCE_DIR}/tests/app/test_support.cpp)
   add_executable(glance_ui_tests ${GLANCE_UI_TEST_SOURCES})
   target_link_libraries(glance_ui_tests PRIVATE glance_ui glance_warnings GTest::gtest_main)
   target_compile_definitions(glance_ui_tests PRIVATE

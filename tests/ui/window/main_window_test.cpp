@@ -14,7 +14,7 @@
 
 #include "core/gaze/natural/natural_params.h"
 #include "tests/ui/scene/scene_test_paths.h"
-#include "tests/ui/window/recording_dialogs.h"
+#include "tests/app/recording_dialogs.h"
 #include "ui/scene/scene_draw.h"
 #include "ui/window/main_window.h"
 #include "ui/window/theme.h"
@@ -34,7 +34,7 @@ class Window : public ::testing::Test {
     Fl::visible_focus(0);
     ASSERT_TRUE(model.open_files({demo_asf(), demo_amc(), demo_env()}));
     win = std::make_unique<MainWindow>(1280 + 300, 720 + 94, model);
-    model.reset_camera(win->viewport()->aspect());
+    model.view_state().reset_camera(model.frames(), win->viewport()->aspect());
     win->show();
     // Until the viewport's GL context exists and it has drawn once.
     for (int i = 0; i < 500 && win->viewport()->draw_count() == 0; ++i) Fl::wait(0.01);
@@ -62,8 +62,8 @@ class Window : public ::testing::Test {
   }
   // Moves the timeline slider to the first frame where the character fixates something.
   int go_to_fixated_frame() {
-    for (int f = 0; f < model.frame_count(); ++f) {
-      model.set_frame(f);
+    for (int f = 0; f < model.playback().frame_count(); ++f) {
+      model.playback().set_frame(f);
       if (model.view().gaze.fixated) {
         Fl_Slider* s = win->timeline()->frame_slider();
         s->value(f);
@@ -75,7 +75,7 @@ class Window : public ::testing::Test {
   }
 
   test::RecordingDialogs rec;
-  ViewerModel model{rec.make()};
+  ViewerSession model{rec.make()};
   std::unique_ptr<MainWindow> win;
 };
 
@@ -91,7 +91,7 @@ TEST_F(Window, TimelineSliderSetsTheFrame) {
   EXPECT_EQ(s->maximum(), 599.0);
   s->value(250);
   s->do_callback();
-  EXPECT_EQ(model.frame(), 250);
+  EXPECT_EQ(model.playback().frame(), 250);
   EXPECT_NE(std::string(win->status_text()).find("Frame 251 / 600"), std::string::npos);
 }
 
@@ -106,7 +106,7 @@ TEST_F(Window, HeadShareSliderTurnsTheDrawnHeadAtOnce) {
   k->do_callback();
   EXPECT_EQ(model.params().k, 1.0);
   EXPECT_EQ(win->panel()->input(0)->value(), 1.0);
-  EXPECT_TRUE(model.unexported_changes());
+  EXPECT_TRUE(model.document().modified());
   // With k = 1 the drawn forward axis points straight at the fixation point (eq. 3.2).
   const auto forward = lines_of(scene::colors::axis_forward);
   ASSERT_EQ(forward.size(), 1u);
@@ -140,10 +140,10 @@ TEST_F(Window, OpenFromTheMenuUsesTheChooserAndTheModel) {
   ASSERT_TRUE(win->pick("File/Open Motion (AMC)..."));
   EXPECT_EQ(rec.file_saves, std::vector<bool>{false});
   EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 still.amc");
-  EXPECT_EQ(model.scene().files.amc, demo("still.amc"));
+  EXPECT_EQ(model.document().files().amc, demo("still.amc"));
   rec.next_file = demo("bee.environment");
   ASSERT_TRUE(win->pick("&File/Open &Environment..."));
-  EXPECT_EQ(model.scene().files.environment, demo("bee.environment"));
+  EXPECT_EQ(model.document().files().environment, demo("bee.environment"));
   EXPECT_TRUE(rec.alerts.empty());
 }
 
@@ -155,7 +155,7 @@ TEST_F(Window, BadFileFromTheMenuAlertsAndKeepsTheScene) {
   ASSERT_EQ(rec.alerts.size(), 1u);
   EXPECT_NE(rec.alerts[0].find("broken.amc"), std::string::npos) << rec.alerts[0];
   EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 stick-swing.amc");
-  EXPECT_EQ(model.frame_count(), 600);
+  EXPECT_EQ(model.playback().frame_count(), 600);
   EXPECT_FALSE(drawn().bones.empty());
 }
 
@@ -172,7 +172,7 @@ TEST_F(Window, ExportFromTheMenuWritesWhatGlanceCliWrites) {
   ASSERT_TRUE(win->pick("File/Export Eye File..."));
   EXPECT_EQ(rec.file_saves, (std::vector<bool>{true, true}));
   EXPECT_TRUE(rec.alerts.empty());
-  EXPECT_FALSE(model.unexported_changes());
+  EXPECT_FALSE(model.document().modified());
   const std::string cmd = std::string(GLANCE_CLI) + " augment --asf '" + demo_asf() + "' --amc '" +
                           demo_amc() + "' --env '" + demo_env() + "' --k 0.9 --k3 2 --out-amc '" +
                           dir + "/cli.amc' --out-eyes '" + dir + "/cli.csv'";
@@ -233,7 +233,7 @@ TEST_F(Window, SceneFileShowsEveryCharacterAndExportsLikeTheCli) {
   ASSERT_TRUE(win->pick("File/Open Scene (several characters)..."));
   ASSERT_TRUE(rec.alerts.empty()) << rec.alerts[0];
   EXPECT_STREQ(win->label(), "Glance \xe2\x80\x94 rolling-spheres.scene");
-  EXPECT_EQ(model.copies(), 5);
+  EXPECT_EQ(model.frames().count(), 5);
   EXPECT_EQ(drawn().eyes.size(), 10u);  // five characters, two eyes each
   win->panel()->slider(0)->value(0.7);
   win->panel()->slider(0)->do_callback();
@@ -254,7 +254,7 @@ TEST_F(Window, SceneFileShowsEveryCharacterAndExportsLikeTheCli) {
   }
   // Without character targets the export matches --no-character-targets.
   ASSERT_TRUE(win->pick("View/Characters look at each other (scenes)"));
-  EXPECT_FALSE(model.character_targets());
+  EXPECT_FALSE(model.document().state().character_targets);
   rec.next_file = dir + "/viewer2/x.csv";
   ASSERT_TRUE(win->pick("File/Export Eye File..."));
   const std::string cmd2 = std::string(GLANCE_CLI) + " augment --scene '" +
@@ -306,11 +306,11 @@ TEST_F(Window, ViewMenuTogglesLayers) {
   ASSERT_GE(go_to_fixated_frame(), 0);
   EXPECT_EQ(lines_of(scene::colors::gaze_ray).size(), 2u);
   ASSERT_TRUE(win->pick("View/Gaze rays"));
-  EXPECT_FALSE(model.layers.gaze_rays);
+  EXPECT_FALSE(model.view_state().layers.gaze_rays);
   EXPECT_EQ(lines_of(scene::colors::gaze_ray).size(), 0u);
   const size_t bones = drawn().bones.size();
   ASSERT_TRUE(win->pick("View/Ghost of original motion"));
-  EXPECT_TRUE(model.layers.ghost);
+  EXPECT_TRUE(model.view_state().layers.ghost);
   // The ghost: the captured head where the gaze turned it.
   EXPECT_GT(drawn().bones.size(), bones);
   EXPECT_LT(drawn().bones.size(), bones + 5);
@@ -321,7 +321,7 @@ TEST_F(Window, ViewMenuTogglesLayers) {
 
 TEST_F(Window, PlayFromThePlaybackMenuAdvancesInRealTime) {
   ASSERT_TRUE(win->pick("Playback/Play or Pause"));
-  EXPECT_TRUE(model.playing());
+  EXPECT_TRUE(model.playback().playing());
   const auto t0 = std::chrono::steady_clock::now();
   double s = 0;
   while (s < 0.5) {
@@ -329,21 +329,21 @@ TEST_F(Window, PlayFromThePlaybackMenuAdvancesInRealTime) {
     s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   ASSERT_TRUE(win->pick("Playback/Play or Pause"));
-  EXPECT_FALSE(model.playing());
+  EXPECT_FALSE(model.playback().playing());
   // 120 frames per second of real time (a slow draw skips frames, it does not slow down).
-  EXPECT_NEAR(model.frame(), 120.0 * s, 20.0);
+  EXPECT_NEAR(model.playback().frame(), 120.0 * s, 20.0);
   EXPECT_NE(std::string(win->status_text()).find("paused"), std::string::npos);
   ASSERT_TRUE(win->pick("Playback/First frame"));
-  EXPECT_EQ(model.frame(), 0);
+  EXPECT_EQ(model.playback().frame(), 0);
   ASSERT_TRUE(win->pick("Playback/Last frame"));
-  EXPECT_EQ(model.frame(), 599);
+  EXPECT_EQ(model.playback().frame(), 599);
   ASSERT_TRUE(win->pick("Playback/Step forward"));
-  EXPECT_EQ(model.frame(), 0);  // loops by default
+  EXPECT_EQ(model.playback().frame(), 0);  // loops by default
 }
 
 TEST_F(Window, MouseOrbitsAndWheelZooms) {
   Viewport* vp = win->viewport();
-  const render::OrbitCamera before = model.camera;
+  const render::OrbitCamera before = model.view_state().camera;
   Fl::e_keysym = FL_Button + FL_LEFT_MOUSE;
   Fl::e_state = 0;
   Fl::e_x = 100;
@@ -352,13 +352,13 @@ TEST_F(Window, MouseOrbitsAndWheelZooms) {
   Fl::e_x = 160;
   vp->handle(FL_DRAG);
   vp->handle(FL_RELEASE);
-  EXPECT_NEAR(model.camera.yaw, before.yaw - 60 * 0.005f, 1e-5f);  // 0.005 rad per pixel
+  EXPECT_NEAR(model.view_state().camera.yaw, before.yaw - 60 * 0.005f, 1e-5f);  // 0.005 rad per pixel
   Fl::e_dy = -1;
   vp->handle(FL_MOUSEWHEEL);
-  EXPECT_NEAR(model.camera.distance, before.distance / 1.15f, 1e-3f);
+  EXPECT_NEAR(model.view_state().camera.distance, before.distance / 1.15f, 1e-3f);
   ASSERT_TRUE(win->pick("View/Reset camera"));
-  EXPECT_NEAR(model.camera.yaw, before.yaw, 1e-6f);
-  EXPECT_NEAR(model.camera.distance, before.distance, 1e-3f);
+  EXPECT_NEAR(model.view_state().camera.yaw, before.yaw, 1e-6f);
+  EXPECT_NEAR(model.view_state().camera.distance, before.distance, 1e-3f);
 }
 
 TEST_F(Window, DroppedFilesOpenThroughTheSamePath) {

@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "core/augment/augment.h"
+#include "core/evaluate/augment.h"
 #include "core/io/amc_reader.h"
 #include "core/io/amc_writer.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
 #include "core/io/eye_csv_writer.h"
-#include "tests/core/augment/augment_test_support.h"
+#include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/gaze/natural/natural_test_support.h"
 #include "tests/core/support/shared_data.h"
 

@@ -64,6 +64,26 @@ inline Scene neutral_scene(const std::vector<Placed>& who, Environment env = {})
   return scene;
 }
 
+// Gives every character of `scene` `params` (or params[c]), sets the options and samples the
+// environment at the scene's frames: what the loader does for a scene read from files.
+inline void configure(Scene& scene, const std::vector<GazeParams>& params,
+                      SceneOptions options = {}) {
+  EXPECT_EQ(params.size(), scene.characters.size());
+  for (std::size_t c = 0; c < scene.characters.size() && c < params.size(); ++c)
+    scene.characters[c].params = params[c];
+  scene.options = options;
+  set_scene_fps(scene, params.empty() ? GazeParams{}.fps : params.front().fps);
+}
+inline void configure(Scene& scene, const GazeParams& params, SceneOptions options = {}) {
+  configure(scene, std::vector<GazeParams>(scene.characters.size(), params), options);
+}
+// A configured copy of `scene`.
+template <class Params>
+Scene configured(Scene scene, const Params& params, SceneOptions options = {}) {
+  configure(scene, params, options);
+  return scene;
+}
+
 // The eye midpoint of character `c` at clip frame `f`, in its own ASF space.
 inline glm::dvec3 local_eye_mid(const SceneCharacter& c, const HeadFrame& h, int f) {
   Pose pose;

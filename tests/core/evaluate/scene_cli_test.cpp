@@ -11,14 +11,14 @@
 #include <filesystem>
 #include <string>
 
-#include "core/augment/scene_augment.h"
+#include "core/evaluate/augment.h"
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
-#include "core/io/scene_reader.h"
-#include "tests/core/augment/augment_test_support.h"
+#include "core/scene/scene_loader.h"
+#include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/support/cli_fixture.h"
-#include "tests/core/augment/scene_test_support.h"
+#include "tests/core/evaluate/scene_test_support.h"
 
 namespace glance {
 namespace {
@@ -33,7 +33,7 @@ TEST_F(SceneCli, WritesOneAmcAndOneEyeFilePerCharacter) {
   ASSERT_EQ(run("--scene " + scene_path + " --out-dir " + out), 0) << err_;
   auto scene = load_scene_file(scene_path);
   ASSERT_TRUE(scene);
-  auto want = augment_scene(*scene, GazeParams{});
+  auto want = augment_scene(test::configured(*scene, GazeParams{}));
   ASSERT_TRUE(want);
   int files = 0;
   for (const auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
@@ -101,7 +101,7 @@ TEST_F(SceneCli, NaturalModelChangesOnlyTheNeckChainAndAddsTheBlinkColumn) {
   ASSERT_TRUE(scene);
   GazeParams p;
   p.model = GazeModel::natural;
-  auto want = augment_scene(*scene, p);
+  auto want = augment_scene(test::configured(*scene, p));
   ASSERT_TRUE(want) << want.error().str();
   for (size_t c = 0; c < scene->characters.size(); ++c) {
     const SceneCharacter& sc = scene->characters[c];

@@ -6,13 +6,13 @@
 
 #include <string>
 
-#include "core/augment/augment.h"
+#include "core/evaluate/augment.h"
 #include "core/gaze/head_frame.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
-#include "tests/core/augment/augment_test_support.h"
+#include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/gaze/gaze_test_support.h"
 #include "tests/core/support/shared_data.h"
 

@@ -10,12 +10,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/augment/augment.h"
-#include "core/augment/scene_augment.h"
+#include "core/evaluate/augment.h"
+#include "core/evaluate/gaze_evaluator.h"
+#include "core/evaluate/augment.h"
 #include "core/io/environment_track.h"
 #include "core/scene/scene_environment.h"
-#include "core/io/scene_reader.h"
-#include "tests/core/augment/scene_test_support.h"
+#include "core/scene/scene_loader.h"
+#include "tests/core/evaluate/scene_test_support.h"
 
 namespace glance {
 namespace {
@@ -28,7 +29,7 @@ void expect_vec(const glm::dvec3& got, const glm::dvec3& want, double tol) {
   EXPECT_NEAR(got.z, want.z, tol);
 }
 
-TEST(SceneGaze, ObjectStraightAheadOfATurnedCharacterNeedsNoTurn) {
+TEST(GazeEvaluator, ObjectStraightAheadOfATurnedCharacterNeedsNoTurn) {
   // Heading 90: the character faces world +X. The ball sits 10 units straight ahead of its
   // eyes, placed in the world as offset + Ry(90) * (eye midpoint + (0, 0, 10)).
   Scene scene = test::neutral_scene({{"solo", {10.0, 0.0, 20.0}, 90.0}});
@@ -40,10 +41,11 @@ TEST(SceneGaze, ObjectStraightAheadOfATurnedCharacterNeedsNoTurn) {
   expect_vec(ball, {10.0 + mid.z + 10.0, mid.y, 20.0}, 1e-12);  // by hand: ahead is +X
   scene.environment.objects.push_back(test::still_object("ball", ball, 1.0, 3));
 
-  auto gaze = SceneGaze::create(scene, GazeParams{});
+  test::configure(scene, GazeParams{});
+  auto gaze = GazeEvaluator::create(scene);
   ASSERT_TRUE(gaze) << gaze.error().str();
   gaze->reset();
-  gaze->step(0);
+  gaze->evaluate(0);
   const GazeFrame& g = gaze->gaze(0);
   ASSERT_EQ(g.state, GazeState::fixated);
   ASSERT_EQ(g.target, 0);
@@ -65,7 +67,7 @@ TEST(SceneGaze, ObjectStraightAheadOfATurnedCharacterNeedsNoTurn) {
   expect_vec(gaze->targets(0).position[0], mid + glm::dvec3(0, 0, 10), 1e-12);
 }
 
-TEST(SceneGaze, ObjectAlongWorldZIsOnTheRightOfACharacterFacingX) {
+TEST(GazeEvaluator, ObjectAlongWorldZIsOnTheRightOfACharacterFacingX) {
   // The same character; the ball 10 units from its eyes along world +Z, which is its right.
   Scene scene = test::neutral_scene({{"solo", {10.0, 0.0, 20.0}, 90.0}});
   auto head = build_head_frame(scene.characters[0].skeleton, GazeParams{});
@@ -73,9 +75,10 @@ TEST(SceneGaze, ObjectAlongWorldZIsOnTheRightOfACharacterFacingX) {
       scene.characters[0].placement.to_world(test::local_eye_mid(scene.characters[0], *head, 0));
   scene.environment.objects.push_back(
       test::still_object("ball", eyes + glm::dvec3(0, 0, 10), 1.0, 3));
-  auto gaze = SceneGaze::create(scene, GazeParams{});
+  test::configure(scene, GazeParams{});
+  auto gaze = GazeEvaluator::create(scene);
   ASSERT_TRUE(gaze) << gaze.error().str();
-  gaze->step(0);
+  gaze->evaluate(0);
   const GazeFrame& g = gaze->gaze(0);
   ASSERT_EQ(g.target, 0);
   // Half (k = 0.5) of a 90-degree turn to the right, less the eyes' parallax.
@@ -83,11 +86,12 @@ TEST(SceneGaze, ObjectAlongWorldZIsOnTheRightOfACharacterFacingX) {
   EXPECT_GT(g.head_yaw, -50.0 * kDeg);
 }
 
-TEST(SceneGaze, CharactersLookAtEachOtherAndNeverAtThemselves) {
+TEST(GazeEvaluator, CharactersLookAtEachOtherAndNeverAtThemselves) {
   // a faces +Z toward b (60 ahead, facing back); c stands 60 behind a, facing a's back.
   Scene scene = test::neutral_scene(
       {{"a", {0.0, 0.0, 0.0}, 0.0}, {"b", {0.0, 0.0, 60.0}, 180.0}, {"c", {0.0, 0.0, -60.0}, 0.0}});
-  auto gaze = SceneGaze::create(scene, GazeParams{});
+  test::configure(scene, GazeParams{});
+  auto gaze = GazeEvaluator::create(scene);
   ASSERT_TRUE(gaze) << gaze.error().str();
   EXPECT_EQ(gaze->target_names(0), (std::vector<std::string>{"b", "c"}));
   EXPECT_EQ(gaze->target_names(1), (std::vector<std::string>{"a", "c"}));
@@ -96,7 +100,7 @@ TEST(SceneGaze, CharactersLookAtEachOtherAndNeverAtThemselves) {
   const glm::dvec3 mid = test::local_eye_mid(scene.characters[0], head, 0);
   gaze->reset();
   for (int f = 0; f < gaze->frame_count(); ++f) {
-    gaze->step(f);
+    gaze->evaluate(f);
     // a sees b (c is behind it), b sees a nearer than c, c sees a nearer than b.
     EXPECT_EQ(gaze->gaze(0).target, 0) << "a";
     EXPECT_EQ(gaze->gaze(1).target, 0) << "b";
@@ -118,9 +122,10 @@ TEST(SceneGaze, CharactersLookAtEachOtherAndNeverAtThemselves) {
   }
 
   // Switched off, nobody has anything to look at.
-  auto off = SceneGaze::create(scene, GazeParams{}, SceneGazeOptions{false});
+  test::configure(scene, GazeParams{}, SceneOptions{false});
+  auto off = GazeEvaluator::create(scene);
   ASSERT_TRUE(off) << off.error().str();
-  off->step(0);
+  off->evaluate(0);
   for (int c = 0; c < 3; ++c) {
     EXPECT_TRUE(off->target_names(c).empty());
     EXPECT_EQ(off->targets(c).count, 0);
@@ -128,45 +133,45 @@ TEST(SceneGaze, CharactersLookAtEachOtherAndNeverAtThemselves) {
   }
 }
 
-TEST(SceneGaze, AShorterClipHoldsItsLastFrame) {
+TEST(GazeEvaluator, AShorterClipHoldsItsLastFrame) {
   Scene scene = test::neutral_scene({{"short", {0, 0, 0}, 0.0, 4}, {"long", {0, 0, 50}, 180, 9}});
-  auto gaze = SceneGaze::create(scene, GazeParams{});
+  test::configure(scene, GazeParams{});
+  auto gaze = GazeEvaluator::create(scene);
   ASSERT_TRUE(gaze) << gaze.error().str();
   EXPECT_EQ(gaze->frame_count(), 9);
   EXPECT_EQ(gaze->clip_frame(0, 2), 2);
   EXPECT_EQ(gaze->clip_frame(0, 7), 3);
   EXPECT_EQ(gaze->clip_frame(1, 7), 7);
   gaze->reset();
-  for (int f = 0; f < 9; ++f) gaze->step(f);
+  for (int f = 0; f < 9; ++f) gaze->evaluate(f);
   EXPECT_EQ(gaze->gaze(0).target, 0);  // still looking at "long"
   const std::vector<std::string> want{"long"};
   EXPECT_EQ(gaze->target_names(0), want);
 }
 
-TEST(SceneGaze, BadSetupsFailNamingTheCharacter) {
+TEST(GazeEvaluator, BadSetupsFailNamingTheCharacter) {
   Scene scene = test::neutral_scene({{"a", {0, 0, 0}, 0.0}, {"b", {0, 0, 50}, 180}});
   GazeParams bad;
   bad.k = 2.0;
-  auto g = SceneGaze::create(scene, std::vector<GazeParams>{GazeParams{}, bad});
+  test::configure(scene, std::vector<GazeParams>{GazeParams{}, bad});
+  auto g = GazeEvaluator::create(scene);
   ASSERT_FALSE(g);
   EXPECT_EQ(g.error().str(), "mem.scene:2: character 'b': --k must lie in [0, 1]");
-  auto count = SceneGaze::create(scene, std::vector<GazeParams>{GazeParams{}});
-  ASSERT_FALSE(count);
-  EXPECT_EQ(count.error().str(), "mem.scene: 1 parameter sets for 2 characters");
   scene.characters[0].motion = Motion{};
   scene.characters[0].motion.channel_count = scene.characters[0].skeleton.channel_count();
-  auto empty = SceneGaze::create(scene, GazeParams{});
+  test::configure(scene, GazeParams{});
+  auto empty = GazeEvaluator::create(scene);
   ASSERT_FALSE(empty);
   EXPECT_EQ(empty.error().str(), "mem.scene:1: character 'a': its clip has no frames");
-  auto batch = augment_scene(scene, GazeParams{});
+  auto batch = augment_scene(test::configured(scene, GazeParams{}));
   EXPECT_FALSE(batch);
 }
 
-TEST(SceneGaze, PerCharacterParametersReachEachModel) {
+TEST(GazeEvaluator, PerCharacterParametersReachEachModel) {
   Scene scene = test::neutral_scene({{"a", {0, 0, 0}, 0.0}, {"b", {30, 0, 30}, -90}});
   GazeParams still;
   still.k = 0.0;  // b's head does not turn
-  auto out = augment_scene(scene, std::vector<GazeParams>{GazeParams{}, still});
+  auto out = augment_scene(test::configured(scene, std::vector<GazeParams>{GazeParams{}, still}));
   ASSERT_TRUE(out) << out.error().str();
   // a sees b 45 degrees to its left and turns half way; b sees a 45 degrees to its right.
   EXPECT_EQ((*out)[0].track.target[0], 0);
@@ -179,20 +184,21 @@ TEST(SceneGaze, PerCharacterParametersReachEachModel) {
 // Every demo scene: the batch equals the per-frame form, and no character looks at itself.
 // The flag: whether the characters look at each other at times (thesis Fig. 3.6 street: yes;
 // Fig. 3.5 rolling spheres: the spheres always win).
-class DemoSceneGaze : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
+class DemoSceneEvaluator : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
 
-TEST_P(DemoSceneGaze, BatchEqualsPerFrameAndNobodyLooksAtThemselves) {
+TEST_P(DemoSceneEvaluator, BatchEqualsPerFrameAndNobodyLooksAtThemselves) {
   auto scene = load_scene_file(test::demo_dir() + "/" + GetParam().first);
   ASSERT_TRUE(scene) << scene.error().str();
-  auto batch = augment_scene(*scene, GazeParams{});
+  auto batch = augment_scene(test::configured(*scene, GazeParams{}));
   ASSERT_TRUE(batch) << batch.error().str();
-  auto gaze = SceneGaze::create(*scene, GazeParams{});
+  test::configure(*scene, GazeParams{});
+  auto gaze = GazeEvaluator::create(*scene);
   ASSERT_TRUE(gaze);
   gaze->reset();
   const int count = gaze->character_count();
   int character_targets = 0;
   for (int f = 0; f < gaze->frame_count(); ++f) {
-    gaze->step(f);
+    gaze->evaluate(f);
     for (int c = 0; c < count; ++c) {
       const SceneCharacterGaze& r = (*batch)[c];
       const GazeFrame g = r.track.get(f);
@@ -233,7 +239,7 @@ TEST_P(DemoSceneGaze, BatchEqualsPerFrameAndNobodyLooksAtThemselves) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Demo, DemoSceneGaze,
+INSTANTIATE_TEST_SUITE_P(Demo, DemoSceneEvaluator,
                          ::testing::Values(std::make_pair("rolling-spheres.scene", false),
                                            std::make_pair("street.scene", true)));
 
@@ -244,7 +250,7 @@ TEST(SceneAugment, CharacterAtTheOriginEqualsTheSingleClipAugment) {
   ASSERT_TRUE(scene) << scene.error().str();
   const int cleo = scene->find("cleo");
   ASSERT_GE(cleo, 0);
-  auto out = augment_scene(*scene, GazeParams{}, SceneGazeOptions{false});
+  auto out = augment_scene(test::configured(*scene, GazeParams{}, SceneOptions{false}));
   ASSERT_TRUE(out) << out.error().str();
   Motion m = scene->characters[cleo].motion;
   const EnvironmentTrack objects = sample_environment(scene->environment, m.frame_numbers, 120.0);
@@ -280,8 +286,8 @@ TEST(SceneAugment, CharacterAtTheOriginEqualsTheSingleClipAugment) {
 TEST(SceneAugment, SameInputsSameResults) {
   auto scene = load_scene_file(test::demo_dir() + "/street.scene");
   ASSERT_TRUE(scene) << scene.error().str();
-  auto a = augment_scene(*scene, GazeParams{});
-  auto b = augment_scene(*scene, GazeParams{});
+  auto a = augment_scene(test::configured(*scene, GazeParams{}));
+  auto b = augment_scene(test::configured(*scene, GazeParams{}));
   ASSERT_TRUE(a && b);
   for (size_t c = 0; c < a->size(); ++c) {
     EXPECT_EQ((*a)[c].motion.values, (*b)[c].motion.values);
@@ -289,7 +295,7 @@ TEST(SceneAugment, SameInputsSameResults) {
   }
   // The in-place batch writes the same into the scene's own motions.
   Scene copy = *scene;
-  auto in_place = augment_scene_in_place(copy, GazeParams{});
+  auto in_place = augment_scene_in_place((test::configure(copy, GazeParams{}), copy));
   ASSERT_TRUE(in_place) << in_place.error().str();
   for (size_t c = 0; c < a->size(); ++c) {
     EXPECT_EQ(copy.characters[c].motion.values, (*a)[c].motion.values);

@@ -1,4 +1,4 @@
-// SceneGaze::step() allocates nothing: every call to malloc is counted while all sixteen
+// GazeEvaluator::evaluate() allocates nothing: every call to malloc is counted while all sixteen
 // characters of the street scene step through the clip. (The executable's operator new is
 // already replaced by gaze_allocation_test.cpp and forwards to malloc, so this file counts
 // malloc itself, forwarding to glibc's __libc_malloc; not under AddressSanitizer, which owns
@@ -9,9 +9,10 @@
 #include <atomic>
 #include <cstddef>
 
-#include "core/augment/scene_augment.h"
-#include "core/io/scene_reader.h"
-#include "tests/core/augment/scene_test_support.h"
+#include "core/evaluate/augment.h"
+#include "core/evaluate/gaze_evaluator.h"
+#include "core/scene/scene_loader.h"
+#include "tests/core/evaluate/scene_test_support.h"
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #define GLANCE_COUNT_MALLOC 1
@@ -38,7 +39,8 @@ TEST_P(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
   ASSERT_TRUE(scene) << scene.error().str();
   GazeParams params;
   params.model = GetParam();
-  auto gaze = SceneGaze::create(*scene, params);
+  test::configure(*scene, params);
+  auto gaze = GazeEvaluator::create(*scene);
   ASSERT_TRUE(gaze) << gaze.error().str();
   const long created = g_mallocs.load();
   EXPECT_GT(created, 0);  // the counter counts: loading and creating did allocate
@@ -46,7 +48,7 @@ TEST_P(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
   const long before = g_mallocs.load();
   gaze->reset();
   for (int f = 0; f < gaze->frame_count(); ++f) {
-    gaze->step(f);
+    gaze->evaluate(f);
     for (int c = 0; c < gaze->character_count(); ++c)
       fixated += gaze->gaze(c).state == GazeState::fixated;
   }

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/ui/window/recording_dialogs.h"
+#include "tests/app/recording_dialogs.h"
 
 namespace glance::test {
 

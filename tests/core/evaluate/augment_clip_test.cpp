@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/augment/augment.h"
+#include "core/evaluate/augment.h"
 #include "core/gaze/head_frame.h"
 #include "core/io/amc_reader.h"
 #include "core/io/amc_writer.h"
@@ -16,7 +16,7 @@
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
 #include "core/io/file_io.h"
-#include "tests/core/augment/augment_test_support.h"
+#include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/gaze/gaze_test_support.h"
 #include "tests/core/support/shared_data.h"
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "ui/window/dialogs.h"
+#include "ui/app/dialogs.h"
 
 namespace glance::test {
 

@@ -1,0 +1,62 @@
+// The one loader: a lone clip as a one-character scene, all or nothing, errors naming the file.
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/ui/scene/scene_test_paths.h"
+#include "core/scene/scene_loader.h"
+
+namespace glance {
+namespace {
+
+TEST(LoadScene, DemoSceneLoadsEveryPart) {
+  auto s = load_scene(SceneFiles{test::demo_asf(), test::demo_amc(), test::demo_env()});
+  ASSERT_TRUE(s) << s.error().str();
+  ASSERT_EQ(s->characters.size(), 1u);
+  EXPECT_FALSE(s->is_multi());
+  EXPECT_TRUE(s->has_motion());
+  EXPECT_EQ(s->characters[0].name, "stick-swing");
+  EXPECT_TRUE(s->characters[0].placement.identity);
+  EXPECT_EQ(s->environment_path, test::demo_env());
+  EXPECT_EQ(s->input_paths(),
+            (std::vector<std::string>{test::demo_env(), test::demo_asf(), test::demo_amc()}));
+  EXPECT_EQ(s->frame_count(), 600);  // the generator writes 600 frames at 120 fps
+  EXPECT_EQ(s->objects.frame_count, 600);
+  ASSERT_EQ(s->objects.object_count, 3);
+  EXPECT_EQ(s->objects.names[0], "ball");
+  // Frame 1 of the file: the ball at (-4.4043, 22.7398, 25.4363), radius 1.2.
+  EXPECT_NEAR(s->objects.frame(0).position[0].x, -4.4043, 1e-12);
+  EXPECT_NEAR(s->objects.frame(0).position[0].z, 25.4363, 1e-12);
+  EXPECT_DOUBLE_EQ(s->objects.frame(0).radius[0], 1.2);
+}
+
+TEST(LoadScene, SkeletonAloneGetsOneNeutralFrame) {
+  auto s = load_scene(SceneFiles{test::demo_asf(), "", ""});
+  ASSERT_TRUE(s) << s.error().str();
+  EXPECT_FALSE(s->has_motion());
+  ASSERT_EQ(s->frame_count(), 1);
+  EXPECT_EQ(s->characters[0].motion.channel_count, s->characters[0].skeleton.channel_count());
+  for (int c = 0; c < s->characters[0].motion.channel_count; ++c) EXPECT_EQ(s->characters[0].motion.frame(0)[c], 0.0);
+}
+
+TEST(LoadScene, MotionWithoutSkeletonIsRefused) {
+  auto s = load_scene(SceneFiles{"", test::demo_amc(), ""});
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().file, test::demo_amc());
+}
+
+TEST(LoadScene, BadFilesNameTheFile) {
+  const std::string bad = ::testing::TempDir() + "/glance_bad.environment";
+  std::ofstream(bad) << "1 ball 0 0 0 1\n2 ball zero 0 0 1\n";
+  auto s = load_scene(SceneFiles{test::demo_asf(), test::demo_amc(), bad});
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().file, bad);
+  EXPECT_EQ(s.error().line, 2);
+  auto missing = load_scene(SceneFiles{"/nonexistent/x.asf", "", ""});
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().str().find("/nonexistent/x.asf"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glance

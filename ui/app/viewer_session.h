@@ -1,0 +1,86 @@
+#pragma once
+// One viewer session: the document, the playback clock, the view (camera and layers), the
+// evaluated current frame and the exports, kept in step. The FLTK widgets only call these
+// and redraw; tests drive a session without a display.
+
+#include <string>
+#include <vector>
+
+#include "ui/app/dialogs.h"
+#include "ui/app/document.h"
+#include "ui/app/exports.h"
+#include "ui/app/frame_cache.h"
+#include "ui/app/playback.h"
+#include "ui/app/view_state.h"
+
+namespace glance::ui {
+
+class ViewerSession {
+ public:
+  explicit ViewerSession(Dialogs dialogs);
+  ViewerSession(const ViewerSession&) = delete;
+  ViewerSession& operator=(const ViewerSession&) = delete;
+
+  Document& document() { return document_; }
+  const Document& document() const { return document_; }
+  Playback& playback() { return playback_; }
+  const Playback& playback() const { return playback_; }
+  ViewState& view_state() { return view_; }
+  Exports& exports() { return exports_; }
+  Dialogs& dialogs() { return dialogs_; }
+  const Scene& scene() const { return document_.scene(); }
+
+  // --- Loading: the one path used by the menu, the command line and drag and drop. ---
+  // Opens files (Document::open_files); on any error the dialog shows it, the previous scene
+  // stays loaded and the result is false. A new motion starts at frame 0.
+  bool open_files(const std::vector<std::string>& paths);
+  bool open(const std::string& path) { return open_files({path}); }
+
+  // --- Parameters of the selected character (-1: all characters). ---
+  const GazeParams& params() const { return document_.params(selected_); }
+  // Replaces them (an invalid set is refused with a dialog, false); one undo step.
+  bool set_params(const GazeParams& params);
+  // Back to the defaults (the chosen model and the clip frame rate stay).
+  void reset_params();
+  // With a .scene: which character the parameters apply to, -1 for all of them.
+  // Out-of-range values select all.
+  void select_character(int c);
+  int selected_character() const { return selected_; }
+  // The scene's character names (empty without a .scene).
+  std::vector<std::string> character_names() const;
+  void set_character_targets(bool on);
+  bool undo();
+  bool redo();
+
+  // --- The current frame, evaluated (again only when frame or document changed). ---
+  const scene::FrameView& view();
+  // Every view (characters or copies), the current frame evaluated.
+  const FrameCache& frames();
+  // Evaluates the current frame again even if nothing changed (benchmarks).
+  void recompute() { force_ = true; }
+  void set_copies(int n);
+
+  // Asks before quitting with unexported changes; true means quitting is fine.
+  bool may_quit();
+  // "Glance — walk.amc", or "Glance" with no motion loaded.
+  std::string title() const;
+  // "Frame 12 / 240   0.092 s   playing 60 fps   gaze: fixated on ball   head +3.1° yaw
+  // -0.4° pitch" (the turn the gaze added to the head this frame).
+  std::string status();
+
+ private:
+  // Brings the playback clock and the frame cache in step with the document.
+  void sync();
+
+  Dialogs dialogs_;
+  Document document_;
+  Playback playback_;
+  ViewState view_;
+  FrameCache frames_;
+  Exports exports_{document_, dialogs_};
+  int selected_ = -1;
+  long prepared_revision_ = -1;
+  bool force_ = false;
+};
+
+}  // namespace glance::ui
