@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 
 namespace glance::render {
 
@@ -36,6 +37,31 @@ glm::mat4 OrbitCamera::view() const {
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
   return glm::perspective(fov_y, aspect > 0.0f ? aspect : 1.0f, near_plane, far_plane);
+}
+
+Ray OrbitCamera::ray_through_pixel(double px, double py, int width, int height) const {
+  // The renderer's own matrices (float aspect included), inverted in double: a ray computed
+  // from the camera's parameters instead would drift from what is drawn by float rounding.
+  double x_ndc = 0.0;
+  double y_ndc = 0.0;
+  float aspect = 1.0f;
+  if (width > 0 && height > 0) {
+    aspect = float(width) / float(height);
+    x_ndc = 2.0 * px / width - 1.0;
+    y_ndc = 1.0 - 2.0 * py / height;  // GL's window y grows upward, FLTK's downward
+  }
+  const glm::dmat4 view_to_world = glm::inverse(glm::dmat4(view()));
+  const glm::dmat4 clip_to_view = glm::inverse(glm::dmat4(projection(aspect)));
+  const auto unproject = [&](double z_ndc) {
+    const glm::dvec4 p = clip_to_view * glm::dvec4(x_ndc, y_ndc, z_ndc, 1.0);
+    return glm::dvec3(p) / p.w;
+  };
+  // The near- and far-plane points under the pixel both lie on the line through the eye.
+  const glm::dvec3 along = unproject(1.0) - unproject(-1.0);
+  Ray ray;
+  ray.origin = glm::dvec3(view_to_world[3]);
+  ray.dir = glm::normalize(glm::dvec3(view_to_world * glm::dvec4(along, 0.0)));
+  return ray;
 }
 
 void OrbitCamera::orbit(float dx_px, float dy_px) {
