@@ -42,6 +42,10 @@ if(GLANCE_SANITIZE)
   target_link_options(glance_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Every header is compiled alone as part of the build (see cmake/header_check.cmake).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(header_check)
+
 add_subdirectory(core)
 if(GLANCE_BUILD_UI)
   add_subdirectory(ui)

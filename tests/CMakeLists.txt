@@ -12,6 +12,7 @@ target_compile_definitions(glance_core_tests PRIVATE
   GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GLANCE_CLI="$<TARGET_FILE:glance-cli>")
 add_dependencies(glance_core_tests glance-cli)
+glance_check_headers(glance_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core)
 gtest_discover_tests(glance_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(GLANCE_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)

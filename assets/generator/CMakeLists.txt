@@ -2,6 +2,7 @@
 file(GLOB GLANCE_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(glance-make-demo ${GLANCE_DEMO_SOURCES})
 target_link_libraries(glance-make-demo PRIVATE glance_core glance_warnings)
+glance_check_headers(glance-make-demo ${CMAKE_CURRENT_SOURCE_DIR})
 
 # tests/core/assets run the generator and compare its output with assets/demo. The test
 # target is made after this folder, so hand it the tool's path once everything is defined.

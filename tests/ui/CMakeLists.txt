@@ -8,6 +8,7 @@ target_compile_definitions(glance_render_tests PRIVATE
   GLANCE_SHARED_DIR="${GLANCE_SHARED_DIR}"
   GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(glance_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+glance_check_headers(glance_render_tests ${CMAKE_CURRENT_SOURCE_DIR}/render EXCLUDE glx)
 
 # The same renderer in a GLX window (as the FLTK viewport uses it) against OSMesa. It needs an X
 # display, so it runs through the viewer tests' with_display.sh (a private Xvfb when there is
@@ -23,6 +24,7 @@ if(X11_FOUND AND TARGET OpenGL::GLX AND EXISTS ${GLANCE_WITH_DISPLAY_SCRIPT})
   set_target_properties(glance_render_glx_tests PROPERTIES
                         CROSSCOMPILING_EMULATOR ${GLANCE_WITH_DISPLAY_SCRIPT})
   gtest_discover_tests(glance_render_glx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  glance_check_headers(glance_render_glx_tests ${CMAKE_CURRENT_SOURCE_DIR}/render/glx)
 endif()
 
 # The FLTK viewer's tests, when they exist.

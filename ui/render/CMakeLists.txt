@@ -43,6 +43,7 @@ target_include_directories(glance_render PUBLIC ${PROJECT_SOURCE_DIR}
 # (the window links its own GL; offscreen gets GL from OSMesa).
 target_include_directories(glance_render SYSTEM PUBLIC ${OPENGL_INCLUDE_DIR})
 target_link_libraries(glance_render PUBLIC glm::glm glance_glad PRIVATE glance_warnings)
+glance_check_headers(glance_render ${CMAKE_CURRENT_SOURCE_DIR} EXCLUDE offscreen)
 
 file(GLOB GLANCE_OFFSCREEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/offscreen/*.cpp)
 add_library(glance_offscreen STATIC ${GLANCE_OFFSCREEN_SOURCES})
@@ -50,3 +51,4 @@ add_library(glance_offscreen STATIC ${GLANCE_OFFSCREEN_SOURCES})
 target_include_directories(glance_offscreen SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(glance_offscreen PUBLIC glance_render PRIVATE PNG::PNG ${CMAKE_DL_LIBS}
                       glance_warnings)
+glance_check_headers(glance_offscreen ${CMAKE_CURRENT_SOURCE_DIR}/offscreen)

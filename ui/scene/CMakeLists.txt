@@ -5,3 +5,4 @@ file(GLOB GLANCE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(glance_scene_draw STATIC ${GLANCE_SCENE_SOURCES})
 target_include_directories(glance_scene_draw PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glance_scene_draw PUBLIC glance_core glance_render PRIVATE glance_warnings)
+glance_check_headers(glance_scene_draw ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,3 +10,4 @@ target_link_libraries(glance_ui PUBLIC glance_scene_draw glance_core glance_rend
                       OpenGL::GL OpenGL::GLX PRIVATE glance_warnings)
 # Fallback for finding the bundled demo scene when the executable was moved.
 target_compile_definitions(glance_ui PRIVATE GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+glance_check_headers(glance_ui ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@ target_link_libraries(glance_scene_tests PRIVATE glance_scene_draw glance_warnin
 target_compile_definitions(glance_scene_tests PRIVATE GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GLANCE_CLI="$<TARGET_FILE:glance-cli>")
 add_dependencies(glance_scene_tests glance-cli)
+glance_check_headers(glance_scene_tests ${CMAKE_CURRENT_SOURCE_DIR}/../scene)
 gtest_discover_tests(glance_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 if(TARGET glance_ui)
@@ -22,6 +23,7 @@ if(TARGET glance_ui)
     GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLANCE_CLI="$<TARGET_FILE:glance-cli>")
   add_dependencies(glance_ui_tests glance-cli)
+  glance_check_headers(glance_ui_tests ${CMAKE_CURRENT_SOURCE_DIR})
   # gtest_discover_tests runs the test binary (listing and each test) through the emulator.
   set_target_properties(glance_ui_tests PROPERTIES CROSSCOMPILING_EMULATOR ${GLANCE_WITH_DISPLAY})
   gtest_discover_tests(glance_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
