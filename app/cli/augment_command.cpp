@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "core/augment/augment.h"
 #include "core/gaze/gaze_params.h"
+#include "core/gaze/thesis_params.h"
 #include "core/io/amc_writer.h"
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
@@ -25,7 +26,8 @@ namespace glance::cli {
 
 namespace {
 
-const char* kHelp =
+// Up to the thesis parameters' lines.
+const char* kHelpHead =
     "usage: glance-cli augment --asf A.asf --amc M.amc [--env E.environment]\n"
     "                          --out-amc O.amc --out-eyes O.csv [options]\n"
     "\n"
@@ -35,13 +37,10 @@ const char* kHelp =
     "frame (angles in degrees, yaw positive to the character's left, pitch positive up).\n"
     "Without --env, or with nothing ever in view, the output AMC equals the input.\n"
     "\n"
-    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n"
-    "  --k 0.5            fraction of the gaze shift taken by the head, in [0, 1]\n"
-    "  --k1 1 --k2 1 --k3 1   attention weights of size, nearness and speed (eq. 2.1)\n"
-    "  --fov-h 100        field of view, degrees left and right of the head's forward axis\n"
-    "  --fov-v 60         field of view, degrees up and down\n"
-    "  --eye-limit 45     eye yaw and pitch relative to the head are clamped to +-this\n"
-    "  --fps 120          clip frame rate, for object velocities\n"
+    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n";
+
+// After the thesis parameters' lines (thesis_params_help()).
+const char* kHelpTail =
     "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n"
     "  --head-forward V   override the head's forward axis in its local frame: x,y,z or +z, -x..\n"
     "  --head-up V        override the head's up axis in its local frame (same forms)\n"
@@ -70,7 +69,9 @@ int run_augment(int argc, char** argv) {
   Args args(options, {"help", "no-character-targets"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs(kHelpHead, stdout);
+    std::fputs(thesis_params_help().c_str(), stdout);
+    std::fputs(kHelpTail, stdout);
     std::fputs(natural_params_help().c_str(), stdout);
     return 0;
   }

@@ -5,14 +5,14 @@
 #include <glm/geometric.hpp>
 
 #include "core/gaze/natural/natural_params.h"
+#include "core/gaze/thesis_params.h"
 #include "core/io/number_parse.h"
 
 namespace glance::cli {
 
 void add_gaze_options(std::set<std::string>& options) {
-  for (const char* name : {"k", "k1", "k2", "k3", "fov-h", "fov-v", "eye-limit", "fps", "model",
-                           "head-forward", "head-up"})
-    options.insert(name);
+  for (const ThesisParamInfo& row : thesis_param_table()) options.insert(row.flag);
+  for (const char* name : {"model", "head-forward", "head-up"}) options.insert(name);
   for (const NaturalParamInfo& row : natural_param_table()) options.insert(row.flag);
 }
 
@@ -44,14 +44,11 @@ bool parse_axis(const std::string& text, glm::dvec3& out) {
 }
 
 bool read_gaze_params(Args& args, GazeParams& p, std::string& error) {
-  const GazeParams d;
-  if (!args.number("k", d.k, p.k) || !args.number("k1", d.k1, p.k1) ||
-      !args.number("k2", d.k2, p.k2) || !args.number("k3", d.k3, p.k3) ||
-      !args.number("fov-h", d.fov_h, p.fov_h) || !args.number("fov-v", d.fov_v, p.fov_v) ||
-      !args.number("eye-limit", d.eye_limit, p.eye_limit) || !args.number("fps", d.fps, p.fps)) {
-    error = args.error();
-    return false;
-  }
+  for (const ThesisParamInfo& row : thesis_param_table())
+    if (!args.number(row.flag, row.default_value, p.*row.member)) {
+      error = args.error();
+      return false;
+    }
   for (const NaturalParamInfo& row : natural_param_table())
     if (!args.number(row.flag, row.default_value, p.natural.*row.member)) {
       error = args.error();

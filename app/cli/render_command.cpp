@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/natural/natural_params.h"
+#include "core/gaze/thesis_params.h"
 #include "gaze_flags.h"
 #include "ui/render/offscreen/offscreen_renderer.h"
 #include "ui/render/offscreen/png_writer.h"
@@ -26,7 +27,8 @@ namespace glance::cli {
 
 namespace {
 
-const char* kHelp =
+// Up to the thesis parameters' lines.
+const char* kHelpHead =
     "usage: glance-cli render (--asf A.asf --amc M.amc [--env E.environment] | --scene S.scene)\n"
     "                         (--frame N --out shot.png | --frames A:B --out-dir DIR) [options]\n"
     "\n"
@@ -36,9 +38,12 @@ const char* kHelp =
     "writes DIR/frame_NNNNN.png for every frame from A to B inclusive. The camera is the\n"
     "viewer's default framing of the first frame.\n"
     "\n"
-    "  --width 1280 --height 720   image size in pixels\n"
-    "  --k --k1 --k2 --k3 --fov-h --fov-v --eye-limit --fps --model --head-forward --head-up\n"
-    "  and the natural model's flags: as in glance-cli augment (its --help lists them)\n"
+    "  --width 1280 --height 720   image size in pixels\n";
+
+// After the thesis parameters' lines (thesis_params_help()).
+const char* kHelpTail =
+    "  --model --head-forward --head-up and the natural model's flags: as in glance-cli\n"
+    "  augment (its --help lists them)\n"
     "  --ghost            also draw the original, unmodified motion\n"
     "  --fov              draw the field-of-view outline\n"
     "  --copies C         C copies of the character side by side (as glance --copies)\n"
@@ -81,7 +86,9 @@ int run_render(int argc, char** argv) {
   Args args(options, {"help", "ghost", "fov"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
-    std::fputs(kHelp, stdout);
+    std::fputs(kHelpHead, stdout);
+    std::fputs(thesis_params_help().c_str(), stdout);
+    std::fputs(kHelpTail, stdout);
     return 0;
   }
   if (!args.positional().empty())
