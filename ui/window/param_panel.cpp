@@ -6,38 +6,23 @@
 #include <FL/Fl_Box.H>
 
 #include "core/gaze/natural/natural_params.h"
+#include "core/gaze/thesis_params.h"
 #include "ui/window/theme.h"
 
 namespace glance::ui {
 
-const ParamSpec kParamSpecs[kParamCount] = {
-    {"k  head share", "Fraction of the gaze shift the head takes (eq. 3.2)", 0.0, 1.0, 0.01,
-     &GazeParams::k},
-    {"k1  size weight", "Weight of the object size term m (eq. 2.1)", 0.0, 5.0, 0.05,
-     &GazeParams::k1},
-    {"k2  nearness weight", "Weight of the nearness term d (eq. 2.1)", 0.0, 5.0, 0.05,
-     &GazeParams::k2},
-    {"k3  speed weight", "Weight of the speed term v (eq. 2.1)", 0.0, 5.0, 0.05, &GazeParams::k3},
-    {"Field of view, horizontal (\xc2\xb1\xc2\xb0)",
-     "Half-angle left and right of the head's forward axis", 0.0, 180.0, 1.0, &GazeParams::fov_h},
-    {"Field of view, vertical (\xc2\xb1\xc2\xb0)",
-     "Half-angle up and down from the head's forward axis", 0.0, 90.0, 1.0, &GazeParams::fov_v},
-    {"Eye limit (\xc2\xb0)", "Largest eye yaw and pitch relative to the head", 0.0, 90.0, 1.0,
-     &GazeParams::eye_limit},
-};
-
 std::vector<ParamRow> param_rows() {
   std::vector<ParamRow> rows;
-  for (const ParamSpec& s : kParamSpecs) {
+  for (const ThesisParamInfo& info : thesis_param_table()) {
+    if (!info.slider) continue;
     ParamRow r;
-    r.label = s.label;
-    r.tooltip = s.tooltip;
-    r.lo = s.lo;
-    r.hi = s.hi;
-    r.step = s.step;
-    r.field = s.field;
-    // The natural model has its own head share (alpha_h) and eye range (omr).
-    r.thesis_only = s.field == &GazeParams::k || s.field == &GazeParams::eye_limit;
+    r.label = info.label;
+    r.tooltip = info.tooltip;
+    r.lo = info.slider_min;
+    r.hi = info.slider_max;
+    r.step = info.slider_step;
+    r.field = info.member;
+    r.thesis_only = info.natural_ignores;
     rows.push_back(r);
   }
   for (const NaturalParamInfo& info : natural_param_table()) {

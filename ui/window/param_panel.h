@@ -20,18 +20,6 @@
 
 namespace glance::ui {
 
-// One thesis-model parameter: its label, range and where it lives in GazeParams.
-struct ParamSpec {
-  const char* label;
-  const char* tooltip;
-  double lo, hi, step;
-  double GazeParams::*field;
-};
-
-// The thesis model's parameters, in panel order (the panel's first rows).
-inline constexpr int kParamCount = 7;
-extern const ParamSpec kParamSpecs[kParamCount];
-
 // One row of the panel: a field of GazeParams or of its NaturalParams.
 struct ParamRow {
   std::string label;
@@ -49,7 +37,8 @@ struct ParamRow {
   }
 };
 
-// Every row: kParamSpecs, then natural_param_table() in its order.
+// Every row: the slider rows of thesis_param_table(), then natural_param_table(), each in its
+// order.
 std::vector<ParamRow> param_rows();
 
 class ParamPanel : public Fl_Group {

@@ -13,6 +13,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/gaze/natural/natural_params.h"
+#include "core/gaze/thesis_params.h"
 #include "tests/ui/scene/scene_test_paths.h"
 #include "tests/ui/window/recording_dialogs.h"
 #include "ui/scene/scene_draw.h"
@@ -26,6 +27,13 @@ using test::demo;
 using test::demo_amc;
 using test::demo_asf;
 using test::demo_env;
+
+// The thesis rows the panel shows: the table's rows with a slider (the frame rate has none).
+int thesis_slider_count() {
+  int n = 0;
+  for (const ThesisParamInfo& info : thesis_param_table()) n += info.slider;
+  return n;
+}
 
 class Window : public ::testing::Test {
  protected:
@@ -100,7 +108,8 @@ TEST_F(Window, HeadShareSliderTurnsTheDrawnHeadAtOnce) {
   const auto forward_before = lines_of(scene::colors::axis_forward);
   ASSERT_EQ(forward_before.size(), 1u);
   // k is the first parameter; move its slider to 1 as a drag would, then fire the callback.
-  ASSERT_STREQ(kParamSpecs[0].label, "k  head share");
+  ASSERT_EQ(win->panel()->row(0).field, &GazeParams::k);
+  ASSERT_EQ(win->panel()->row(0).label, "k  head share");
   Fl_Slider* k = win->panel()->slider(0);
   k->value(1.0);
   k->do_callback();
@@ -120,7 +129,7 @@ TEST_F(Window, EyeLimitEntryClampsTheDrawnEyes) {
   ASSERT_GE(go_to_fixated_frame(), 0);
   // Typed into the numeric field: the eyes may not leave the head's forward axis.
   Fl_Value_Input* in = win->panel()->input(6);
-  ASSERT_EQ(kParamSpecs[6].field, &GazeParams::eye_limit);
+  ASSERT_EQ(win->panel()->row(6).field, &GazeParams::eye_limit);
   in->value(0.0);
   in->do_callback();
   EXPECT_EQ(model.params().eye_limit, 0.0);
@@ -133,6 +142,28 @@ TEST_F(Window, EyeLimitEntryClampsTheDrawnEyes) {
   win->panel()->reset_button()->do_callback();
   EXPECT_EQ(model.params().eye_limit, GazeParams{}.eye_limit);
   EXPECT_EQ(win->panel()->slider(6)->value(), GazeParams{}.eye_limit);
+}
+
+TEST_F(Window, ThesisRowsAreTheTablesSliderRows) {
+  ParamPanel* panel = win->panel();
+  int i = 0;
+  for (const ThesisParamInfo& info : thesis_param_table()) {
+    if (!info.slider) {
+      for (int j = 0; j < panel->row_count(); ++j) EXPECT_NE(panel->row(j).field, info.member);
+      continue;
+    }
+    const ParamRow& r = panel->row(i);
+    EXPECT_EQ(r.field, info.member) << info.flag;
+    EXPECT_EQ(r.label, info.label);
+    EXPECT_EQ(r.tooltip, info.tooltip);
+    EXPECT_EQ(r.thesis_only, info.natural_ignores) << info.flag;
+    EXPECT_EQ(panel->slider(i)->minimum(), info.slider_min) << info.flag;
+    EXPECT_EQ(panel->slider(i)->maximum(), info.slider_max) << info.flag;
+    EXPECT_EQ(panel->slider(i)->step(), info.slider_step) << info.flag;
+    EXPECT_EQ(panel->slider(i)->value(), info.default_value) << info.flag;
+    ++i;
+  }
+  EXPECT_EQ(i, 7);  // k, k1, k2, k3, both fields of view, the eye limit
 }
 
 TEST_F(Window, OpenFromTheMenuUsesTheChooserAndTheModel) {
@@ -184,7 +215,8 @@ TEST_F(Window, ExportFromTheMenuWritesWhatGlanceCliWrites) {
 
 TEST_F(Window, NaturalModelPanelDrivesTheExportLikeTheCli) {
   ParamPanel* panel = win->panel();
-  ASSERT_EQ(panel->row_count(), kParamCount + static_cast<int>(natural_param_table().size()));
+  ASSERT_EQ(panel->row_count(),
+            thesis_slider_count() + static_cast<int>(natural_param_table().size()));
   panel->model_choice()->value(1);
   panel->model_choice()->do_callback();
   EXPECT_EQ(model.params().model, GazeModel::natural);
