@@ -15,6 +15,7 @@
 #include "core/gaze/gaze_params.h"
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
+#include "core/gaze/thesis_params.h"
 #include "gaze_flags.h"
 #include "scene_args.h"
 
@@ -36,6 +37,7 @@ const char* kUsage =
     "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n";
 
 const char* kGazeOptions =
+    "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n"
     "  --head-forward V   override the head's forward axis in its local frame: x,y,z or +z, -x..\n"
     "  --head-up V        override the head's up axis in its local frame (same forms)\n";
 
@@ -91,7 +93,7 @@ int run_augment(int argc, char** argv) {
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
     std::fputs(kUsage, stdout);
-    std::fputs(gaze_options_help().c_str(), stdout);
+    std::fputs(thesis_params_help().c_str(), stdout);
     std::fputs(kGazeOptions, stdout);
     std::fputs(outputs_help().c_str(), stdout);
     std::fputs(kScenes, stdout);
