@@ -7,3 +7,4 @@ target_compile_definitions(glance_app_tests PRIVATE GLANCE_SOURCE_DIR="${PROJECT
                            GLANCE_CLI="$<TARGET_FILE:glance-cli>")
 add_dependencies(glance_app_tests glance-cli)
 gtest_discover_tests(glance_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+glance_check_headers(glance_app_tests ${CMAKE_CURRENT_SOURCE_DIR})

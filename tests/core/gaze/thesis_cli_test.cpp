@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/augment/augment.h"
+#include "core/evaluate/augment.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/head_frame.h"
 #include "core/gaze/thesis_params.h"
@@ -19,7 +19,7 @@
 #include "core/io/environment_track.h"
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
-#include "tests/core/augment/augment_test_support.h"
+#include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/support/cli_fixture.h"
 #include "tests/core/support/shared_data.h"
 

@@ -24,7 +24,6 @@ if(TARGET glance_ui)
     GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLANCE_CLI="$<TARGET_FILE:glance-cli>")
   add_dependencies(glance_ui_tests glance-cli)
-  glance_check_headers(glance_ui_tests ${CMAKE_CURRENT_SOURCE_DIR})
   # gtest_discover_tests runs the test binary (listing and each test) through the emulator.
   set_target_properties(glance_ui_tests PROPERTIES CROSSCOMPILING_EMULATOR ${GLANCE_WITH_DISPLAY})
   gtest_discover_tests(glance_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
