@@ -21,7 +21,7 @@ std::optional<GazeModel> parse_gaze_model(std::string_view word);
 // The spelling parse_gaze_model() accepts.
 std::string_view gaze_model_name(GazeModel model);
 
-// Parameters of the thesis model (chapters 2-3); the defaults are issue 3's. A later model keeps
+// Parameters of the thesis model (chapters 2-3), with the defaults of README. A later model keeps
 // its own parameters in its own struct (e.g. NaturalParams in natural_params.h) held as a member
 // here, so that one struct still carries everything the flags and sliders set, and the thesis
 // fields below keep their meaning. The fields the user sets (k .. fps) are described, with their

@@ -1,5 +1,5 @@
 #pragma once
-// Writes a GazeTrack as the eye CSV of issue 3: one header line, then one row per clip frame.
+// Writes a GazeTrack as the eye CSV: one header line, then one row per clip frame.
 //   frame,state,target,fix_x,fix_y,fix_z,head_yaw,head_pitch,l_yaw,l_pitch,r_yaw,r_pitch,
 //   l_x,l_y,l_z,l_dx,l_dy,l_dz,r_x,r_y,r_z,r_dx,r_dy,r_dz
 // frame: the AMC frame number; state: idle | fixated; target: the object's name or '-';
@@ -26,7 +26,7 @@ std::string format_eye_csv(const GazeTrack& track, const std::vector<int>& frame
                            const std::vector<std::string>& names, bool with_blink = false);
 
 // Whether the eye file of `model` carries the blink column (the natural model's; the thesis'
-// columns stay exactly issue 3's). The one place the CLI, scenes and viewer exports ask.
+// columns stay exactly as they are). The one place the CLI, scenes and viewer exports ask.
 inline bool eye_csv_has_blink(GazeModel model) { return model == GazeModel::natural; }
 
 }  // namespace glance

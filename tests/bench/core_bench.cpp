@@ -1,4 +1,4 @@
-// Parsing and forward kinematics on the long CMU clip (issue 2's speed targets).
+// Parsing and forward kinematics on the long CMU clip (the README's speed targets).
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Gaze per frame (issue 3) and for the sixteen-character street scene (issue 5).
+// Gaze per frame (thesis and natural models) and for the sixteen-character street scene.
 
 #include <benchmark/benchmark.h>
 

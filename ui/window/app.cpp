@@ -53,7 +53,7 @@ struct Options {
   long copies = 1;
   long width = 1280, height = 720;
   double fps = GazeParams{}.fps;
-  GazeModel model = GazeModel::natural;  // issue 5: the viewer's default; thesis stays exact
+  GazeModel model = GazeModel::natural;  // the viewer's default; thesis stays exact
   bool print_status = false;
 };
 

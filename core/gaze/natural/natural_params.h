@@ -1,5 +1,5 @@
 #pragma once
-// The parameters of the natural gaze model (issue 5), in one plain struct of doubles, and a
+// The parameters of the natural gaze model, in one plain struct of doubles, and a
 // table that describes each of them (flag, label, unit, range, default, member) so that
 // glance-cli's flags, its --help and the viewer's panel are all driven from one list.
 // Defaults are the figures of ../shared/research/gaze-anchors.md. Angles in degrees, times in

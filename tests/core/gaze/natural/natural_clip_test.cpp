@@ -72,7 +72,7 @@ HeadPath head_path(const Loaded& c) {
   return out;
 }
 
-// The issue-3 test environment (orbit, post, fly) around the clip's head path.
+// The thesis-model test environment (orbit, post, fly) around the clip's head path.
 EnvironmentTrack orbit_track(const Loaded& c, double fps) {
   auto env = parse_environment(test::orbit_environment(c.s, c.m, c.h), "orbit");
   EXPECT_TRUE(env);
