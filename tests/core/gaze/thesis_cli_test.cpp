@@ -20,7 +20,7 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
 #include "tests/core/evaluate/augment_test_support.h"
-#include "tests/core/support/cli_fixture.h"
+#include "tests/core/evaluate/walk_cli_fixture.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -28,22 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ThesisCli : public test::CliFixture {
+class ThesisCli : public test::WalkCliFixture {
  protected:
-  void SetUp() override {
-    CliFixture::SetUp();
-    asf_ = test::shared_path("mocap/07-walk.asf");
-    amc_ = test::shared_path("mocap/07_05-walk.amc");
-    auto s = load_asf(asf_);
-    auto m = load_amc(amc_, *s);
-    auto h = build_head_frame(*s, GazeParams{});
-    env_ = path("scene.environment");
-    EXPECT_TRUE(write_file_atomic(env_, test::orbit_environment(*s, *m, *h)));
-  }
-  std::string common(const std::string& tag) const {
-    return "--asf " + asf_ + " --amc " + amc_ + " --env " + env_ + " --out-amc " +
-           path(tag + ".amc") + " --out-eyes " + path(tag + ".csv");
-  }
+  std::string common(const std::string& tag) const { return clip_args(tag); }
   // The eye CSV augment must write for `p`, computed in this process.
   std::string expected_csv(const GazeParams& p) {
     auto s = load_asf(asf_);
@@ -56,7 +43,6 @@ class ThesisCli : public test::CliFixture {
     return track ? format_eye_csv(*track, m->frame_numbers, objects.names) : std::string();
   }
 
-  std::string asf_, amc_, env_;
 };
 
 // A valid value for the row that changes the thesis model's output on this clip.

@@ -21,7 +21,7 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
 #include "tests/core/evaluate/augment_test_support.h"
-#include "tests/core/support/cli_fixture.h"
+#include "tests/core/evaluate/walk_cli_fixture.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -29,22 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class NaturalCli : public test::CliFixture {
+class NaturalCli : public test::WalkCliFixture {
  protected:
-  void SetUp() override {
-    CliFixture::SetUp();
-    asf_ = test::shared_path("mocap/07-walk.asf");
-    amc_ = test::shared_path("mocap/07_05-walk.amc");
-    auto s = load_asf(asf_);
-    auto m = load_amc(amc_, *s);
-    auto h = build_head_frame(*s, GazeParams{});
-    env_ = path("scene.environment");
-    EXPECT_TRUE(write_file_atomic(env_, test::orbit_environment(*s, *m, *h)));
-  }
-  std::string common(const std::string& tag) const {
-    return "--asf " + asf_ + " --amc " + amc_ + " --env " + env_ + " --out-amc " +
-           path(tag + ".amc") + " --out-eyes " + path(tag + ".csv") + " --model natural";
-  }
+  std::string common(const std::string& tag) const { return clip_args(tag) + " --model natural"; }
 
   void expected(const GazeParams& p, std::string& amc, std::string& csv) {
     auto s = load_asf(asf_);
@@ -58,7 +45,6 @@ class NaturalCli : public test::CliFixture {
     csv = format_eye_csv(*track, m->frame_numbers, objects.names, true);
   }
 
-  std::string asf_, amc_, env_;
 };
 
 TEST_F(NaturalCli, WritesWhatTheCoreComputesAndTheSameBytesTwice) {
