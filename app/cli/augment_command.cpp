@@ -13,9 +13,9 @@
 #include "commands.h"
 #include "core/evaluate/augment.h"
 #include "core/gaze/gaze_params.h"
+#include "core/gaze/thesis_params.h"
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
-#include "core/gaze/thesis_params.h"
 #include "gaze_flags.h"
 #include "scene_args.h"
 

@@ -130,9 +130,8 @@ int plan_frames(Args& args, const RenderRequest& r, const Scene& scene, std::vec
   const int n = scene.frame_count();
   for (long f = a; f <= b; ++f) {
     // A clip's frames by their AMC numbers; a scene's counted from 1.
-    const int index =
-        r.multi ? (f >= 1 && f <= n ? static_cast<int>(f) - 1 : -1)
-                : scene.characters.front().motion.find_frame(static_cast<int>(f));
+    const int index = r.multi ? (f >= 1 && f <= n ? static_cast<int>(f) - 1 : -1)
+                              : scene.characters.front().motion.find_frame(static_cast<int>(f));
     if (index < 0) return usage_error("no frame numbered " + std::to_string(f) + " in the clip");
     frames.push_back(index);
     if (r.one) {
@@ -171,7 +170,8 @@ class Shot {
   // copies from the first one's view).
   render::OrbitCamera default_camera(float aspect) {
     evaluate(0);
-    const std::span<const scene::FrameView> shown(views_.data(), request_.multi ? views_.size() : 1);
+    const std::span<const scene::FrameView> shown(views_.data(),
+                                                  request_.multi ? views_.size() : 1);
     return scene::default_camera(shown, offsets_, aspect);
   }
 
@@ -181,8 +181,8 @@ class Shot {
     scene::begin_draw_list(scene_, scale_, request_.layers, list);
     for (std::size_t v = 0; v < views_.size(); ++v)
       scene::append_frame(scene_, views_[v], scale_, request_.layers, request_.params.fov_h,
-                          request_.params.fov_v, v < offsets_.size() ? offsets_[v] : glm::dvec3(0.0),
-                          list);
+                          request_.params.fov_v,
+                          v < offsets_.size() ? offsets_[v] : glm::dvec3(0.0), list);
   }
 
  private:

@@ -10,8 +10,9 @@ std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string
   std::vector<OutputFile> files;
   for (std::size_t c = 0; c < scene.characters.size(); ++c)
     for (const OutputFormat& f : output_formats())
-      files.push_back({(std::filesystem::path(dir) / (scene.characters[c].name + f.suffix)).string(),
-                       &f, static_cast<int>(c)});
+      files.push_back(
+          {(std::filesystem::path(dir) / (scene.characters[c].name + f.suffix)).string(), &f,
+           static_cast<int>(c)});
   return files;
 }
 
@@ -38,8 +39,7 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
       outputs.size() == 1
           ? existing.front() + " exists. Replace it?"
           : std::to_string(existing.size()) + " of the " + std::to_string(outputs.size()) +
-                " files in " +
-                std::filesystem::path(outputs.front().path).parent_path().string() +
+                " files in " + std::filesystem::path(outputs.front().path).parent_path().string() +
                 " exist. Replace them?";
   if (!confirm(question)) return Error{"", 0, "not replaced"};
   return {};

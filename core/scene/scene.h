@@ -26,10 +26,10 @@
 namespace glance {
 
 struct SceneCharacter {
-  std::string name;      // unique in the scene; a lone clip's is its AMC file's base name
-  std::string asf_path;  // as resolved against the scene file's folder
-  std::string amc_path;  // empty when a skeleton was opened without a motion
-  int line = 0;          // the scene file line that defines it (0 for a lone clip)
+  std::string name;          // unique in the scene; a lone clip's is its AMC file's base name
+  std::string asf_path;      // as resolved against the scene file's folder
+  std::string amc_path;      // empty when a skeleton was opened without a motion
+  int line = 0;              // the scene file line that defines it (0 for a lone clip)
   ScenePlacement placement;  // its ASF space in the world
   Skeleton skeleton;
   // As read (the gaze writes into copies). A skeleton opened alone gets one neutral frame,
@@ -49,7 +49,7 @@ struct Scene {
   std::vector<SceneCharacter> characters;  // in file order
   std::string environment_path;            // empty when there is no environment
   Environment environment;                 // world coordinates; no objects when none
-  EnvironmentTrack objects;  // `environment` sampled at every scene frame (the one copy)
+  EnvironmentTrack objects;       // `environment` sampled at every scene frame (the one copy)
   double fps = GazeParams{}.fps;  // frames per second of every clip
   SceneOptions options;
 

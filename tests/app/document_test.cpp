@@ -20,7 +20,6 @@ TEST(FileKind, FromExtensionAnyCase) {
   EXPECT_EQ(base_name("walk.amc"), "walk.amc");
 }
 
-
 class Doc : public ::testing::Test {
  protected:
   void SetUp() override {

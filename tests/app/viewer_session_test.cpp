@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/ui/scene/scene_test_paths.h"
 #include "tests/app/recording_dialogs.h"
+#include "tests/ui/scene/scene_test_paths.h"
 #include "ui/app/viewer_session.h"
 
 namespace glance::ui {

@@ -42,8 +42,7 @@ Expected<void> Document::open_files(const std::vector<std::string>& paths) {
   for (const std::string& p : paths) {
     switch (file_kind(p)) {
       case FileKind::scene:
-        if (paths.size() != 1)
-          return Error{p, 0, "a scene file opens alone (it names its files)"};
+        if (paths.size() != 1) return Error{p, 0, "a scene file opens alone (it names its files)"};
         files = SceneFiles{"", "", "", p};
         break;
       case FileKind::skeleton:

@@ -25,10 +25,10 @@ std::string base_name(const std::string& path);
 
 // The part of the document an edit may change; undo restores it whole.
 struct DocumentState {
-  GazeParams all_params;                  // the parameters for all characters
-  std::vector<GazeParams> params;         // each character's own
-  bool character_targets = true;          // SceneOptions::character_targets
-  Environment environment;                // the objects, as keyed
+  GazeParams all_params;           // the parameters for all characters
+  std::vector<GazeParams> params;  // each character's own
+  bool character_targets = true;   // SceneOptions::character_targets
+  Environment environment;         // the objects, as keyed
 };
 
 class Document {

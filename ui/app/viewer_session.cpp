@@ -46,8 +46,8 @@ void ViewerSession::reset_params() {
 }
 
 void ViewerSession::select_character(int c) {
-  selected_ = c >= 0 && c < static_cast<int>(scene().characters.size()) && scene().is_multi() ? c
-                                                                                              : -1;
+  selected_ =
+      c >= 0 && c < static_cast<int>(scene().characters.size()) && scene().is_multi() ? c : -1;
 }
 
 std::vector<std::string> ViewerSession::character_names() const {

@@ -45,15 +45,13 @@ void fill_gaze(const GazeEvaluator& gaze, int c, const FrameView& v, GazeView& g
   g.head_left = r * head.left;
   g.head_up = r * head.up;
   g.head_forward = r * head.forward;
-  g.captured_forward =
-      v.original_pose.rotation[static_cast<std::size_t>(head.bone)] * head.forward;
+  g.captured_forward = v.original_pose.rotation[static_cast<std::size_t>(head.bone)] * head.forward;
   g.head_origin = 0.5 * (g.eye_center[0] + g.eye_center[1]);
 }
 
 }  // namespace
 
-void character_view(const Scene& scene, const GazeEvaluator* gaze, int c, int frame,
-                    FrameView& v) {
+void character_view(const Scene& scene, const GazeEvaluator* gaze, int c, int frame, FrameView& v) {
   const SceneCharacter& ch = scene.characters[static_cast<std::size_t>(c)];
   v.frame = frame;
   v.character = c;
@@ -82,12 +80,14 @@ void object_views(const Scene& scene, int frame, std::span<const FrameView> view
   for (int o = 0; o < env.count; ++o) {
     if (!env.present[o]) continue;
     bool attended = false;
-    for (const FrameView& v : viewers) attended = attended || (v.gaze.fixated && v.gaze.target == o);
+    for (const FrameView& v : viewers)
+      attended = attended || (v.gaze.fixated && v.gaze.target == o);
     out.push_back({env.position[o], env.radius[o], o, attended});
   }
 }
 
-void scene_views(const Scene& scene, GazeEvaluator* gaze, int frame, std::vector<FrameView>& views) {
+void scene_views(const Scene& scene, GazeEvaluator* gaze, int frame,
+                 std::vector<FrameView>& views) {
   const int characters = static_cast<int>(scene.characters.size());
   views.resize(static_cast<std::size_t>(std::max(characters, 1)));
   const int n = scene.frame_count();

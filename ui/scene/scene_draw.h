@@ -4,9 +4,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/scene/scene.h"
 #include "ui/render/draw_list.h"
 #include "ui/scene/frame_view.h"
-#include "core/scene/scene.h"
 
 namespace glance::scene {
 

@@ -139,9 +139,10 @@ int run_benchmark(MainWindow& win, ViewerSession& model, long frames) {
   glFinish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long drawn = vp->draw_count() - before;
-  std::printf("benchmark: %ld frames, %d %s, %dx%d, %s: %.1f frames/s\n", drawn, model.frames().count(),
-              model.scene().is_multi() ? "characters" : "copies", vp->pixel_w(), vp->pixel_h(),
-              vp->renderer().context_description().c_str(), drawn / s);
+  std::printf("benchmark: %ld frames, %d %s, %dx%d, %s: %.1f frames/s\n", drawn,
+              model.frames().count(), model.scene().is_multi() ? "characters" : "copies",
+              vp->pixel_w(), vp->pixel_h(), vp->renderer().context_description().c_str(),
+              drawn / s);
   return drawn == frames ? 0 : 1;
 }
 

@@ -369,7 +369,8 @@ void MainWindow::tick(void* data) {
   m.playback().advance(dt);
   const double window_s = std::chrono::duration<double>(now - win->fps_window_start_).count();
   if (window_s >= 0.5) {
-    m.playback().set_playback_fps((win->viewport_->draw_count() - win->fps_window_draws_) / window_s);
+    m.playback().set_playback_fps((win->viewport_->draw_count() - win->fps_window_draws_) /
+                                  window_s);
     win->fps_window_start_ = now;
     win->fps_window_draws_ = win->viewport_->draw_count();
   }

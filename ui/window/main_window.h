@@ -10,10 +10,10 @@
 #include <FL/Fl_Double_Window.H>
 #include <FL/Fl_Menu_Bar.H>
 
-#include "ui/window/param_panel.h"
-#include "ui/window/timeline.h"
 #include "core/output/output_formats.h"
 #include "ui/app/viewer_session.h"
+#include "ui/window/param_panel.h"
+#include "ui/window/timeline.h"
 #include "ui/window/viewport.h"
 
 namespace glance::ui {

@@ -71,7 +71,9 @@ void Timeline::sync_from_model() {
   loop_->value(model_.playback().loop() ? 1 : 0);
   int best = 0;
   for (int i = 0; i < static_cast<int>(std::size(kSpeeds)); ++i)
-    if (std::abs(kSpeeds[i] - model_.playback().speed()) < std::abs(kSpeeds[best] - model_.playback().speed())) best = i;
+    if (std::abs(kSpeeds[i] - model_.playback().speed()) <
+        std::abs(kSpeeds[best] - model_.playback().speed()))
+      best = i;
   speed_->value(best);
 }
 
@@ -85,7 +87,8 @@ void Timeline::button_cb(Fl_Widget* w, void* data) {
   if (w == t->last_) m.playback().last();
   if (w == t->slider_) m.playback().set_frame(static_cast<int>(std::lround(t->slider_->value())));
   if (w == t->loop_) m.playback().set_loop(t->loop_->value() != 0);
-  if (w == t->speed_ && t->speed_->value() >= 0) m.playback().set_speed(kSpeeds[t->speed_->value()]);
+  if (w == t->speed_ && t->speed_->value() >= 0)
+    m.playback().set_speed(kSpeeds[t->speed_->value()]);
   t->changed();
 }
 

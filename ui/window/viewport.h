@@ -10,9 +10,9 @@
 
 #include <FL/Fl_Gl_Window.H>
 
+#include "ui/app/viewer_session.h"
 #include "ui/render/draw_list.h"
 #include "ui/render/renderer.h"
-#include "ui/app/viewer_session.h"
 
 namespace glance::ui {
 

@@ -11,13 +11,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/scene/scene_loader.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
 #include "core/io/file_io.h"
 #include "core/kinematics/pose.h"
+#include "core/scene/scene_loader.h"
 
 namespace glance {
 namespace {

@@ -12,7 +12,6 @@
 
 #include "core/evaluate/augment.h"
 #include "core/evaluate/gaze_evaluator.h"
-#include "core/evaluate/augment.h"
 #include "core/io/environment_track.h"
 #include "core/scene/scene_environment.h"
 #include "core/scene/scene_loader.h"

@@ -17,8 +17,8 @@
 #include "core/io/file_io.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/evaluate/augment_test_support.h"
-#include "tests/core/support/cli_fixture.h"
 #include "tests/core/evaluate/scene_test_support.h"
+#include "tests/core/support/cli_fixture.h"
 
 namespace glance {
 namespace {

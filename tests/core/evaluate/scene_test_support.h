@@ -10,8 +10,8 @@
 #include "core/gaze/head_frame.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
-#include "core/scene/scene.h"
 #include "core/kinematics/pose.h"
+#include "core/scene/scene.h"
 
 namespace glance::test {
 

@@ -42,7 +42,6 @@ class ThesisCli : public test::WalkCliFixture {
     EXPECT_TRUE(track) << track.error().str();
     return track ? format_eye_csv(*track, m->frame_numbers, objects.names) : std::string();
   }
-
 };
 
 // A valid value for the row that changes the thesis model's output on this clip.

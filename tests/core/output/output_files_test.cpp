@@ -114,10 +114,10 @@ TEST(OutputWrite, EachFormatWritesItsWritersBytes) {
   const std::string mocap = std::string(GLANCE_SHARED_DIR) + "/mocap/";
   GazeParams p;
   p.model = GazeModel::natural;
-  auto scene = load_scene(SceneFiles{mocap + "07-walk.asf", mocap + "07_05-walk.amc",
-                                     std::string(GLANCE_SOURCE_DIR) +
-                                         "/tests/pinned/walk-objects.environment"},
-                          {p});
+  auto scene = load_scene(
+      SceneFiles{mocap + "07-walk.asf", mocap + "07_05-walk.amc",
+                 std::string(GLANCE_SOURCE_DIR) + "/tests/pinned/walk-objects.environment"},
+      {p});
   ASSERT_TRUE(scene) << scene.error().str();
   auto results = augment_scene(*scene);
   ASSERT_TRUE(results) << results.error().str();

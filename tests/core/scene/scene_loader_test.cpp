@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/ui/scene/scene_test_paths.h"
 #include "core/scene/scene_loader.h"
+#include "tests/ui/scene/scene_test_paths.h"
 
 namespace glance {
 namespace {
@@ -37,7 +37,8 @@ TEST(LoadScene, SkeletonAloneGetsOneNeutralFrame) {
   EXPECT_FALSE(s->has_motion());
   ASSERT_EQ(s->frame_count(), 1);
   EXPECT_EQ(s->characters[0].motion.channel_count, s->characters[0].skeleton.channel_count());
-  for (int c = 0; c < s->characters[0].motion.channel_count; ++c) EXPECT_EQ(s->characters[0].motion.frame(0)[c], 0.0);
+  for (int c = 0; c < s->characters[0].motion.channel_count; ++c)
+    EXPECT_EQ(s->characters[0].motion.frame(0)[c], 0.0);
 }
 
 TEST(LoadScene, MotionWithoutSkeletonIsRefused) {

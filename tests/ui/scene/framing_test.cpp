@@ -44,7 +44,8 @@ TEST(Framing, SeveralViewsAreAllFramedAndCopiesRepeatTheFirstView) {
 
   // Copies: the first view at every offset frames the same box as the two views.
   const glm::dvec3 offsets[] = {{0, 0, 0}, {100, 0, 0}};
-  const render::OrbitCamera copies = default_camera(std::span<const FrameView>(&a, 1), offsets, 1.5f);
+  const render::OrbitCamera copies =
+      default_camera(std::span<const FrameView>(&a, 1), offsets, 1.5f);
   EXPECT_NEAR(copies.distance, two.distance, 1e-3f);
   EXPECT_NEAR(copies.target.x, two.target.x, 1e-3f);
 }

@@ -8,9 +8,9 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/evaluate/augment.h"
-#include "tests/ui/scene/scene_test_paths.h"
 #include "core/scene/scene_loader.h"
 #include "tests/ui/scene/evaluate_support.h"
+#include "tests/ui/scene/scene_test_paths.h"
 #include "ui/scene/framing.h"
 #include "ui/scene/scene_draw.h"
 
@@ -41,7 +41,8 @@ class SceneDraw : public ::testing::Test {
   }
   int bones_with_length() const {
     int n = 0;
-    for (int b = 1; b < scene.characters[0].skeleton.bone_count(); ++b) n += scene.characters[0].skeleton.length(b) > 0.0;
+    for (int b = 1; b < scene.characters[0].skeleton.bone_count(); ++b)
+      n += scene.characters[0].skeleton.length(b) > 0.0;
     return n;
   }
   static int count_color(const std::vector<render::DrawSphere>& v, const glm::vec4& c) {

@@ -5,11 +5,11 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/evaluate/augment.h"
-#include "tests/ui/scene/scene_test_paths.h"
-#include "ui/scene/scene_draw.h"
 #include "core/scene/scene_loader.h"
 #include "tests/ui/scene/evaluate_support.h"
+#include "tests/ui/scene/scene_test_paths.h"
 #include "ui/scene/framing.h"
+#include "ui/scene/scene_draw.h"
 
 namespace glance::scene {
 namespace {

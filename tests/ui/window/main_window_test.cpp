@@ -14,8 +14,8 @@
 
 #include "core/gaze/natural/natural_params.h"
 #include "core/gaze/thesis_params.h"
-#include "tests/ui/scene/scene_test_paths.h"
 #include "tests/app/recording_dialogs.h"
+#include "tests/ui/scene/scene_test_paths.h"
 #include "ui/scene/scene_draw.h"
 #include "ui/window/main_window.h"
 #include "ui/window/theme.h"
@@ -384,7 +384,8 @@ TEST_F(Window, MouseOrbitsAndWheelZooms) {
   Fl::e_x = 160;
   vp->handle(FL_DRAG);
   vp->handle(FL_RELEASE);
-  EXPECT_NEAR(model.view_state().camera.yaw, before.yaw - 60 * 0.005f, 1e-5f);  // 0.005 rad per pixel
+  EXPECT_NEAR(model.view_state().camera.yaw, before.yaw - 60 * 0.005f,
+              1e-5f);  // 0.005 rad per pixel
   Fl::e_dy = -1;
   vp->handle(FL_MOUSEWHEEL);
   EXPECT_NEAR(model.view_state().camera.distance, before.distance / 1.15f, 1e-3f);

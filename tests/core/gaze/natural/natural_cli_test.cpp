@@ -44,7 +44,6 @@ class NaturalCli : public test::WalkCliFixture {
     amc = format_amc(*m, *s);
     csv = format_eye_csv(*track, m->frame_numbers, objects.names, true);
   }
-
 };
 
 TEST_F(NaturalCli, WritesWhatTheCoreComputesAndTheSameBytesTwice) {
