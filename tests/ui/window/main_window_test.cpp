@@ -125,6 +125,36 @@ TEST_F(Window, HeadShareSliderTurnsTheDrawnHeadAtOnce) {
   EXPECT_GT(glm::dot(axis, to_target), std::cos(glm::radians(0.5f)));
 }
 
+TEST_F(Window, EditMenuUndoesAndRedoesASliderChange) {
+  ASSERT_GE(go_to_fixated_frame(), 0);
+  const auto forward_before = lines_of(scene::colors::axis_forward);
+  Fl_Slider* k = win->panel()->slider(0);
+  k->value(1.0);
+  k->do_callback();
+  ASSERT_EQ(model.params().k, 1.0);
+  const auto forward_turned = lines_of(scene::colors::axis_forward);
+
+  ASSERT_TRUE(win->pick("Edit/Undo"));
+  EXPECT_EQ(model.params().k, GazeParams{}.k);
+  EXPECT_EQ(k->value(), GazeParams{}.k);  // the panel shows the undone value
+  EXPECT_FALSE(model.document().modified());
+  ASSERT_EQ(lines_of(scene::colors::axis_forward).size(), 1u);
+  EXPECT_EQ(lines_of(scene::colors::axis_forward)[0].b, forward_before[0].b);
+
+  ASSERT_TRUE(win->pick("Edit/Redo"));
+  EXPECT_EQ(model.params().k, 1.0);
+  EXPECT_EQ(win->panel()->input(0)->value(), 1.0);
+  EXPECT_EQ(lines_of(scene::colors::axis_forward)[0].b, forward_turned[0].b);
+  EXPECT_TRUE(model.document().modified());
+}
+
+TEST_F(Window, ExportEntriesComeFromTheOutputList) {
+  for (const OutputFormat& f : output_formats()) {
+    const std::string path = std::string("&File/") + f.menu_label;
+    EXPECT_NE(win->menu()->find_item(path.c_str()), nullptr) << path;
+  }
+}
+
 TEST_F(Window, EyeLimitEntryClampsTheDrawnEyes) {
   ASSERT_GE(go_to_fixated_frame(), 0);
   // Typed into the numeric field: the eyes may not leave the head's forward axis.
