@@ -134,203 +134,283 @@ void NaturalSolver::start_saccade(const glm::dvec3& gaze_local, const glm::dvec3
   saccade_from_pitch_ = p0;
 }
 
-void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {
-  const int hb = head_.bone;
-  const double L = head_.length;
+struct NaturalSolver::Captured {
+  glm::dmat3 a;      // the captured head rotation: attention and the head's goal use its frame
+  glm::dmat3 at;     // its transpose, world to that frame
+  glm::dvec3 pivot;  // the head bone's start
+  glm::dvec3 mid;    // the captured eye midpoint, where the gaze direction starts
+};
+
+struct NaturalSolver::Goal {
+  glm::dvec3 dir;     // world unit direction from the captured eye midpoint
+  double dist = 0.0;  // of the attended object (idle: idle_distance head lengths)
+};
+
+struct NaturalSolver::TurnedHead {
+  glm::dmat3 rotation;
+  glm::dvec3 pivot;
+};
+
+NaturalSolver::Captured NaturalSolver::capture_head(double* channels) {
   compute_chain_pose(skeleton_, head_.chain, channels, angle_scale_, pose_);
-  const glm::dmat3 a = pose_.rotation[hb];
-  const glm::dmat3 at = glm::transpose(a);
-  const glm::dvec3 pivot = pose_.start[hb];
-  const glm::dvec3 mid = pivot + a * head_.eye_mid_offset;
-  const bool first = !started_;
-  if (first) {
-    gaze_ = a * head_.forward;
-    started_ = true;
-  }
+  Captured c;
+  c.a = pose_.rotation[head_.bone];
+  c.at = glm::transpose(c.a);
+  c.pivot = pose_.start[head_.bone];
+  c.mid = c.pivot + c.a * head_.eye_mid_offset;
+  return c;
+}
 
-  // Blinks.
-  const double blink = blink_.step(np_, rng_, dt_);
-  const bool blinking = blink_.blinking();
-
-  // Attention.
-  since_switch_ += dt_;
-  const AttentionView view{&head_, at, mid};
-  double cur_w = -1.0;
-  if (target_ >= 0) {
-    cur_w = object_weight(attention_, view, objects, target_);
-    if (cur_w >= 0.0) {
-      last_pos_ = objects.position[target_];
-      lost_ = 0.0;
-    } else {
-      lost_ += dt_;
-    }
-  }
-  int next = target_;
-  if (since_switch_ >= np_.min_dwell && !in_saccade() && !blinking) {
-    double best_w = 0.0;
-    const int best = best_object(attention_, view, objects, target_, ior_, now_, np_.ior_time,
-                                 np_.ior_strength, best_w);
-    if (target_ >= 0 && cur_w >= 0.0) {
-      if (best >= 0 && best_w > cur_w * (1.0 + np_.switch_margin) &&
-          angle_between(gaze_, glm::normalize(objects.position[best] - mid)) >= min_shift_)
-        next = best;
-    } else if (best >= 0) {
-      next = best;
-    } else if (target_ >= 0 && lost_ >= np_.idle_delay) {
-      next = -1;
-    }
-  }
-  bool shifted = false;
-  if (next != target_) {
-    if (target_ >= 0) ior_.left(target_, now_);
-    target_ = next;
-    since_switch_ = 0.0;
+double NaturalSolver::track_target(const AttentionView& view, const EnvironmentFrame& objects) {
+  if (target_ < 0) return -1.0;
+  const double w = object_weight(attention_, view, objects, target_);
+  if (w >= 0.0) {
+    last_pos_ = objects.position[target_];
     lost_ = 0.0;
-    shifted = true;
-    if (target_ >= 0) {
-      last_pos_ = objects.position[target_];
-    } else {
-      idle_yaw_ = idle_pitch_ = 0.0;  // back to straight ahead
-      idle_next_ = draw_idle_interval(np_, rng_);
-    }
-  }
-
-  // The goal: a world direction from the captured eye midpoint, and its distance.
-  glm::dvec3 goal_dir;
-  double dist;
-  if (target_ >= 0) {
-    const glm::dvec3 rel = last_pos_ - mid;
-    dist = glm::length(rel);
-    goal_dir = dist > 0.0 ? rel / dist : a * head_.forward;
   } else {
-    if (!shifted) {
-      idle_next_ -= dt_;
-      if (idle_next_ <= 0.0 && !in_saccade() && !blinking) {
-        draw_idle_offset(np_, rng_, idle_yaw_, idle_pitch_);
-        idle_next_ = draw_idle_interval(np_, rng_);
-        start_saccade(at * gaze_, direction(head_, idle_yaw_, idle_pitch_), false);
-      }
-    }
-    goal_dir = a * direction(head_, idle_yaw_, idle_pitch_);
-    dist = params_.idle_distance * L;
+    lost_ += dt_;
   }
+  return w;
+}
 
-  // Gaze.
-  if (shifted) {
-    start_saccade(at * gaze_, at * goal_dir, true);
-    shift_saccade_ = in_saccade();
-    // The follow offset joins the path; the new move starts where the path now ends.
-    trajectory_.shift(follow_yaw_, follow_pitch_);
-    follow_yaw_ = follow_pitch_ = 0.0;
-    const double ey = trajectory_.end_yaw(), ep = trajectory_.end_pitch();
-    double ay = 0.0, ap = 0.0;
-    if (target_ >= 0) alignment(at, pivot, last_pos_, ey, ay, ap);
-    const double reach = std::max(omr_ - np_.omr_margin * kRad, 0.0);
-    const double gy = target_ >= 0 ? head_goal(ay, ey, reach, np_.alpha_h) : 0.0;
-    const double gp = target_ >= 0 ? head_goal(ap, ep, reach, np_.alpha_h) : 0.0;
-    trajectory_.add(np_, now_, std::clamp(gy, -yaw_limit_, yaw_limit_),
-                    std::clamp(gp, -pitch_limit_, pitch_limit_));
-    shift_ = ShiftTiming{now_, shift_saccade_ ? -1.0 : now_, trajectory_.last_start(),
-                         trajectory_.last_end()};
-    align0_yaw_ = ay;
-    align0_pitch_ = ap;
-    align_prev_ = ay;
-    follow_yaw_ = follow_pitch_ = 0.0;
-  } else if (!in_saccade() && target_ >= 0 && angle_between(gaze_, goal_dir) > catchup_) {
-    start_saccade(at * gaze_, at * goal_dir, false);
+int NaturalSolver::choose_target(const AttentionView& view, const EnvironmentFrame& objects,
+                                 double cur_w, bool blinking) {
+  if (since_switch_ < np_.min_dwell || in_saccade() || blinking) return target_;
+  double best_w = 0.0;
+  const int best = best_object(attention_, view, objects, target_, ior_, now_, np_.ior_time,
+                               np_.ior_strength, best_w);
+  if (target_ >= 0 && cur_w >= 0.0) {
+    if (best >= 0 && best_w > cur_w * (1.0 + np_.switch_margin) &&
+        angle_between(gaze_, glm::normalize(objects.position[best] - view.eye_mid)) >= min_shift_)
+      return best;
+  } else if (best >= 0) {
+    return best;
+  } else if (target_ >= 0 && lost_ >= np_.idle_delay) {
+    return -1;
+  }
+  return target_;
+}
+
+bool NaturalSolver::switch_target(int next, const EnvironmentFrame& objects) {
+  if (next == target_) return false;
+  if (target_ >= 0) ior_.left(target_, now_);
+  target_ = next;
+  since_switch_ = 0.0;
+  lost_ = 0.0;
+  if (target_ >= 0) {
+    last_pos_ = objects.position[target_];
+  } else {
+    idle_yaw_ = idle_pitch_ = 0.0;  // back to straight ahead
+    idle_next_ = draw_idle_interval(np_, rng_);
+  }
+  return true;
+}
+
+bool NaturalSolver::attend(const Captured& c, const EnvironmentFrame& objects, bool blinking) {
+  since_switch_ += dt_;
+  const AttentionView view{&head_, c.at, c.mid};
+  const double cur_w = track_target(view, objects);
+  return switch_target(choose_target(view, objects, cur_w, blinking), objects);
+}
+
+void NaturalSolver::idle_glance(const Captured& c, bool blinking) {
+  idle_next_ -= dt_;
+  if (idle_next_ <= 0.0 && !in_saccade() && !blinking) {
+    draw_idle_offset(np_, rng_, idle_yaw_, idle_pitch_);
+    idle_next_ = draw_idle_interval(np_, rng_);
+    start_saccade(c.at * gaze_, direction(head_, idle_yaw_, idle_pitch_), false);
+  }
+}
+
+NaturalSolver::Goal NaturalSolver::gaze_goal(const Captured& c, bool shifted, bool blinking) {
+  Goal g;
+  if (target_ >= 0) {
+    const glm::dvec3 rel = last_pos_ - c.mid;
+    g.dist = glm::length(rel);
+    g.dir = g.dist > 0.0 ? rel / g.dist : c.a * head_.forward;
+    return g;
+  }
+  if (!shifted) idle_glance(c, blinking);
+  g.dir = c.a * direction(head_, idle_yaw_, idle_pitch_);
+  g.dist = params_.idle_distance * head_.length;
+  return g;
+}
+
+void NaturalSolver::add_head_move(const Captured& c, double& align_yaw, double& align_pitch) {
+  // The follow offset joins the path; the new move starts where the path now ends.
+  trajectory_.shift(follow_yaw_, follow_pitch_);
+  follow_yaw_ = follow_pitch_ = 0.0;
+  const double ey = trajectory_.end_yaw(), ep = trajectory_.end_pitch();
+  double ay = 0.0, ap = 0.0;
+  if (target_ >= 0) alignment(c.at, c.pivot, last_pos_, ey, ay, ap);
+  const double reach = std::max(omr_ - np_.omr_margin * kRad, 0.0);
+  const double gy = target_ >= 0 ? head_goal(ay, ey, reach, np_.alpha_h) : 0.0;
+  const double gp = target_ >= 0 ? head_goal(ap, ep, reach, np_.alpha_h) : 0.0;
+  trajectory_.add(np_, now_, std::clamp(gy, -yaw_limit_, yaw_limit_),
+                  std::clamp(gp, -pitch_limit_, pitch_limit_));
+  align_yaw = ay;
+  align_pitch = ap;
+}
+
+void NaturalSolver::plan_shift(const Captured& c, const glm::dvec3& goal_dir) {
+  start_saccade(c.at * gaze_, c.at * goal_dir, true);
+  shift_saccade_ = in_saccade();
+  double ay, ap;
+  add_head_move(c, ay, ap);
+  shift_ = ShiftTiming{now_, shift_saccade_ ? -1.0 : now_, trajectory_.last_start(),
+                       trajectory_.last_end()};
+  align0_yaw_ = ay;
+  align0_pitch_ = ap;
+  align_prev_ = ay;
+  follow_yaw_ = follow_pitch_ = 0.0;
+}
+
+void NaturalSolver::catch_up(const Captured& c, const glm::dvec3& goal_dir) {
+  if (!in_saccade() && target_ >= 0 && angle_between(gaze_, goal_dir) > catchup_) {
+    start_saccade(c.at * gaze_, c.at * goal_dir, false);
     shift_saccade_ = false;
   }
-  if (in_saccade()) {
-    saccade_t_ += dt_;
-    const double tau = saccade_t_ / saccade_.duration;
-    if (tau >= 1.0) {
-      saccade_ = SaccadePlan{};
-      gaze_ = goal_dir;
-      if (shift_saccade_) shift_.eye_end = now_, shift_saccade_ = false;
-    } else {
-      double y1, p1;
-      yaw_pitch(head_, at * goal_dir, y1, p1);
-      const double s = saccade_progress(saccade_, tau);
-      gaze_ = a * direction(head_, saccade_from_yaw_ + (y1 - saccade_from_yaw_) * s,
+}
+
+void NaturalSolver::advance_saccade(const Captured& c, const glm::dvec3& goal_dir) {
+  saccade_t_ += dt_;
+  const double tau = saccade_t_ / saccade_.duration;
+  if (tau >= 1.0) {
+    saccade_ = SaccadePlan{};
+    gaze_ = goal_dir;
+    if (shift_saccade_) shift_.eye_end = now_, shift_saccade_ = false;
+  } else {
+    double y1, p1;
+    yaw_pitch(head_, c.at * goal_dir, y1, p1);
+    const double s = saccade_progress(saccade_, tau);
+    gaze_ = c.a * direction(head_, saccade_from_yaw_ + (y1 - saccade_from_yaw_) * s,
                             saccade_from_pitch_ + (p1 - saccade_from_pitch_) * s);
-    }
+  }
+}
+
+void NaturalSolver::move_gaze(const Captured& c, const glm::dvec3& goal_dir) {
+  if (in_saccade()) {
+    advance_saccade(c, goal_dir);
   } else if (target_ >= 0) {
     gaze_ = rotate_toward(gaze_, goal_dir, pursuit_step_);  // smooth pursuit
   } else {
     gaze_ = goal_dir;  // idle: held in the head
   }
+}
 
-  // Head: the planned moves plus the goal's drift since the shift (followed once the newest
-  // move has started: the head does nothing new before its latency).
-  double py, pp;
-  trajectory_.at(now_, py, pp);
-  double fy = 0.0, fp = 0.0;
-  if (target_ >= 0) {
-    double ay, ap;
-    alignment(at, pivot, last_pos_, align_prev_, ay, ap);
-    align_prev_ = ay;
-    if (now_ >= trajectory_.last_start()) {
-      fy = ay - align0_yaw_;
-      fp = ap - align0_pitch_;
-    }
+void NaturalSolver::drift_since_shift(const Captured& c, double& yaw, double& pitch) {
+  yaw = pitch = 0.0;
+  if (target_ < 0) return;
+  double ay, ap;
+  alignment(c.at, c.pivot, last_pos_, align_prev_, ay, ap);
+  align_prev_ = ay;
+  // The head does nothing new before the newest move's latency has passed.
+  if (now_ >= trajectory_.last_start()) {
+    yaw = ay - align0_yaw_;
+    pitch = ap - align0_pitch_;
   }
+}
+
+void NaturalSolver::follow_drift(double fy, double fp) {
   follow_yaw_ += (fy - follow_yaw_) * follow_gain_;
   follow_pitch_ += (fp - follow_pitch_) * follow_gain_;
   if (std::abs(follow_yaw_) < 1e-9 && fy == 0.0) follow_yaw_ = 0.0;
   if (std::abs(follow_pitch_) < 1e-9 && fp == 0.0) follow_pitch_ = 0.0;
+}
+
+void NaturalSolver::advance_head(const Captured& c) {
+  double py, pp;
+  trajectory_.at(now_, py, pp);
+  double fy, fp;
+  drift_since_shift(c, fy, fp);
+  follow_drift(fy, fp);
   double dy = std::clamp(py + follow_yaw_, -yaw_limit_, yaw_limit_) - head_yaw_;
   double dp = std::clamp(pp + follow_pitch_, -pitch_limit_, pitch_limit_) - head_pitch_;
   limit_step(dy, dp, head_step_);
   head_yaw_ += dy;
   head_pitch_ += dp;
+}
 
-  // Neck chain.
-  glm::dmat3 turned = a;
-  glm::dvec3 turned_pivot = pivot;
+NaturalSolver::TurnedHead NaturalSolver::turn_neck(const Captured& c, double* channels,
+                                                   GazeFrame& out) {
+  TurnedHead t{c.a, c.pivot};
   out.head_yaw = 0.0;
   out.head_pitch = 0.0;
   if (head_yaw_ != 0.0 || head_pitch_ != 0.0) {
     apply_neck_turn(skeleton_, head_, chain_, head_yaw_, head_pitch_, np_.joint_limits != 0.0,
                     angle_scale_, channels, pose_);
-    turned = pose_.rotation[hb];
-    turned_pivot = pose_.start[hb];
-    yaw_pitch(head_, at * (turned * head_.forward), out.head_yaw, out.head_pitch);
+    t.rotation = pose_.rotation[head_.bone];
+    t.pivot = pose_.start[head_.bone];
+    yaw_pitch(head_, c.at * (t.rotation * head_.forward), out.head_yaw, out.head_pitch);
   }
+  return t;
+}
 
-  // Eyes: aim at the point on the gaze line at the goal's distance, vergence capped.
-  const glm::dvec3 fix = mid + gaze_ * dist;
-  const glm::dvec3 mid2 = turned_pivot + turned * head_.eye_mid_offset;
-  const glm::dvec3 w = fix - mid2;
-  const double wl = glm::length(w);
-  const glm::dvec3 u = wl > 0.0 ? w / wl : turned * head_.forward;
-  const double half = L * params_.eye_half_spacing;
-  const double v_goal = wl > 0.0 ? std::min(2.0 * std::atan(std::abs(half) / wl), verg_max_) : 0.0;
+void NaturalSolver::converge(double half, double dist, bool first) {
+  const double v_goal =
+      dist > 0.0 ? std::min(2.0 * std::atan(std::abs(half) / dist), verg_max_) : 0.0;
   if (first) vergence_ = v_goal;
   vergence_ += std::clamp(v_goal - vergence_, -verg_step_, verg_step_);
+}
+
+void NaturalSolver::aim_eye(int e, const glm::dmat3& turned, const glm::dvec3& centre,
+                            const glm::dvec3& d, GazeFrame& out) {
+  double ey = 0.0, ep = 0.0;
+  if (glm::dot(d, d) > 0.0) yaw_pitch(head_, d, ey, ep);
+  ey = unwrap_near(ey, eye_yaw_[e]);  // a target behind keeps the eye on its side
+  ey = std::clamp(ey, -omr_, omr_);
+  ep = std::clamp(ep, -omr_, omr_);
+  double ddy = ey - eye_yaw_[e], ddp = ep - eye_pitch_[e];
+  limit_step(ddy, ddp, eye_step_);
+  eye_yaw_[e] += ddy;
+  eye_pitch_[e] += ddp;
+  out.eye_yaw[e] = eye_yaw_[e];
+  out.eye_pitch[e] = eye_pitch_[e];
+  out.eye_centre[e] = centre;
+  out.eye_dir[e] = turned * direction(head_, eye_yaw_[e], eye_pitch_[e]);
+}
+
+void NaturalSolver::aim_eyes(const Captured& c, const TurnedHead& t, const Goal& goal, bool first,
+                             GazeFrame& out) {
+  // The point on the gaze line at the goal's distance, seen from the turned head.
+  const glm::dvec3 fix = c.mid + gaze_ * goal.dist;
+  const glm::dvec3 mid2 = t.pivot + t.rotation * head_.eye_mid_offset;
+  const glm::dvec3 w = fix - mid2;
+  const double wl = glm::length(w);
+  const glm::dvec3 u = wl > 0.0 ? w / wl : t.rotation * head_.forward;
+  const double half = head_.length * params_.eye_half_spacing;
+  converge(half, wl, first);
   const bool parallel = !(vergence_ > 0.0);
   const glm::dvec3 aim = parallel ? u : mid2 + u * (std::abs(half) / std::tan(0.5 * vergence_));
-  const glm::dmat3 to_head = glm::transpose(turned);
+  const glm::dmat3 to_head = glm::transpose(t.rotation);
   for (int e = 0; e < 2; ++e) {
-    const glm::dvec3 centre = turned_pivot + turned * head_.eye_offset[e];
-    const glm::dvec3 d = to_head * (parallel ? aim : aim - centre);
-    double ey = 0.0, ep = 0.0;
-    if (glm::dot(d, d) > 0.0) yaw_pitch(head_, d, ey, ep);
-    ey = unwrap_near(ey, eye_yaw_[e]);  // a target behind keeps the eye on its side
-    ey = std::clamp(ey, -omr_, omr_);
-    ep = std::clamp(ep, -omr_, omr_);
-    double ddy = ey - eye_yaw_[e], ddp = ep - eye_pitch_[e];
-    limit_step(ddy, ddp, eye_step_);
-    eye_yaw_[e] += ddy;
-    eye_pitch_[e] += ddp;
-    out.eye_yaw[e] = eye_yaw_[e];
-    out.eye_pitch[e] = eye_pitch_[e];
-    out.eye_centre[e] = centre;
-    out.eye_dir[e] = turned * direction(head_, eye_yaw_[e], eye_pitch_[e]);
+    const glm::dvec3 centre = t.pivot + t.rotation * head_.eye_offset[e];
+    aim_eye(e, t.rotation, centre, to_head * (parallel ? aim : aim - centre), out);
   }
+  out.fix = fix;
+}
 
+void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {
+  const Captured c = capture_head(channels);
+  const bool first = !started_;
+  if (first) {
+    gaze_ = c.a * head_.forward;
+    started_ = true;
+  }
+  const double blink = blink_.step(np_, rng_, dt_);
+  const bool blinking = blink_.blinking();
+  const bool shifted = attend(c, objects, blinking);
+  const Goal goal = gaze_goal(c, shifted, blinking);
+  if (shifted)
+    plan_shift(c, goal.dir);
+  else
+    catch_up(c, goal.dir);
+  move_gaze(c, goal.dir);
+  advance_head(c);
+  const TurnedHead turned = turn_neck(c, channels, out);
+  aim_eyes(c, turned, goal, first, out);
   out.state = target_ >= 0 ? GazeState::fixated : GazeState::idle;
   out.target = target_;
-  out.fix = fix;
   out.blink = blink;
   now_ += dt_;
 }

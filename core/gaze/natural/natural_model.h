@@ -88,6 +88,55 @@ class NaturalSolver final : public GazeSolver {
   void alignment(const glm::dmat3& at, const glm::dvec3& pivot, const glm::dvec3& p,
                  double near_yaw, double& yaw, double& pitch) const;
 
+  // The steps of step(), in order. They are defined in natural_model.cpp, the only caller, and
+  // inline so that step() still compiles as one function: no calls per frame, and the compiler
+  // fuses the same multiply-adds as before, which keeps every output bit.
+  // The head as captured this frame (before any turn).
+  struct Captured;
+  // Where the gaze goes: a world direction from the captured eye midpoint, and its distance.
+  struct Goal;
+  // The head bone after the neck turn.
+  struct TurnedHead;
+  // Poses the head chain from the captured channels.
+  inline Captured capture_head(double* channels);
+  // Attention: keeps, switches or drops the target; true when it changed (a shift).
+  inline bool attend(const Captured& c, const EnvironmentFrame& objects, bool blinking);
+  // The current target's weight (negative when lost), updating its last seen position.
+  inline double track_target(const AttentionView& view, const EnvironmentFrame& objects);
+  // The target to attend next (the current one while no switch is allowed or better).
+  inline int choose_target(const AttentionView& view, const EnvironmentFrame& objects, double cur_w,
+                           bool blinking);
+  // Makes `next` the target (inhibiting the one left); true when it differs.
+  inline bool switch_target(int next, const EnvironmentFrame& objects);
+  inline Goal gaze_goal(const Captured& c, bool shifted, bool blinking);
+  // Idle: counts down to the next idle saccade and starts it.
+  inline void idle_glance(const Captured& c, bool blinking);
+  // A shift: the saccade toward `goal_dir` and the head's new move.
+  inline void plan_shift(const Captured& c, const glm::dvec3& goal_dir);
+  // Adds the head's move toward the new target; its alignment angles at the shift.
+  inline void add_head_move(const Captured& c, double& align_yaw, double& align_pitch);
+  // A catch-up saccade when pursuit lags too far behind the goal.
+  inline void catch_up(const Captured& c, const glm::dvec3& goal_dir);
+  // Gaze: saccade, smooth pursuit or held in the head (idle).
+  inline void move_gaze(const Captured& c, const glm::dvec3& goal_dir);
+  inline void advance_saccade(const Captured& c, const glm::dvec3& goal_dir);
+  // Head: the planned moves plus the followed drift, within the limits and speed.
+  inline void advance_head(const Captured& c);
+  // The goal's alignment change since the last shift (zero idle or before the latency).
+  inline void drift_since_shift(const Captured& c, double& yaw, double& pitch);
+  // Follows the drift (fy, fp) with time constant head_follow_time.
+  inline void follow_drift(double fy, double fp);
+  // Spreads the head turn over the neck chain (into `channels`); writes out's head angles.
+  inline TurnedHead turn_neck(const Captured& c, double* channels, GazeFrame& out);
+  // Eyes: each aims at the point on the gaze line at the goal's distance; writes out's eyes.
+  inline void aim_eyes(const Captured& c, const TurnedHead& t, const Goal& goal, bool first,
+                       GazeFrame& out);
+  // Moves the vergence toward that of a point `dist` away (capped, at most verg_step_).
+  inline void converge(double half, double dist, bool first);
+  // Turns eye `e` toward head-frame direction `d` within +-omr and at most eye_step_.
+  inline void aim_eye(int e, const glm::dmat3& turned, const glm::dvec3& centre,
+                      const glm::dvec3& d, GazeFrame& out);
+
   const Skeleton& skeleton_;
   HeadFrame head_;
   GazeParams params_;
