@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -57,16 +58,34 @@ std::vector<int> Skeleton::chain_to(int bone) const {
   return chain;
 }
 
-Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
-  const double to_rad = desc.units.angle == AngleUnit::degrees ? std::numbers::pi / 180.0 : 1.0;
-  std::unordered_map<std::string, int> index;  // desc bone index + 1; root = 0
+namespace {
+
+// Bones of a description are numbered 0 for the root and i + 1 for desc.bones[i].
+constexpr int kUnattached = -2;
+
+struct Hierarchy {
+  std::vector<int> parent_of;              // kUnattached where :hierarchy never names a parent
+  std::vector<std::vector<int>> children;  // in the order :hierarchy lists them
+};
+
+// The bones in runtime order, parents first.
+struct BoneOrder {
+  std::vector<int> order;      // runtime index -> description number
+  std::vector<int> new_index;  // description number -> runtime index, -1 when not reached
+};
+
+std::unordered_map<std::string, int> description_numbers(const SkeletonDesc& desc) {
+  std::unordered_map<std::string, int> index;
   index["root"] = 0;
   for (size_t i = 0; i < desc.bones.size(); ++i)
     index[desc.bones[i].name] = static_cast<int>(i) + 1;
+  return index;
+}
 
+Expected<Hierarchy> link_hierarchy(const SkeletonDesc& desc) {
+  const std::unordered_map<std::string, int> index = description_numbers(desc);
   const int n = static_cast<int>(desc.bones.size()) + 1;
-  std::vector<int> parent_of(n, -2);
-  std::vector<std::vector<int>> children(n);
+  Hierarchy h{std::vector<int>(n, kUnattached), std::vector<std::vector<int>>(n)};
   for (const HierarchyLink& link : desc.hierarchy) {
     auto p = index.find(link.parent);
     if (p == index.end())
@@ -75,106 +94,136 @@ Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
     if (c == index.end())
       return Error{desc.file, link.line, "unknown bone '" + link.child + "' in :hierarchy"};
     if (c->second == 0) return Error{desc.file, link.line, "the root cannot be a child"};
-    if (parent_of[c->second] != -2)
+    if (h.parent_of[c->second] != kUnattached)
       return Error{desc.file, link.line, "bone '" + link.child + "' has two parents in :hierarchy"};
     if (p->second == c->second)
       return Error{desc.file, link.line, "bone '" + link.child + "' is its own parent"};
-    parent_of[c->second] = p->second;
-    children[p->second].push_back(c->second);
+    h.parent_of[c->second] = p->second;
+    h.children[p->second].push_back(c->second);
   }
-  // Depth-first from the root: parents first, children in the order the hierarchy lists them.
-  std::vector<int> order;
-  std::vector<int> new_index(n, -1);
+  return h;
+}
+
+// Depth-first from the root: parents first, children in the order the hierarchy lists them.
+BoneOrder depth_first(const Hierarchy& h) {
+  BoneOrder o{{}, std::vector<int>(h.children.size(), -1)};
   std::vector<int> stack{0};
   while (!stack.empty()) {
     int b = stack.back();
     stack.pop_back();
-    new_index[b] = static_cast<int>(order.size());
-    order.push_back(b);
-    for (auto it = children[b].rbegin(); it != children[b].rend(); ++it) stack.push_back(*it);
+    o.new_index[b] = static_cast<int>(o.order.size());
+    o.order.push_back(b);
+    for (auto it = h.children[b].rbegin(); it != h.children[b].rend(); ++it) stack.push_back(*it);
   }
-  for (int i = 1; i < n; ++i) {
-    if (new_index[i] >= 0) continue;
+  return o;
+}
+
+// The error for the first bone the walk from the root did not reach: either never attached,
+// or attached inside a loop that never reaches the root.
+std::optional<Error> unreached_bone(const SkeletonDesc& desc, const Hierarchy& h,
+                                    const BoneOrder& o) {
+  for (size_t i = 1; i < o.new_index.size(); ++i) {
+    if (o.new_index[i] >= 0) continue;
     const BoneDesc& b = desc.bones[i - 1];
-    // Either never attached, or attached inside a loop that never reaches the root.
     int line = b.line;
     for (const HierarchyLink& link : desc.hierarchy)
       if (link.child == b.name) line = link.line;
-    if (parent_of[i] == -2)
+    if (h.parent_of[i] == kUnattached)
       return Error{desc.file, line, "bone '" + b.name + "' is not attached in :hierarchy"};
     return Error{desc.file, line, "cycle in :hierarchy through bone '" + b.name + "'"};
   }
+  return std::nullopt;
+}
+
+// C_parent^-1 * C of two equal axes is the identity up to rounding (1e-17); skipping the
+// product then changes results by less than 1e-12 of a bone length.
+bool is_identity(const glm::dmat3& m) {
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      if (std::fabs(m[c][r] - (c == r ? 1.0 : 0.0)) > 1e-13) return false;
+  return true;
+}
+
+}  // namespace
+
+void Skeleton::add_bone(const SkeletonDesc& desc, int i, int parent) {
+  const double to_rad = desc.units.angle == AngleUnit::degrees ? std::numbers::pi / 180.0 : 1.0;
+  glm::dmat3 c;
+  std::vector<Dof> dofs;
+  std::vector<DofLimit> limits;
+  if (i == 0) {
+    name_.push_back("root");
+    direction_.push_back(glm::dvec3(0.0));
+    length_.push_back(0.0);
+    c = euler_to_matrix(desc.root.orientation * to_rad, desc.root.axis_order);
+    dofs = desc.root.order;
+  } else {
+    const BoneDesc& b = desc.bones[i - 1];
+    name_.push_back(b.name);
+    direction_.push_back(b.direction);
+    length_.push_back(b.length);
+    c = euler_to_matrix(b.axis * to_rad, b.axis_order);
+    dofs = b.dofs;
+    limits = b.limits;
+  }
+  parent_.push_back(parent);
+  c_.push_back(c);
+  cinv_.push_back(glm::transpose(c));
+  local_offset_.push_back(glm::transpose(c) * (direction_.back() * length_.back()));
+  bone_vector_.push_back(direction_.back() * length_.back());
+  add_channels(dofs);
+  dofs_.push_back(std::move(dofs));
+  limits_.push_back(std::move(limits));
+}
+
+void Skeleton::add_channels(const std::vector<Dof>& dofs) {
+  const int bone = static_cast<int>(channels_.size());
+  BoneChannels ch;
+  ch.first = channel_count_;
+  ch.count = static_cast<int>(dofs.size());
+  for (int d = 0; d < ch.count; ++d) {
+    int channel = ch.first + d;
+    Dof dof = dofs[d];
+    if (is_rotation(dof)) {
+      ch.rot_channel[ch.rot_count] = channel;
+      ch.rot_axis[ch.rot_count] = static_cast<std::uint8_t>(dof_axis(dof));
+      ++ch.rot_count;
+    } else if (is_translation(dof)) {
+      ch.trans_channel[dof_axis(dof)] = channel;
+    } else {
+      ch.length_channel = channel;
+    }
+    channel_bone_.push_back(bone);
+    channel_dof_.push_back(dof);
+  }
+  ch.moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 ||
+             ch.trans_channel[2] >= 0;
+  channel_count_ += ch.count;
+  channels_.push_back(ch);
+}
+
+void Skeleton::add_parent_frames() {
+  for (int b = 0; b < bone_count(); ++b) {
+    glm::dmat3 k = parent_[b] == kNoParent ? c_[b] : cinv_[parent_[b]] * c_[b];
+    k_.push_back(k);
+    k_identity_.push_back(is_identity(k) ? 1 : 0);
+    c_identity_.push_back(is_identity(c_[b]) ? 1 : 0);
+  }
+}
+
+Expected<Skeleton> build_skeleton(const SkeletonDesc& desc) {
+  auto hierarchy = link_hierarchy(desc);
+  if (!hierarchy) return hierarchy.error();
+  const BoneOrder o = depth_first(*hierarchy);
+  if (auto error = unreached_bone(desc, *hierarchy, o)) return *error;
 
   Skeleton s;
   s.desc_ = desc;
   s.asf_angle_unit_ = desc.units.angle;
   s.root_position_ = desc.root.position;
-  for (int k = 0; k < n; ++k) {
-    int i = order[k];
-    int parent = i == 0 ? kNoParent : new_index[parent_of[i]];
-    glm::dmat3 c;
-    std::vector<Dof> dofs;
-    std::vector<DofLimit> limits;
-    if (i == 0) {
-      s.name_.push_back("root");
-      s.direction_.push_back(glm::dvec3(0.0));
-      s.length_.push_back(0.0);
-      c = euler_to_matrix(desc.root.orientation * to_rad, desc.root.axis_order);
-      dofs = desc.root.order;
-    } else {
-      const BoneDesc& b = desc.bones[i - 1];
-      s.name_.push_back(b.name);
-      s.direction_.push_back(b.direction);
-      s.length_.push_back(b.length);
-      c = euler_to_matrix(b.axis * to_rad, b.axis_order);
-      dofs = b.dofs;
-      limits = b.limits;
-    }
-    s.parent_.push_back(parent);
-    s.c_.push_back(c);
-    s.cinv_.push_back(glm::transpose(c));
-    s.local_offset_.push_back(glm::transpose(c) * (s.direction_.back() * s.length_.back()));
-    s.bone_vector_.push_back(s.direction_.back() * s.length_.back());
-
-    BoneChannels ch;
-    ch.first = s.channel_count_;
-    ch.count = static_cast<int>(dofs.size());
-    for (int d = 0; d < ch.count; ++d) {
-      int channel = ch.first + d;
-      Dof dof = dofs[d];
-      if (is_rotation(dof)) {
-        ch.rot_channel[ch.rot_count] = channel;
-        ch.rot_axis[ch.rot_count] = static_cast<std::uint8_t>(dof_axis(dof));
-        ++ch.rot_count;
-      } else if (is_translation(dof)) {
-        ch.trans_channel[dof_axis(dof)] = channel;
-      } else {
-        ch.length_channel = channel;
-      }
-      s.channel_bone_.push_back(k);
-      s.channel_dof_.push_back(dof);
-    }
-    ch.moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 ||
-               ch.trans_channel[2] >= 0;
-    s.channel_count_ += ch.count;
-    s.channels_.push_back(ch);
-    s.dofs_.push_back(std::move(dofs));
-    s.limits_.push_back(std::move(limits));
-  }
-  // C_parent^-1 * C of two equal axes is the identity up to rounding (1e-17); skipping the
-  // product then changes results by less than 1e-12 of a bone length.
-  auto is_identity = [](const glm::dmat3& m) {
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r)
-        if (std::fabs(m[c][r] - (c == r ? 1.0 : 0.0)) > 1e-13) return false;
-    return true;
-  };
-  for (int b = 0; b < n; ++b) {
-    glm::dmat3 k = s.parent_[b] == kNoParent ? s.c_[b] : s.cinv_[s.parent_[b]] * s.c_[b];
-    s.k_.push_back(k);
-    s.k_identity_.push_back(is_identity(k) ? 1 : 0);
-    s.c_identity_.push_back(is_identity(s.c_[b]) ? 1 : 0);
-  }
+  for (int i : o.order)
+    s.add_bone(desc, i, i == 0 ? kNoParent : o.new_index[hierarchy->parent_of[i]]);
+  s.add_parent_frames();
   return s;
 }
 

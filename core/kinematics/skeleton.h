@@ -74,6 +74,12 @@ class Skeleton {
 
  private:
   friend Expected<Skeleton> build_skeleton(const SkeletonDesc& desc);
+  // The steps of build_skeleton() once the hierarchy is valid: bone `i` of `desc` (0 the
+  // root, i + 1 desc.bones[i]) appended after its parent, with its channels; then every bone's
+  // axis frame in its parent's.
+  void add_bone(const SkeletonDesc& desc, int i, int parent);
+  void add_channels(const std::vector<Dof>& dofs);
+  void add_parent_frames();
 
   SkeletonDesc desc_;
   std::vector<std::string> name_;
