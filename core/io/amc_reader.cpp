@@ -47,6 +47,25 @@ class AmcParser {
 
   void run() {
     const std::string_view text = m_.source.view();
+    check_text(text);
+    LineReader reader(text);
+    reserve_lines(text.size());
+    std::string_view line;
+    bool first_line = true;
+    int prev_bone = -1;
+    while (reader.next(line)) {
+      if (first_line) {
+        first_line = false;
+        keep_line_ending(reader, text);
+      }
+      m_.lines.push_back(parse_line(reader, line, prev_bone));
+    }
+    finish(reader, text);
+  }
+
+ private:
+  // Refuses what is not AMC text at all.
+  void check_text(std::string_view text) const {
     if (text.size() >= (std::size_t{1} << 32)) fail(0, "file too large (over 4 GiB)");
     if (text.find('\0') != std::string::npos) {
       // Name the line the binary data sits on.
@@ -55,62 +74,76 @@ class AmcParser {
           1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(z), '\n'));
       fail(ln, "binary data (expected AMC text)");
     }
-    LineReader reader(text);
-    m_.lines.reserve(text.size() / 24 + 16);
+  }
+
+  void reserve_lines(std::size_t text_size) {
+    m_.lines.reserve(text_size / 24 + 16);
     prefault(m_.lines.data(), m_.lines.capacity() * sizeof(AmcLine));
-    std::string_view line;
-    bool first_line = true;
-    int prev_bone = -1;
-    while (reader.next(line)) {
-      int ln = reader.line_number();
-      AmcLine rec{static_cast<std::uint32_t>(reader.line_begin()),
-                  static_cast<std::uint32_t>(reader.line_end()),
-                  static_cast<std::uint32_t>(reader.next_begin()), -1, -1};
-      if (first_line) {
-        first_line = false;
-        if (reader.next_begin() > reader.line_end())
-          m_.line_ending =
-              std::string(text.substr(reader.line_end(), reader.next_begin() - reader.line_end()));
-      }
-      std::string_view rest = line;
-      std::string_view tok = next_token(rest);
-      if (tok.empty() || tok[0] == '#') {
-        m_.lines.push_back(rec);
-        continue;
-      }
-      if (tok[0] == ':') {
-        if (frame_ >= 0) fail(ln, "header keyword " + quoted(tok) + " after the first frame");
-        header(tok, ln);
-        m_.lines.push_back(rec);
-        continue;
-      }
-      if (is_int_token(tok)) {
-        if (!next_token(rest).empty())
-          fail(ln, "frame number line has extra values (expected just the frame number)");
-        int number;
-        if (!parse_int(tok, number)) fail(ln, "frame number " + quoted(tok) + " out of range");
-        if (frame_ >= 0) finish_frame();
-        start_frame(number, ln);
-        rec.frame = frame_;
-        m_.lines.push_back(rec);
-        prev_bone = -1;
-        continue;
-      }
-      if (frame_ < 0)
-        fail(ln, "bone line " + quoted(tok) +
-                     " before the first frame number (expected a frame number)");
-      int bone = lookup(tok, prev_bone);
-      if (bone < 0) fail(ln, "unknown bone " + quoted(tok) + " (not in the skeleton)");
-      if (seen_[bone] == frame_)
-        fail(ln, "bone '" + s_.name(bone) + "' listed twice in frame " + std::to_string(number_));
-      seen_[bone] = frame_;
-      values(bone, rest, ln);
-      rec.frame = frame_;
-      rec.bone = bone;
-      m_.lines.push_back(rec);
-      prev_bone = bone;
-      last_line_ = ln;
+  }
+
+  // The first line's ending, for the lines the writer adds.
+  void keep_line_ending(const LineReader& reader, std::string_view text) {
+    if (reader.next_begin() > reader.line_end())
+      m_.line_ending =
+          std::string(text.substr(reader.line_end(), reader.next_begin() - reader.line_end()));
+  }
+
+  // Reads one line (comment, header keyword, frame number or bone values) and returns its
+  // record; `prev_bone` is the bone of the line before in the same frame (-1: none).
+  AmcLine parse_line(const LineReader& reader, std::string_view line, int& prev_bone) {
+    int ln = reader.line_number();
+    AmcLine rec{static_cast<std::uint32_t>(reader.line_begin()),
+                static_cast<std::uint32_t>(reader.line_end()),
+                static_cast<std::uint32_t>(reader.next_begin()), -1, -1};
+    std::string_view rest = line;
+    std::string_view tok = next_token(rest);
+    if (tok.empty() || tok[0] == '#') return rec;
+    if (tok[0] == ':') {
+      header(tok, ln);
+      return rec;
     }
+    if (is_int_token(tok)) {
+      frame_number(tok, rest, ln);
+      rec.frame = frame_;
+      prev_bone = -1;
+      return rec;
+    }
+    int bone = bone_line(tok, rest, ln, prev_bone);
+    rec.frame = frame_;
+    rec.bone = bone;
+    prev_bone = bone;
+    return rec;
+  }
+
+  // frame_number() and bone_line() run once a line in the parser's hot loop: forced inline
+  // (the compiler would call them), run() stays the single loop it was.
+  [[gnu::always_inline]] void frame_number(std::string_view tok, std::string_view rest, int ln) {
+    if (!next_token(rest).empty())
+      fail(ln, "frame number line has extra values (expected just the frame number)");
+    int number;
+    if (!parse_int(tok, number)) fail(ln, "frame number " + quoted(tok) + " out of range");
+    if (frame_ >= 0) finish_frame();
+    start_frame(number, ln);
+  }
+
+  // Reads the values of the bone named `tok`; returns the bone.
+  [[gnu::always_inline]] int bone_line(std::string_view tok, std::string_view rest, int ln,
+                                       int prev_bone) {
+    if (frame_ < 0)
+      fail(ln,
+           "bone line " + quoted(tok) + " before the first frame number (expected a frame number)");
+    int bone = lookup(tok, prev_bone);
+    if (bone < 0) fail(ln, "unknown bone " + quoted(tok) + " (not in the skeleton)");
+    if (seen_[bone] == frame_)
+      fail(ln, "bone '" + s_.name(bone) + "' listed twice in frame " + std::to_string(number_));
+    seen_[bone] = frame_;
+    values(bone, rest, ln);
+    last_line_ = ln;
+    return bone;
+  }
+
+  // After the last line: the last frame closed, then what the whole file lacked.
+  void finish(const LineReader& reader, std::string_view text) {
     if (frame_ < 0) {
       if (m_.lines.empty() || text.find_first_not_of(" \t\r\n") == std::string::npos)
         fail(reader.line_number(), "empty file (expected AMC frames)");
@@ -122,19 +155,23 @@ class AmcParser {
     if (ends_mid_line && missing_total_ > before)
       fail(reader.line_number(),
            "file ends in the middle of frame " + std::to_string(number_) + " (truncated?)");
+    warn_missing_bones();
+    m_.original_values.reserve(m_.values.size());
+    prefault(m_.original_values.data(), m_.values.size() * sizeof(double));
+    m_.original_values.assign(m_.values.begin(), m_.values.end());
+  }
+
+  void warn_missing_bones() {
     for (int b = 0; b < s_.bone_count(); ++b)
       if (missing_[b] > 0)
         m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " +
                               std::to_string(missing_[b]) + " frame(s) (first: frame " +
                               std::to_string(first_missing_[b]) +
                               "); kept at its neutral value there");
-    m_.original_values.reserve(m_.values.size());
-    prefault(m_.original_values.data(), m_.values.size() * sizeof(double));
-    m_.original_values.assign(m_.values.begin(), m_.values.end());
   }
 
- private:
   void header(std::string_view tok, int ln) {
+    if (frame_ >= 0) fail(ln, "header keyword " + quoted(tok) + " after the first frame");
     if (tok == ":FULLY-SPECIFIED")
       m_.fully_specified = true;
     else if (tok == ":DEGREES")
