@@ -279,12 +279,8 @@ Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std
 Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std::string& file) {
   Motion m;
   m.source = std::move(text);
-  try {
-    AmcParser p(m, skeleton);
-    p.run();
-  } catch (const ParseFailure& f) {
-    return Error{file, f.line, f.message};
-  }
+  auto parsed = parse_reporting(file, [&] { AmcParser(m, skeleton).run(); });
+  if (!parsed) return parsed.error();
   return m;
 }
 

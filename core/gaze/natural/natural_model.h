@@ -1,5 +1,5 @@
 #pragma once
-// The natural gaze model (issue 5): gaze that moves like a person's, frame by frame with state.
+// The natural gaze model: gaze that moves like a person's, frame by frame with state.
 // Per frame, at the clip's fps:
 // 1. The head chain is posed from the captured channels; A is the captured head rotation, and
 //    attention, the field of view and the head's goal are measured in it (the body's frame).
