@@ -25,7 +25,7 @@ namespace {
 
 const char* kUsage =
     "usage: glance-cli augment --asf A.asf --amc M.amc [--env E.environment]\n"
-    "                          --out-amc O.amc --out-eyes O.csv [options]\n"
+    "                          (--out-amc O.amc | --out-eyes O.csv | other --out-* ...) [options]\n"
     "       glance-cli augment --scene S.scene --out-dir D [options]\n"
     "\n"
     "Adds head and eye gaze toward the objects of an environment file to a clip: the output\n"
@@ -58,13 +58,23 @@ const char* kExit =
 
 // The --out-* lines, from the output list.
 std::string outputs_help() {
-  std::string out = "\nOutputs (a lone clip needs the first two):\n";
+  std::string out = "\nOutputs (a lone clip needs at least one):\n";
   char line[256];
   for (const OutputFormat& f : output_formats()) {
-    std::snprintf(line, sizeof line, "  --%-16s %s; in a scene D/<character>%s\n",
-                  (std::string(f.flag) + " F").c_str(), f.help, f.suffix);
+    const bool in_folder = f.in_folder;
+    const std::string folder_name = f.scope == OutputScope::scene
+                                        ? std::string("D/") + f.suffix
+                                        : std::string("D/<character>") + f.suffix;
+    if (f.flag)
+      std::snprintf(line, sizeof line, "  --%-16s %s%s%s\n", (std::string(f.flag) + " F").c_str(),
+                    f.help, in_folder ? "; in a scene " : "", in_folder ? folder_name.c_str() : "");
+    else
+      std::snprintf(line, sizeof line, "  %-18s %s (scenes only)\n", folder_name.c_str(), f.help);
     out += line;
   }
+  out +=
+      "  --metres-per-unit X  metres per ASF length unit in the BVH and glTF files\n"
+      "                     (default 0.0254 / the ASF's ':units length', the CMU convention)\n";
   return out;
 }
 
@@ -78,16 +88,29 @@ int usage_error(const std::string& message) {
 std::vector<OutputFile> clip_outputs(const Args& args) {
   std::vector<OutputFile> outputs;
   for (const OutputFormat& f : output_formats())
-    if (auto path = args.get(f.flag)) outputs.push_back({*path, &f, 0});
+    if (f.flag)
+      if (auto path = args.get(f.flag)) outputs.push_back({*path, &f, 0});
   return outputs;
+}
+
+// "--out-amc, --out-eyes or --out-bvh": every output flag, for messages.
+std::string output_flags() {
+  std::vector<std::string> flags;
+  for (const OutputFormat& f : output_formats())
+    if (f.flag) flags.push_back(std::string("--") + f.flag);
+  std::string out;
+  for (std::size_t i = 0; i < flags.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == flags.size() ? " or " : ", ") + flags[i];
+  return out;
 }
 
 }  // namespace
 
 int run_augment(int argc, char** argv) {
-  std::set<std::string> options = {"out-dir"};
+  std::set<std::string> options = {"out-dir", "metres-per-unit"};
   add_scene_options(options);
-  for (const OutputFormat& f : output_formats()) options.insert(f.flag);
+  for (const OutputFormat& f : output_formats())
+    if (f.flag) options.insert(f.flag);
   add_gaze_options(options);
   Args args(options, {"help", "no-character-targets"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
@@ -109,16 +132,21 @@ int run_augment(int argc, char** argv) {
   if (!multi) {
     for (const char* required : {"asf", "amc"})
       if (!args.get(required)) return usage_error(std::string("needs --") + required);
-    for (const OutputFormat& f : output_formats())
-      if (f.required && !args.get(f.flag)) return usage_error(std::string("needs --") + f.flag);
+    if (clip_outputs(args).empty())
+      return usage_error("needs at least one output: " + output_flags());
   }
 
   GazeParams p;
   if (std::string error; !read_gaze_params(args, p, error)) return usage_error(error);
+  double metres_per_unit = 0.0;
+  if (!args.number("metres-per-unit", 0.0, metres_per_unit)) return usage_error(args.error());
+  if (args.get("metres-per-unit") && !(metres_per_unit > 0.0))
+    return usage_error("--metres-per-unit must be > 0");
   std::vector<OutputFile> outputs;
   if (multi) {
     std::vector<std::string> single = {"asf", "amc", "env"};
-    for (const OutputFormat& f : output_formats()) single.push_back(f.flag);
+    for (const OutputFormat& f : output_formats())
+      if (f.flag) single.push_back(f.flag);
     for (const std::string& flag : single)
       if (args.get(flag))
         return usage_error("--" + flag +
@@ -163,7 +191,7 @@ int run_augment(int argc, char** argv) {
     motions.push_back(&scene->characters[c].motion);
     gaze.push_back(&(*results)[c]);
   }
-  if (auto written = write_outputs(*scene, motions, gaze, outputs); !written) {
+  if (auto written = write_outputs(*scene, motions, gaze, outputs, metres_per_unit); !written) {
     report(written.error().str());
     return 1;
   }

@@ -16,6 +16,12 @@ std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string
   return files;
 }
 
+namespace {
+
+std::string flag_or_name(const OutputFormat& f) { return f.flag ? f.flag : f.name; }
+
+}  // namespace
+
 Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
                              const std::vector<std::string>& inputs,
                              const ConfirmReplace& confirm) {
@@ -27,8 +33,8 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
     for (std::size_t j = i + 1; j < outputs.size(); ++j)
       if (same_file(outputs[i].path, outputs[j].path))
         return Error{"", 0,
-                     std::string("--") + outputs[i].format->flag + " and --" +
-                         outputs[j].format->flag + " are the same file"};
+                     "--" + flag_or_name(*outputs[i].format) + " and --" +
+                         flag_or_name(*outputs[j].format) + " are the same file"};
   if (!confirm) return {};
   std::vector<std::string> existing;
   std::error_code ec;
@@ -47,12 +53,11 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
 
 Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
                              const std::vector<const CharacterGaze*>& gaze,
-                             const std::vector<OutputFile>& outputs) {
+                             const std::vector<OutputFile>& outputs, double metres_per_unit) {
   std::vector<FileWrite> files;
   files.reserve(outputs.size());
   for (const OutputFile& out : outputs) {
-    const OutputContext context{scene, out.character, *motions[out.character],
-                                *gaze[out.character]};
+    const OutputContext context{scene, out.character, motions, gaze, outputs, metres_per_unit};
     files.push_back({out.path, out.format->write(context)});
   }
   return write_files_atomic(files);

@@ -14,15 +14,16 @@
 
 namespace glance {
 
-// One file to write: a format's output for one character.
+// One file to write: a format's output for one character (-1 for a whole-scene file).
 struct OutputFile {
   std::string path;
   const OutputFormat* format = nullptr;
   int character = 0;
 };
 
-// Every format of every character into folder `dir`: <dir>/<character name><suffix>, in
-// character order, formats in list order.
+// Every format an output folder gets (OutputFormat::in_folder) into folder `dir`: for each
+// character in order, <dir>/<character name><suffix> of each per-character format in list
+// order, then <dir>/<suffix> of each whole-scene format.
 std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string& dir);
 
 // Asks a yes/no question; true means go ahead.
@@ -38,10 +39,11 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
                              const ConfirmReplace& confirm = nullptr);
 
 // Writes every output with its format's writer from the gaze results: `motions[c]` and
-// `gaze[c]` are character c's gazed motion and track. All files are written to temporaries
-// first and then renamed together (file_io.h). Fails as write_files_atomic() does.
+// `gaze[c]` are character c's gazed motion and track; `metres_per_unit` > 0 replaces every
+// ASF's own scale (--metres-per-unit). All files are written to temporaries first and then
+// renamed together (file_io.h). Fails as write_files_atomic() does.
 Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
                              const std::vector<const CharacterGaze*>& gaze,
-                             const std::vector<OutputFile>& outputs);
+                             const std::vector<OutputFile>& outputs, double metres_per_unit = 0.0);
 
 }  // namespace glance

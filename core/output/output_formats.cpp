@@ -2,30 +2,46 @@
 
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
+#include "core/output/output_files.h"
 
 namespace glance {
 
 namespace {
 
 FileContent write_amc(const OutputContext& c) {
-  return amc_file_content(c.motion, c.scene.characters[c.character].skeleton);
+  return amc_file_content(c.motion(), c.who().skeleton);
 }
 
 FileContent write_eyes(const OutputContext& c) {
   // The natural model's files carry its blink column.
-  const GazeModel model = c.scene.characters[c.character].params.model;
-  return FileContent::of_text(format_eye_csv(c.gaze.track, c.motion.frame_numbers,
-                                             c.gaze.target_names, eye_csv_has_blink(model)));
+  return FileContent::of_text(format_eye_csv(c.gaze().track, c.motion().frame_numbers,
+                                             c.gaze().target_names,
+                                             eye_csv_has_blink(c.who().params.model)));
 }
+
+using S = OutputScope;
 
 const OutputFormat kFormats[] = {
     {"amc", "out-amc", ".amc", "the clip with the gaze applied (AMC)", "Export Modified AMC...",
-     "Acclaim motion\t*.amc", true, write_amc},
+     "Acclaim motion\t*.amc", S::character, true, write_amc},
     {"eyes", "out-eyes", "-eyes.csv", "the eye file: gaze per frame (CSV)", "Export Eye File...",
-     "Eye CSV\t*.csv", true, write_eyes},
+     "Eye CSV\t*.csv", S::character, true, write_eyes},
 };
 
 }  // namespace
+
+double OutputContext::metres_per_unit(int c) const {
+  return metres_per_unit_override > 0.0
+             ? metres_per_unit_override
+             : scene.characters[static_cast<std::size_t>(c)].metres_per_unit;
+}
+
+bool OutputContext::writes(std::string_view name) const {
+  for (const OutputFile& f : outputs)
+    if (name == f.format->name && (f.character == character || f.format->scope == S::scene))
+      return true;
+  return false;
+}
 
 std::span<const OutputFormat> output_formats() { return kFormats; }
 

@@ -14,24 +14,46 @@
 
 namespace glance {
 
-// What a writer sees: one character of a scene, its gazed motion and its gaze track.
+struct OutputFile;
+
+// What a writer sees: the scene, every character's gazed motion and gaze track, which
+// character it writes (-1 for a whole-scene file) and every file this run writes.
 struct OutputContext {
   const Scene& scene;
   int character = 0;
-  const Motion& motion;  // the character's clip with the gaze applied
-  const CharacterGaze& gaze;
+  std::span<const Motion* const> motions;       // per character, the clip with the gaze applied
+  std::span<const CharacterGaze* const> gazes;  // per character
+  std::span<const OutputFile> outputs;          // all files of this run
+  double metres_per_unit_override = 0.0;        // > 0: replaces every ASF's own
+
+  const SceneCharacter& who() const {
+    return scene.characters[static_cast<std::size_t>(character)];
+  }
+  const Motion& motion() const { return *motions[static_cast<std::size_t>(character)]; }
+  const CharacterGaze& gaze() const { return *gazes[static_cast<std::size_t>(character)]; }
+  // Metres per ASF length unit of character c (--metres-per-unit, else its ASF's).
+  double metres_per_unit(int c) const;
+  // Whether this run also writes the format called `name` (for character `character`).
+  bool writes(std::string_view name) const;
 };
 
+// Whether a format writes one file per character or one for the whole scene.
+enum class OutputScope { character, scene };
+
 struct OutputFormat {
-  const char* name;         // a word for messages, e.g. "amc"
-  const char* flag;         // glance-cli flag without the dashes, e.g. "out-amc"
-  const char* suffix;       // a scene's files are <character><suffix>, e.g. "-eyes.csv"
+  const char* name;  // a word for messages, e.g. "amc"
+  // glance-cli flag without the dashes, e.g. "out-amc"; nullptr for a scene-only file.
+  const char* flag;
+  // In an output folder: a character's file is <character><suffix> (e.g. "-eyes.csv"); a
+  // whole-scene file is named `suffix` itself (e.g. "scene.glb").
+  const char* suffix;
   const char* help;         // its --help line's text
   const char* menu_label;   // the viewer's File > Export entry, e.g. "Export Modified AMC..."
   const char* file_filter;  // the file chooser's filter, e.g. "Acclaim motion\t*.amc"
-  // Whether a lone clip's augment needs it (the classic pair: modified AMC and eye file).
-  bool required;
-  // The file's content. May point into `context.motion`, which must outlive the content.
+  OutputScope scope;
+  // Whether an output folder (augment --scene --out-dir, the viewer's scene export) gets it.
+  bool in_folder;
+  // The file's content. May point into the context's motions, which must outlive it.
   FileContent (*write)(const OutputContext& context);
 };
 

@@ -50,6 +50,15 @@ bool Scene::has_motion() const {
   return false;
 }
 
+double metres_per_asf_unit(double length, const std::string& length_word) {
+  if (length_word == "m" || length_word == "meter" || length_word == "metre") return 1.0;
+  if (length_word == "cm") return 0.01;
+  if (length_word == "mm") return 0.001;
+  if (length_word == "ft" || length_word == "foot") return 0.3048;
+  if (!length_word.empty() || !(length > 0.0)) return 0.0254;
+  return 0.0254 / length;
+}
+
 void sample_scene_environment(Scene& scene) {
   scene.objects = sample_environment(scene.environment, scene.frame_numbers(), scene.fps);
 }

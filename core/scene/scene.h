@@ -37,7 +37,14 @@ struct SceneCharacter {
   Motion motion;
   bool has_motion = true;
   GazeParams params;  // its own gaze parameters (params.fps follows Scene::fps)
+  // Metres per ASF length unit, from the ASF's `:units length` (exports in metres use it).
+  double metres_per_unit = 0.0254;
 };
+
+// Metres per ASF length unit for a skeleton whose `:units length` is `length` (or the word
+// `length_word`): the CMU convention 0.0254 / length for a number (0.45 gives 0.05644 m), and
+// for a word the unit it names (m, cm, mm, in, ft; others as inches).
+double metres_per_asf_unit(double length, const std::string& length_word);
 
 // What the scene does beyond each character's parameters.
 struct SceneOptions {

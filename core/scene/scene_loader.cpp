@@ -33,6 +33,19 @@ Motion neutral_motion(const Skeleton& skeleton) {
   return m;
 }
 
+// Reads an ASF into `c`: its skeleton and its metres per unit.
+Expected<void> load_skeleton(const std::string& path, SceneCharacter& c) {
+  auto text = read_file(path);
+  if (!text) return text.error();
+  auto desc = parse_asf(*text, path);
+  if (!desc) return desc.error();
+  auto skeleton = build_skeleton(*desc);
+  if (!skeleton) return skeleton.error();
+  c.skeleton = std::move(*skeleton);
+  c.metres_per_unit = metres_per_asf_unit(desc->units.length, desc->units.length_word);
+  return {};
+}
+
 // The file name without folders and extension ("walk" for "/a/b/walk.amc").
 std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
 
@@ -51,9 +64,7 @@ Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& optio
     c.name = stem_of(files.amc.empty() ? files.asf : files.amc);
     c.asf_path = files.asf;
     c.amc_path = files.amc;
-    auto skeleton = load_asf(files.asf);
-    if (!skeleton) return skeleton.error();
-    c.skeleton = std::move(*skeleton);
+    if (auto loaded = load_skeleton(files.asf, c); !loaded) return loaded.error();
     if (!files.amc.empty()) {
       auto motion = load_amc(files.amc, c.skeleton, options.access);
       if (!motion) return motion.error();
@@ -104,11 +115,10 @@ Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& option
     c.placement = line.placement;
     if (auto it = skeleton_of.find(line.asf_path); it != skeleton_of.end()) {
       c.skeleton = scene.characters[it->second].skeleton;
+      c.metres_per_unit = scene.characters[it->second].metres_per_unit;
     } else {
       if (std::string m = missing("ASF", line.asf_path); !m.empty()) return fail(m);
-      auto s = load_asf(line.asf_path);
-      if (!s) return fail(s.error().str());
-      c.skeleton = std::move(*s);
+      if (auto loaded = load_skeleton(line.asf_path, c); !loaded) return fail(loaded.error().str());
       skeleton_of.emplace(line.asf_path, static_cast<int>(scene.characters.size()));
     }
     const auto key = std::make_pair(line.asf_path, line.amc_path);

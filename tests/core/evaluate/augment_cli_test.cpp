@@ -154,7 +154,8 @@ TEST_F(AugmentCli, RefusesToOverwriteAnInput) {
 TEST_F(AugmentCli, BadUsageExitsTwo) {
   const std::string c = common();
   const std::pair<std::string, std::string> cases[] = {
-      {"--asf " + asf_ + " --amc " + amc_ + " --out-amc " + path("o.amc"), "--out-eyes"},
+      {"--asf " + asf_ + " --amc " + amc_, "needs at least one output: --out-amc"},
+      {c + " --metres-per-unit 0", "--metres-per-unit must be > 0"},
       {c + " --bogus 1", "unknown option --bogus"},
       {c + " --k abc", "--k: expected a number"},
       {c + " --k 1.5", "--k must lie in [0, 1]"},
@@ -170,6 +171,14 @@ TEST_F(AugmentCli, BadUsageExitsTwo) {
     EXPECT_NE(err_.find(message), std::string::npos) << args << "\n" << err_;
   }
   EXPECT_FALSE(fs::exists(path("out.amc")));
+}
+
+TEST_F(AugmentCli, AnyOneOutputWillDo) {
+  ASSERT_EQ(run("--asf " + asf_ + " --amc " + amc_ + " --out-eyes " + path("only.csv")), 0) << err_;
+  EXPECT_TRUE(fs::exists(path("only.csv")));
+  ASSERT_EQ(run("--asf " + asf_ + " --amc " + amc_ + " --out-amc " + path("only.amc")), 0) << err_;
+  // Without objects the modified clip is the input, byte for byte.
+  EXPECT_EQ(read_file(path("only.amc")).value(), read_file(amc_).value());
 }
 
 TEST_F(AugmentCli, HelpListsEveryFlag) {
