@@ -17,11 +17,14 @@ fail() {
 # The window appears with the demo's motion in its title.
 win=$(timeout 20 xdotool search --sync --onlyvisible --name '^Glance' | head -n1)
 [ -n "$win" ] || fail "no Glance window appeared"
-title=$(xdotool getwindowname "$win")
-case "$title" in
-  *stick-swing.amc) ;;
-  *) fail "title is '$title', expected 'Glance — stick-swing.amc'" ;;
-esac
+# The title names the clip once it has loaded (the window may show before that).
+i=0
+title=$(xdotool getwindowname "$win" 2>/dev/null)
+until case "$title" in *stick-swing.amc) true ;; *) false ;; esac; do
+  i=$((i + 1)); [ $i -lt 100 ] || fail "title is '$title', expected 'Glance — stick-swing.amc'"
+  sleep 0.1
+  title=$(xdotool getwindowname "$win" 2>/dev/null)
+done
 # Wait for the first status line: frame 1, paused.
 i=0
 until grep -q "^Frame 1 / 600 .*paused" "$work/status"; do
