@@ -25,7 +25,8 @@ void Exports::alert(const std::string& message) const {
 bool Exports::export_format(const OutputFormat& format, const std::string& path) {
   if (path.empty()) return false;
   if (document_.scene().is_multi()) return export_scene(folder_of(path));
-  return write({OutputFile{path, &format, 0}}, "");
+  const int character = format.scope == OutputScope::scene ? -1 : 0;
+  return write({OutputFile{path, &format, character}}, "");
 }
 
 bool Exports::export_scene(const std::string& dir) {
