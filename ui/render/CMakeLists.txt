@@ -49,6 +49,6 @@ file(GLOB GLANCE_OFFSCREEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(glance_offscreen STATIC ${GLANCE_OFFSCREEN_SOURCES})
 # OSMesa's headers only: the library is opened at run time (see osmesa_context.cpp).
 target_include_directories(glance_offscreen SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(glance_offscreen PUBLIC glance_render PRIVATE PNG::PNG ${CMAKE_DL_LIBS}
+target_link_libraries(glance_offscreen PUBLIC glance_render PRIVATE glance_core PNG::PNG ${CMAKE_DL_LIBS}
                       glance_warnings)
 glance_check_headers(glance_offscreen ${CMAKE_CURRENT_SOURCE_DIR}/offscreen)

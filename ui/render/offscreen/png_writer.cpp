@@ -1,22 +1,27 @@
 #include "ui/render/offscreen/png_writer.h"
 
-#include <cerrno>
 #include <csetjmp>
-#include <cstdio>
-#include <cstring>
+#include <string>
 #include <vector>
 
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
+
+#include "core/io/file_io.h"
 
 namespace glance::render {
 
 namespace {
 
+void append_bytes(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))
+      ->append(reinterpret_cast<const char*>(data), length);
+}
+
+void no_flush(png_structp) {}
+
 // libpng reports errors by longjmp; this function owns nothing with a destructor, so jumping
 // out of it is safe. Returns the libpng message, or null on success.
-const char* encode(std::FILE* file, const std::uint8_t* rgba, int width, int height,
+const char* encode(std::string* out, const std::uint8_t* rgba, int width, int height,
                    png_bytep* rows) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) return "png_create_write_struct failed";
@@ -29,7 +34,7 @@ const char* encode(std::FILE* file, const std::uint8_t* rgba, int width, int hei
     png_destroy_write_struct(&png, &info);
     return "libpng failed while encoding";
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, out, append_bytes, no_flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -54,33 +59,15 @@ bool write_png(const std::string& path, const std::uint8_t* rgba, int width, int
     error = "cannot write an empty image to " + path;
     return false;
   }
-  std::string temp = path + ".tmp-XXXXXX";
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) {
-    error = "cannot create a temporary file beside " + path + ": " + std::strerror(errno);
-    return false;
-  }
-  std::FILE* file = fdopen(fd, "wb");
-  if (file == nullptr) {
-    error = "cannot open " + temp + ": " + std::strerror(errno);
-    close(fd);
-    unlink(temp.c_str());
-    return false;
-  }
+  // Encoded in memory, then written by the one atomic write every Glance output goes through.
+  std::string bytes;
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  const char* failure = encode(file, rgba, width, height, rows.data());
-  const bool flushed = std::fflush(file) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (failure != nullptr || !flushed || !closed) {
-    error = "writing " + path + ": " + (failure ? failure : std::strerror(errno));
-    unlink(temp.c_str());
+  if (const char* failure = encode(&bytes, rgba, width, height, rows.data())) {
+    error = "writing " + path + ": " + failure;
     return false;
   }
-  // mkstemp creates the file 0600; an image is an ordinary file.
-  chmod(temp.c_str(), 0644);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    error = "cannot rename " + temp + " to " + path + ": " + std::strerror(errno);
-    unlink(temp.c_str());
+  if (auto written = write_file_atomic(path, bytes); !written) {
+    error = written.error().str();
     return false;
   }
   return true;

@@ -7,9 +7,9 @@
 namespace glance::render {
 
 // Writes `rgba` (width * height * 4 bytes, top row first) to `path` as an 8-bit RGBA PNG, through
-// a temporary file in the same directory renamed over `path`. Fails (false, reason in `error`,
-// no file left behind) when the directory is missing or unwritable, the size is not positive or
-// libpng reports an error.
+// the atomic write of core/io/file_io.h (a temporary beside `path`, renamed over it). Fails (false,
+// reason in `error`, no file left behind) when the directory is missing or unwritable, the size is
+// not positive or libpng reports an error.
 bool write_png(const std::string& path, const std::uint8_t* rgba, int width, int height,
                std::string& error);
 
