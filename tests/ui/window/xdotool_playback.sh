@@ -33,11 +33,15 @@ done
 sleep 0.5
 grep -q "playing" "$work/status" && fail "playing before Space was pressed"
 # Space: the Playback menu's shortcut. Focus the window first (there is no window manager).
-xdotool windowfocus --sync "$win" 2>/dev/null || xdotool windowfocus "$win"
-xdotool key --clearmodifiers space
-i=0
+# On a loaded machine the first key can arrive before the window has the focus: press again,
+# as a user would, up to three times.
+press=0
 until grep -q "playing" "$work/status"; do
-  i=$((i + 1)); [ $i -lt 50 ] || fail "Space did not start playback"; sleep 0.1
+  press=$((press + 1)); [ $press -le 3 ] || fail "Space did not start playback"
+  xdotool windowfocus --sync "$win" 2>/dev/null || xdotool windowfocus "$win"
+  xdotool key --clearmodifiers space
+  i=0
+  until grep -q "playing" "$work/status" || [ $i -ge 30 ]; do i=$((i + 1)); sleep 0.1; done
 done
 sleep 1
 last=$(grep "playing" "$work/status" | tail -n1)
