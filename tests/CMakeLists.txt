@@ -12,6 +12,13 @@ target_compile_definitions(glance_core_tests PRIVATE
   GLANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GLANCE_CLI="$<TARGET_FILE:glance-cli>")
 add_dependencies(glance_core_tests glance-cli)
+# Real clients of the exports; a missing one makes its tests fail, never skip.
+find_program(GLANCE_BLENDER_EXECUTABLE blender)
+if(NOT GLANCE_BLENDER_EXECUTABLE)
+  set(GLANCE_BLENDER_EXECUTABLE "")
+endif()
+target_compile_definitions(glance_core_tests PRIVATE
+  GLANCE_BLENDER="${GLANCE_BLENDER_EXECUTABLE}")
 glance_check_headers(glance_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core)
 gtest_discover_tests(glance_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -2,6 +2,7 @@
 
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
+#include "core/output/bvh_writer.h"
 #include "core/output/output_files.h"
 
 namespace glance {
@@ -26,6 +27,8 @@ const OutputFormat kFormats[] = {
      "Acclaim motion\t*.amc", S::character, true, write_amc},
     {"eyes", "out-eyes", "-eyes.csv", "the eye file: gaze per frame (CSV)", "Export Eye File...",
      "Eye CSV\t*.csv", S::character, true, write_eyes},
+    {"bvh", "out-bvh", ".bvh", "the skeleton, its gazed motion and the eyes (Biovision BVH)",
+     "Export BVH...", "Biovision BVH\t*.bvh", S::character, true, write_bvh},
 };
 
 }  // namespace

@@ -69,7 +69,8 @@ TEST(OutputFiles, ASceneWritesCharacterAndSuffixInTheFolder) {
   EXPECT_EQ(files[0].character, 0);
   EXPECT_EQ(files[1].path, "out/ana-eyes.csv");
   EXPECT_EQ(files[1].format, find_output_format("eyes"));
-  EXPECT_EQ(files.back().path, "out/eli-eyes.csv");
+  const std::size_t per_character = output_formats().size();
+  EXPECT_EQ(files[4 * per_character + 1].path, "out/eli-eyes.csv");
   EXPECT_EQ(files.back().character, 4);
 }
 
