@@ -157,6 +157,63 @@ TEST(BvhWriter, HierarchyFollowsTheAsf) {
   EXPECT_FALSE(bvh.joints[static_cast<std::size_t>(bvh.find("head"))].has_end);
 }
 
+// A bone with translation dofs and one with a length dof (rare outside CMU): the moving joints
+// get position channels and the figure still comes out as Glance's.
+TEST(BvhWriter, TranslationAndLengthDofsBecomePositionChannels) {
+  const fs::path d = fs::temp_directory_path() / "glance_bvh_moving";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string asf =
+      ":version 1.10\n:name moving\n:units\n  mass 1.0\n  length 0.45\n  angle deg\n"
+      ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 1 2 3\n  orientation 0 0 0\n"
+      ":bonedata\n"
+      "  begin\n    id 1\n    name a\n    direction 0 1 0\n    length 2\n"
+      "    axis 0 0 30 XYZ\n    dof tx ty tz rx ry rz\n  end\n"
+      "  begin\n    id 2\n    name b\n    direction 1 0 0\n    length 3\n"
+      "    axis 10 0 0 XYZ\n    dof rx rz l\n  end\n"
+      "  begin\n    id 3\n    name c\n    direction 0 0 1\n    length 1\n"
+      "    axis 0 20 0 XYZ\n    dof ry\n  end\n"
+      ":hierarchy\n  begin\n    root a\n    a b\n    b c\n  end\n";
+  std::string amc = ":FULLY-SPECIFIED\n:DEGREES\n";
+  for (int f = 1; f <= 5; ++f) {
+    const std::string k = std::to_string(f);
+    amc += k + "\nroot " + k + " 2 -" + k + " 10 " + k + "5 -30\na 0." + k + " -0.3 " + k +
+           " 15 -25 4" + k + "\nb 3" + k + " -20 0." + k + "\nc 4" + k + "\n";
+  }
+  ASSERT_TRUE(write_file_atomic((d / "m.asf").string(), asf));
+  ASSERT_TRUE(write_file_atomic((d / "m.amc").string(), amc));
+  auto scene = load_scene(SceneFiles{(d / "m.asf").string(), (d / "m.amc").string(), ""});
+  ASSERT_TRUE(scene) << scene.error().str();
+  const Motion* m = &scene->characters[0].motion;
+  const CharacterGaze none;  // no head: no gaze, no eyes
+  const CharacterGaze* g = &none;
+  const Bvh bvh = test::parse_bvh(format_bvh(OutputContext{*scene, 0, {&m, 1}, {&g, 1}, {}}));
+  ASSERT_EQ(bvh.joints.size(), 4u);
+  const std::vector<std::string> moving = {"Xposition", "Yposition", "Zposition",
+                                           "Zrotation", "Xrotation", "Yrotation"};
+  EXPECT_EQ(bvh.joints[1].channels, moving);     // a: its own tx ty tz
+  EXPECT_EQ(bvh.joints[2].channels.size(), 3u);  // b: rotations only
+  EXPECT_EQ(bvh.joints[3].channels, moving);     // c: its parent's length moves it
+  const Skeleton& sk = scene->characters[0].skeleton;
+  const double cm = scene->characters[0].metres_per_unit * 100.0;
+  Pose pose;
+  pose.resize(sk.bone_count());
+  BvhPose bp;
+  ASSERT_EQ(bvh.frames, 5);
+  for (int f = 0; f < 5; ++f) {
+    compute_pose(sk, m->frame(f), m->angle_scale(), pose);
+    test::bvh_pose(bvh, f, bp);
+    for (int b = 0; b < sk.bone_count(); ++b) {
+      const auto j = static_cast<std::size_t>(bvh.find(sk.name(b)));
+      EXPECT_LT(glm::length(bp.position[j] - pose.start[b] * cm), 1e-9) << sk.name(b) << f;
+    }
+    EXPECT_LT(glm::length(bp.end[3] - pose.end[sk.find("c")] * cm), 1e-9) << f;
+    // The length dof really moved c.
+    const double b_length = glm::length(pose.start[sk.find("c")] - pose.start[sk.find("b")]);
+    EXPECT_GT(std::abs(b_length - 3.0), 0.05);
+  }
+}
+
 std::string slurp(const fs::path& p) {
   auto text = read_file(p.string());
   EXPECT_TRUE(text) << p;
