@@ -68,6 +68,38 @@ void put_vec(std::string& out, const glm::dvec3& v) {
   }
 }
 
+// A motion value with 9 decimals, trailing zeros dropped: far finer than the figure needs
+// (1e-9 degrees, 1e-9 cm) and about half the characters and time of the shortest round-trip
+// form. Values too large for the integer form take that.
+void put_motion(std::string& out, double v) {
+  constexpr double kScale = 1e9;
+  if (out.back() != '\n') out += ' ';
+  if (!(std::abs(v) < 1e9)) {
+    put(out, v);
+    return;
+  }
+  const long long q = std::llround(v * kScale);
+  unsigned long long a = q < 0 ? 0ull - static_cast<unsigned long long>(q) : q;
+  char buf[40];
+  char* p = buf;
+  if (q < 0) *p++ = '-';
+  p = std::to_chars(p, buf + 24, a / 1000000000ull).ptr;
+  unsigned long long fraction = a % 1000000000ull;
+  if (fraction != 0) {
+    int digits = 9;
+    while (fraction % 10 == 0) fraction /= 10, --digits;
+    *p++ = '.';
+    for (int i = digits - 1; i >= 0; --i, fraction /= 10)
+      p[i] = static_cast<char>('0' + fraction % 10);
+    p += digits;
+  }
+  out.append(buf, p);
+}
+
+void put_motion_vec(std::string& out, const glm::dvec3& v) {
+  for (int a = 0; a < 3; ++a) put_motion(out, v[a]);
+}
+
 void indent(std::string& out, int depth) { out.append(static_cast<std::size_t>(depth), '\t'); }
 
 // Z, X, Y angles (radians) of R = Rz * Rx * Ry. Near X = +-90 degrees (gimbal lock) Z and Y
@@ -97,7 +129,7 @@ glm::dmat3 minimal_rotation(const glm::dvec3& from, const glm::dvec3& to) {
 }
 
 void put_rotation(std::string& out, const glm::dmat3& local) {
-  put_vec(out, euler_zxy(local) * kDegrees);
+  put_motion_vec(out, euler_zxy(local) * kDegrees);
 }
 
 struct Writer {
@@ -172,8 +204,13 @@ std::string format_bvh(const OutputContext& context) {
   const int frames = motion.frame_count();
 
   std::string out;
-  // About 20 characters per channel value.
-  out.reserve(4096 + static_cast<std::size_t>(frames) * (h.order.size() * 3 + 3) * 20);
+  // Room for every frame, so that the frames append without reallocating: a rotation value
+  // takes at most 15 characters with its space (sign, 3 digits, point, 9 decimals), a position
+  // at most 22 (below 1e9 cm).
+  std::size_t positions = 1;
+  for (unsigned char m : h.moves) positions += m;
+  out.reserve(4096 + static_cast<std::size_t>(frames) *
+                         (h.order.size() * 3 * 15 + positions * 3 * 22 + 1));
   out += "HIERARCHY\n";
   Writer{sk, h, head, cm, kEyeDiameterMetres / units, out}.joint(0, 0);
   out += "MOTION\nFrames: ";
@@ -199,13 +236,13 @@ std::string format_bvh(const OutputContext& context) {
         continue;
       }
       if (j == 0) {
-        put_vec(out, pose.start[0] * cm);
+        put_motion_vec(out, pose.start[0] * cm);
         put_rotation(out, pose.rotation[0]);
         continue;
       }
       const glm::dmat3 rpt = glm::transpose(pose.rotation[sk.parent(j)]);
       if (h.moves[static_cast<std::size_t>(j)])
-        put_vec(out, rpt * (pose.start[j] - pose.start[sk.parent(j)]) * cm);
+        put_motion_vec(out, rpt * (pose.start[j] - pose.start[sk.parent(j)]) * cm);
       if (sk.channels(j).rot_count == 0)
         out += " 0 0 0";  // exactly: R_parent^T * R_parent would leave rounding residues
       else

@@ -158,7 +158,7 @@ TEST(BvhWriter, HierarchyFollowsTheAsf) {
 }
 
 // A bone with translation dofs and one with a length dof (rare outside CMU): the moving joints
-// get position channels and the figure still comes out as Glance's.
+// get position channels and the figure still comes out as Glance's, through gimbal lock too.
 TEST(BvhWriter, TranslationAndLengthDofsBecomePositionChannels) {
   const fs::path d = fs::temp_directory_path() / "glance_bvh_moving";
   fs::remove_all(d);
@@ -173,12 +173,18 @@ TEST(BvhWriter, TranslationAndLengthDofsBecomePositionChannels) {
       "    axis 10 0 0 XYZ\n    dof rx rz l\n  end\n"
       "  begin\n    id 3\n    name c\n    direction 0 0 1\n    length 1\n"
       "    axis 0 20 0 XYZ\n    dof ry\n  end\n"
-      ":hierarchy\n  begin\n    root a\n    a b\n    b c\n  end\n";
+      "  begin\n    id 4\n    name d\n    direction 1 0 0\n    length 1\n"
+      "    axis 0 0 0 XYZ\n    dof rx ry rz\n  end\n"
+      ":hierarchy\n  begin\n    root a\n    a b\n    b c\n    c d\n  end\n";
   std::string amc = ":FULLY-SPECIFIED\n:DEGREES\n";
+  // d's local rotation Rz * Rx(90 degrees): gimbal lock of the Z X Y channels, exactly and
+  // nearly; then ordinary angles.
+  const char* d_line[5] = {"d 90 0 30\n", "d -90 0 -60\n", "d 89.9999999 7 20\n", "d 10 20 30\n",
+                           "d -50 170 -100\n"};
   for (int f = 1; f <= 5; ++f) {
     const std::string k = std::to_string(f);
     amc += k + "\nroot " + k + " 2 -" + k + " 10 " + k + "5 -30\na 0." + k + " -0.3 " + k +
-           " 15 -25 4" + k + "\nb 3" + k + " -20 0." + k + "\nc 4" + k + "\n";
+           " 15 -25 4" + k + "\nb 3" + k + " -20 0." + k + "\nc 4" + k + "\n" + d_line[f - 1];
   }
   ASSERT_TRUE(write_file_atomic((d / "m.asf").string(), asf));
   ASSERT_TRUE(write_file_atomic((d / "m.amc").string(), amc));
@@ -188,7 +194,7 @@ TEST(BvhWriter, TranslationAndLengthDofsBecomePositionChannels) {
   const CharacterGaze none;  // no head: no gaze, no eyes
   const CharacterGaze* g = &none;
   const Bvh bvh = test::parse_bvh(format_bvh(OutputContext{*scene, 0, {&m, 1}, {&g, 1}, {}}));
-  ASSERT_EQ(bvh.joints.size(), 4u);
+  ASSERT_EQ(bvh.joints.size(), 5u);
   const std::vector<std::string> moving = {"Xposition", "Yposition", "Zposition",
                                            "Zrotation", "Xrotation", "Yrotation"};
   EXPECT_EQ(bvh.joints[1].channels, moving);     // a: its own tx ty tz
@@ -196,6 +202,7 @@ TEST(BvhWriter, TranslationAndLengthDofsBecomePositionChannels) {
   EXPECT_EQ(bvh.joints[3].channels, moving);     // c: its parent's length moves it
   const Skeleton& sk = scene->characters[0].skeleton;
   const double cm = scene->characters[0].metres_per_unit * 100.0;
+  const double size = (2.0 + 3.0 + 1.0 + 1.0) * cm;  // the bones' lengths end to end
   Pose pose;
   pose.resize(sk.bone_count());
   BvhPose bp;
@@ -205,9 +212,9 @@ TEST(BvhWriter, TranslationAndLengthDofsBecomePositionChannels) {
     test::bvh_pose(bvh, f, bp);
     for (int b = 0; b < sk.bone_count(); ++b) {
       const auto j = static_cast<std::size_t>(bvh.find(sk.name(b)));
-      EXPECT_LT(glm::length(bp.position[j] - pose.start[b] * cm), 1e-9) << sk.name(b) << f;
+      EXPECT_LT(glm::length(bp.position[j] - pose.start[b] * cm), 1e-9 * size) << sk.name(b) << f;
     }
-    EXPECT_LT(glm::length(bp.end[3] - pose.end[sk.find("c")] * cm), 1e-9) << f;
+    EXPECT_LT(glm::length(bp.end[4] - pose.end[sk.find("d")] * cm), 1e-9 * size) << f;
     // The length dof really moved c.
     const double b_length = glm::length(pose.start[sk.find("c")] - pose.start[sk.find("b")]);
     EXPECT_GT(std::abs(b_length - 3.0), 0.05);
