@@ -15,6 +15,7 @@
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
+#include "core/output/output_files.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/evaluate/scene_test_support.h"
@@ -37,7 +38,12 @@ TEST_F(SceneCli, WritesOneAmcAndOneEyeFilePerCharacter) {
   ASSERT_TRUE(want);
   int files = 0;
   for (const auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
-  EXPECT_EQ(files, 10);  // nothing else, no temporary left behind
+  // Every output of the folder (an AMC, an eye file, ... per character), nothing else, no
+  // temporary left behind.
+  const auto outputs = scene_output_files(*scene, out);
+  EXPECT_GE(outputs.size(), 2 * scene->characters.size());
+  EXPECT_EQ(files, static_cast<int>(outputs.size()));
+  for (const OutputFile& o : outputs) EXPECT_TRUE(fs::is_regular_file(o.path)) << o.path;
   for (size_t c = 0; c < scene->characters.size(); ++c) {
     const SceneCharacter& sc = scene->characters[c];
     auto amc = read_file(out + "/" + sc.name + ".amc");

@@ -1,4 +1,4 @@
-#include "bvh_reader.h"
+#include "tests/core/output/bvh_reader.h"
 
 #include <cmath>
 #include <sstream>

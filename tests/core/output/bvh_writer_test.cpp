@@ -13,12 +13,12 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "bvh_reader.h"
 #include "core/evaluate/augment.h"
 #include "core/io/file_io.h"
 #include "core/kinematics/pose.h"
 #include "core/output/output_files.h"
 #include "core/scene/scene_loader.h"
+#include "tests/core/output/bvh_reader.h"
 
 namespace glance {
 namespace {
