@@ -67,27 +67,27 @@ void generated_line(std::string& out, const Skeleton& s, int bone, const double*
   out.append(eol);
 }
 
-std::string format_fresh(const Motion& m, const Skeleton& s) {
-  std::string out;
+void format_fresh(const Motion& m, const Skeleton& s, const AmcFrameLines& extra,
+                  std::string& out) {
   out.append(":FULLY-SPECIFIED\n");
   out.append(m.angle_unit == AngleUnit::degrees ? ":DEGREES\n" : ":RADIANS\n");
   for (int f = 0; f < m.frame_count(); ++f) {
     out.append(std::to_string(m.frame_numbers[f])).append("\n");
     for (int b = 0; b < s.bone_count(); ++b)
       if (s.channels(b).count > 0) generated_line(out, s, b, m.frame(f), false, "\n");
+    if (extra) extra(f, "\n", out);
   }
-  return out;
 }
 
 }  // namespace
 
 void format_amc_pieces(const Motion& m, const Skeleton& s, std::string& generated,
-                       std::vector<std::string_view>& pieces) {
+                       std::vector<std::string_view>& pieces, const AmcFrameLines& extra) {
   generated.clear();
   pieces.clear();
   std::string_view src = m.source.view();
   if (m.lines.empty()) {
-    generated = format_fresh(m, s);
+    format_fresh(m, s, extra, generated);
     pieces.push_back(generated);
     return;
   }
@@ -136,10 +136,21 @@ void format_amc_pieces(const Motion& m, const Skeleton& s, std::string& generate
       take_generated(from);
     }
   };
+  // Frame `f`'s caller lines, before source offset `at`, after any line added above.
+  auto add_extra = [&](int f, std::size_t at) {
+    if (f < 0 || !extra) return;
+    take_source(at);
+    const std::size_t from = generated.size();
+    if (!ends_with_newline()) generated.append(m.line_ending);
+    extra(f, m.line_ending, generated);
+    take_generated(from);
+  };
+  if (extra) parts.reserve(2 * static_cast<std::size_t>(m.frame_count()) + 16);
 
   for (const AmcLine& l : m.lines) {
     if (l.bone < 0 && l.frame >= 0 && l.frame != frame) {
       add_missing(frame, l.begin);
+      add_extra(frame, l.begin);
       frame = l.frame;
     }
     if (l.bone < 0) continue;
@@ -161,6 +172,7 @@ void format_amc_pieces(const Motion& m, const Skeleton& s, std::string& generate
   }
   take_source(src.size());
   add_missing(frame, src.size());
+  add_extra(frame, src.size());
 
   pieces.reserve(parts.size());
   for (const Piece& p : parts)
@@ -181,10 +193,12 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
   return out;
 }
 
-FileContent amc_file_content(const Motion& m, const Skeleton& s) {
+FileContent amc_file_content(const Motion& m, const Skeleton& s, const AmcFrameLines& extra,
+                             std::size_t reserve) {
   FileContent c;
   c.storage = std::make_unique<std::string>();
-  format_amc_pieces(m, s, *c.storage, c.pieces);
+  c.storage->reserve(reserve);
+  format_amc_pieces(m, s, *c.storage, c.pieces, extra);
   return c;
 }
 

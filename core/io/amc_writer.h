@@ -2,6 +2,7 @@
 // Writes AMC motion. Unchanged values keep the characters they were read with, so a clip
 // read and written without change is byte-identical to its source.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,14 +16,23 @@ namespace glance {
 
 std::string format_amc(const Motion& motion, const Skeleton& skeleton);
 
+// Lines a caller adds to every frame, after the frame's last line: appends frame `frame`'s
+// extra lines to `out`, each ended by `eol` (the clip's own line ending). Called once per frame
+// in order; must not allocate per frame beyond `out`'s growth.
+using AmcFrameLines = std::function<void(int frame, std::string_view eol, std::string& out)>;
+
 // The same text as pieces: runs of the motion's source (views into it) and stretches of
-// `generated` (changed and added lines). Valid while both live and neither changes.
+// `generated` (changed and added lines). Valid while both live and neither changes. With
+// `extra`, every frame ends with the lines it appends (lines of bones the skeleton lacks,
+// such as added eye bones); everything else is as without it.
 void format_amc_pieces(const Motion& motion, const Skeleton& skeleton, std::string& generated,
-                       std::vector<std::string_view>& pieces);
+                       std::vector<std::string_view>& pieces, const AmcFrameLines& extra = {});
 
 // format_amc()'s text as a file content, straight from the pieces (the unchanged source is
-// never copied in memory); valid while `motion` lives and does not change.
-FileContent amc_file_content(const Motion& motion, const Skeleton& skeleton);
+// never copied in memory); valid while `motion` lives and does not change. `extra` as for
+// format_amc_pieces(); `reserve` bytes of generated text are reserved up front.
+FileContent amc_file_content(const Motion& motion, const Skeleton& skeleton,
+                             const AmcFrameLines& extra = {}, std::size_t reserve = 0);
 
 // Writes format_amc()'s text to `path` atomically, straight from the pieces. Fails like
 // write_file_atomic().
