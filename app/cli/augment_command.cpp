@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -104,6 +105,21 @@ std::string output_flags() {
   return out;
 }
 
+// "--out-asf needs --out-amc" when an output's companion row (OutputFormat::needs) is not
+// written too; empty when every output has its companion.
+std::string missing_companion(const std::vector<OutputFile>& outputs) {
+  for (const OutputFile& o : outputs) {
+    if (!o.format->needs) continue;
+    bool found = false;
+    for (const OutputFile& other : outputs)
+      found |= std::string_view(other.format->name) == o.format->needs;
+    const OutputFormat* needed = find_output_format(o.format->needs);
+    if (!found && needed && needed->flag)
+      return std::string("--") + o.format->flag + " needs --" + needed->flag;
+  }
+  return "";
+}
+
 }  // namespace
 
 int run_augment(int argc, char** argv) {
@@ -134,6 +150,8 @@ int run_augment(int argc, char** argv) {
       if (!args.get(required)) return usage_error(std::string("needs --") + required);
     if (clip_outputs(args).empty())
       return usage_error("needs at least one output: " + output_flags());
+    if (std::string missing = missing_companion(clip_outputs(args)); !missing.empty())
+      return usage_error(missing);
   }
 
   GazeParams p;

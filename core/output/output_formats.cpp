@@ -2,6 +2,7 @@
 
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
+#include "core/output/asf_writer.h"
 #include "core/output/output_files.h"
 
 namespace glance {
@@ -9,6 +10,8 @@ namespace glance {
 namespace {
 
 FileContent write_amc(const OutputContext& c) {
+  // Beside an ASF with eye bones, the AMC is that skeleton's: its frames move the eyes too.
+  if (c.writes("asf")) return write_amc_with_eyes(c);
   return amc_file_content(c.motion(), c.who().skeleton);
 }
 
@@ -26,6 +29,10 @@ const OutputFormat kFormats[] = {
      "Acclaim motion\t*.amc", S::character, true, write_amc},
     {"eyes", "out-eyes", "-eyes.csv", "the eye file: gaze per frame (CSV)", "Export Eye File...",
      "Eye CSV\t*.csv", S::character, true, write_eyes},
+    {"asf", "out-asf", ".asf",
+     "the skeleton with eye bones (ASF); needs --out-amc, whose AMC then moves them",
+     "Export Skeleton with Eye Bones (ASF)...", "Acclaim skeleton\t*.asf", S::character, false,
+     write_asf_with_eyes, "amc"},
 };
 
 }  // namespace

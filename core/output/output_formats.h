@@ -55,6 +55,10 @@ struct OutputFormat {
   bool in_folder;
   // The file's content. May point into the context's motions, which must outlive it.
   FileContent (*write)(const OutputContext& context);
+  // The row (by name) this one is written with, or nullptr: its file only makes sense beside
+  // that one's (the ASF with eye bones needs the AMC that moves them). glance-cli refuses the
+  // flag without the other's; the viewer writes both, the other beside the chosen file.
+  const char* needs = nullptr;
 };
 
 // Every output format, in --help and menu order.

@@ -25,7 +25,14 @@ void Exports::alert(const std::string& message) const {
 bool Exports::export_format(const OutputFormat& format, const std::string& path) {
   if (path.empty()) return false;
   if (document_.scene().is_multi()) return export_scene(folder_of(path));
-  return write({OutputFile{path, &format, 0}}, "");
+  std::vector<OutputFile> outputs{OutputFile{path, &format, 0}};
+  // A file that needs another's (the ASF with eye bones, its AMC) gets it beside it: the
+  // chosen name's stem with the other's suffix, through the same guard.
+  if (format.needs)
+    if (const OutputFormat* other = find_output_format(format.needs))
+      outputs.push_back(
+          {std::filesystem::path(path).replace_extension("").string() + other->suffix, other, 0});
+  return write(outputs, "");
 }
 
 bool Exports::export_scene(const std::string& dir) {

@@ -18,8 +18,10 @@ class Exports {
   // Both must outlive the exports.
   Exports(Document& document, Dialogs& dialogs) : document_(document), dialogs_(dialogs) {}
 
-  // Writes `format`'s output for the loaded clip to `path`. With a .scene, writes every
-  // character's files of every format into the folder of `path` instead (export_scene()).
+  // Writes `format`'s output for the loaded clip to `path`, and the output of the row it
+  // needs (OutputFormat::needs) beside it: `path`'s stem with that row's suffix (the ASF with
+  // eye bones and its AMC). With a .scene, writes every character's files of every format
+  // into the folder of `path` instead (export_scene(); the ASF is not among them).
   // Refuses an input, asks before replacing, writes atomically; false on any failure or
   // refusal (the dialog says why). A success marks the document saved.
   bool export_format(const OutputFormat& format, const std::string& path);

@@ -64,7 +64,11 @@ TEST(OutputFiles, ASceneWritesCharacterAndSuffixInTheFolder) {
   auto scene = load_scene(SceneFiles{"", "", "", kDemo + "rolling-spheres.scene"});
   ASSERT_TRUE(scene) << scene.error().str();
   const auto files = scene_output_files(*scene, "out");
-  ASSERT_EQ(files.size(), scene->characters.size() * output_formats().size());
+  std::size_t in_folder = 0;
+  for (const OutputFormat& f : output_formats()) in_folder += f.in_folder;
+  ASSERT_LT(in_folder, output_formats().size());  // the ASF with eye bones stays out
+  ASSERT_EQ(files.size(), scene->characters.size() * in_folder);
+  for (const OutputFile& f : files) EXPECT_TRUE(f.format->in_folder) << f.path;
   EXPECT_EQ(files[0].path, "out/ana.amc");
   EXPECT_EQ(files[0].character, 0);
   EXPECT_EQ(files[1].path, "out/ana-eyes.csv");
