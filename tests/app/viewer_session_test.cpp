@@ -200,6 +200,34 @@ TEST_F(Model, ExportNeverOverwritesAnInputAndAsksBeforeReplacing) {
   EXPECT_EQ(test::run("test $(ls -A '" + dir + "' | wc -l) -eq 1"), 0);
 }
 
+TEST_F(Model, SkeletonWithEyeBonesWritesTheAsfAndItsAmcLikeTheCli) {
+  const std::string dir = test::temp_dir("asf-eyes");
+  const OutputFormat& asf = *find_output_format("asf");
+  ASSERT_TRUE(model.exports().export_format(asf, dir + "/viewer.asf"));
+  const std::string cmd = std::string(GLANCE_CLI) + " augment --asf '" + demo_asf() + "' --amc '" +
+                          demo_amc() + "' --env '" + demo_env() + "' --out-asf '" + dir +
+                          "/cli.asf' --out-amc '" + dir + "/cli.amc'";
+  ASSERT_EQ(test::run(cmd), 0) << cmd;
+  const std::string cli_asf = test::slurp(dir + "/cli.asf");
+  EXPECT_NE(cli_asf.find("name lefteye"), std::string::npos);
+  EXPECT_TRUE(cli_asf == test::slurp(dir + "/viewer.asf"));
+  const std::string cli_amc = test::slurp(dir + "/cli.amc");
+  EXPECT_NE(cli_amc.find("\nrighteye "), std::string::npos);
+  EXPECT_TRUE(cli_amc == test::slurp(dir + "/viewer.amc"));
+
+  // The AMC beside it passes the same guard: an input is refused, an existing file asked for.
+  rec.alerts.clear();
+  EXPECT_FALSE(model.exports().export_format(asf, demo_asf()));
+  EXPECT_EQ(rec.alerts.size(), 1u);
+  const std::string other = test::temp_dir("asf-eyes-replace");
+  std::ofstream(other + "/mine.amc") << "keep me";
+  rec.answer = false;
+  EXPECT_FALSE(model.exports().export_format(asf, other + "/mine.asf"));
+  EXPECT_EQ(rec.questions.size(), 1u);
+  EXPECT_EQ(test::slurp(other + "/mine.amc"), "keep me");
+  EXPECT_FALSE(std::ifstream(other + "/mine.asf").good());
+}
+
 TEST_F(Model, StatusShowsFrameTimeAndGaze) {
   model.playback().set_frame(119);
   model.view();

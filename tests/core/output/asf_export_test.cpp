@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -111,6 +111,9 @@ struct Case {
   const char* environment;
   GazeModel model;
 };
+
+// gtest names a case by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class AsfExport : public ::testing::TestWithParam<Case> {};
 
