@@ -26,7 +26,14 @@ bool Exports::export_format(const OutputFormat& format, const std::string& path)
   if (path.empty()) return false;
   if (document_.scene().is_multi()) return export_scene(folder_of(path));
   const int character = format.scope == OutputScope::scene ? -1 : 0;
-  return write({OutputFile{path, &format, character}}, "");
+  std::vector<OutputFile> outputs{OutputFile{path, &format, character}};
+  // A file that needs another's (the ASF with eye bones, its AMC) gets it beside it: the
+  // chosen name's stem with the other's suffix, through the same guard.
+  if (format.needs)
+    if (const OutputFormat* other = find_output_format(format.needs))
+      outputs.push_back(
+          {std::filesystem::path(path).replace_extension("").string() + other->suffix, other, 0});
+  return write(outputs, "");
 }
 
 bool Exports::export_scene(const std::string& dir) {
