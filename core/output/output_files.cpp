@@ -10,9 +10,13 @@ std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string
   std::vector<OutputFile> files;
   for (std::size_t c = 0; c < scene.characters.size(); ++c)
     for (const OutputFormat& f : output_formats())
-      files.push_back(
-          {(std::filesystem::path(dir) / (scene.characters[c].name + f.suffix)).string(), &f,
-           static_cast<int>(c)});
+      if (f.in_folder && f.scope == OutputScope::character)
+        files.push_back(
+            {(std::filesystem::path(dir) / (scene.characters[c].name + f.suffix)).string(), &f,
+             static_cast<int>(c)});
+  for (const OutputFormat& f : output_formats())
+    if (f.in_folder && f.scope == OutputScope::scene)
+      files.push_back({(std::filesystem::path(dir) / f.suffix).string(), &f, -1});
   return files;
 }
 

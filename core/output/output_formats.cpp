@@ -2,6 +2,7 @@
 
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
+#include "core/output/gltf_writer.h"
 #include "core/output/output_files.h"
 
 namespace glance {
@@ -26,6 +27,11 @@ const OutputFormat kFormats[] = {
      "Acclaim motion\t*.amc", S::character, true, write_amc},
     {"eyes", "out-eyes", "-eyes.csv", "the eye file: gaze per frame (CSV)", "Export Eye File...",
      "Eye CSV\t*.csv", S::character, true, write_eyes},
+    {"gltf", "out-gltf", ".glb", "the character as an animated, skinned figure (glTF binary)",
+     "Export glTF (GLB)...", "glTF binary\t*.glb", S::character, true, gltf_character_content},
+    {"scene-gltf", nullptr, "scene.glb",
+     "every character and the environment's objects (glTF binary)", "Export Scene glTF (GLB)...",
+     "glTF binary\t*.glb", S::scene, true, gltf_scene_content},
 };
 
 }  // namespace

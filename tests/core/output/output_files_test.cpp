@@ -47,8 +47,14 @@ TEST(OutputFormats, RowsAreDistinctAndFindable) {
   std::set<std::string> names, flags, suffixes;
   for (const OutputFormat& f : output_formats()) {
     EXPECT_TRUE(names.insert(f.name).second) << f.name;
-    EXPECT_TRUE(flags.insert(f.flag).second) << f.flag;
     EXPECT_TRUE(suffixes.insert(f.suffix).second) << f.suffix;
+    // Only a whole-scene file may lack a flag (it is written into output folders alone).
+    if (!f.flag) {
+      EXPECT_EQ(f.scope, OutputScope::scene) << f.name;
+      EXPECT_TRUE(f.in_folder) << f.name;
+      continue;
+    }
+    EXPECT_TRUE(flags.insert(f.flag).second) << f.flag;
     EXPECT_EQ(std::string(f.flag).rfind("out-", 0), 0u) << f.flag;
     EXPECT_NE(f.write, nullptr);
     EXPECT_EQ(find_output_format(f.name), &f);
@@ -64,13 +70,21 @@ TEST(OutputFiles, ASceneWritesCharacterAndSuffixInTheFolder) {
   auto scene = load_scene(SceneFiles{"", "", "", kDemo + "rolling-spheres.scene"});
   ASSERT_TRUE(scene) << scene.error().str();
   const auto files = scene_output_files(*scene, "out");
-  ASSERT_EQ(files.size(), scene->characters.size() * output_formats().size());
+  std::size_t per_character = 0, whole_scene = 0;
+  for (const OutputFormat& f : output_formats())
+    if (f.in_folder) ++(f.scope == OutputScope::character ? per_character : whole_scene);
+  ASSERT_EQ(files.size(), scene->characters.size() * per_character + whole_scene);
   EXPECT_EQ(files[0].path, "out/ana.amc");
   EXPECT_EQ(files[0].character, 0);
   EXPECT_EQ(files[1].path, "out/ana-eyes.csv");
   EXPECT_EQ(files[1].format, find_output_format("eyes"));
-  EXPECT_EQ(files.back().path, "out/eli-eyes.csv");
-  EXPECT_EQ(files.back().character, 4);
+  const std::size_t last_character = scene->characters.size() * per_character - 1;
+  EXPECT_EQ(files[last_character].character, 4);
+  EXPECT_EQ(files[last_character].path.rfind("out/eli", 0), 0u);
+  // Whole-scene files come last, named by their suffix alone.
+  EXPECT_EQ(files.back().path, "out/scene.glb");
+  EXPECT_EQ(files.back().format, find_output_format("scene-gltf"));
+  EXPECT_EQ(files.back().character, -1);
 }
 
 TEST(OutputGuard, RefusesInputsAndTwiceTheSameFileAndAsksBeforeReplacing) {
