@@ -25,6 +25,7 @@ add_test(NAME pinned_outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned/pinned_outputs.sh $<TARGET_FILE:glance-cli>
                  ${PROJECT_SOURCE_DIR} ${GLANCE_SHARED_DIR})
 set_tests_properties(pinned_outputs PROPERTIES TIMEOUT 300)
+include(export/gltf.cmake)
 if(GLANCE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -227,7 +227,9 @@ struct Materials {
   int body, sclera, iris, object;
 };
 
-Materials add_materials(GlbBuilder& b) {
+// The figure's materials, and the objects' when `objects` (a material no mesh uses is flagged by
+// validators).
+Materials add_materials(GlbBuilder& b, bool objects) {
   const auto add = [&](const char* name, double r, double g, double bl, double rough) {
     std::string s = "{\"name\":\"";
     s += name;
@@ -242,7 +244,8 @@ Materials add_materials(GlbBuilder& b) {
     return b.add_material(s);
   };
   return {add("body", 0.75, 0.6, 0.5, 0.8), add("sclera", 0.95, 0.95, 0.92, 0.3),
-          add("iris", 0.12, 0.3, 0.45, 0.3), add("object", 0.85, 0.35, 0.15, 0.6)};
+          add("iris", 0.12, 0.3, 0.45, 0.3),
+          objects ? add("object", 0.85, 0.35, 0.15, 0.6) : -1};
 }
 
 // Frame times f / fps.
@@ -509,14 +512,15 @@ std::size_t bin_estimate(const OutputContext& ctx, bool all) {
 
 FileContent gltf_character_content(const OutputContext& context) {
   GlbBuilder b(bin_estimate(context, false));
-  const Materials mat = add_materials(b);
+  const Materials mat = add_materials(b, false);
   add_character(b, context, context.character, false, mat);
   return FileContent::of_text(b.finish(context.who().name));
 }
 
 FileContent gltf_scene_content(const OutputContext& context) {
   GlbBuilder b(bin_estimate(context, true));
-  const Materials mat = add_materials(b);
+  const Materials mat = add_materials(
+      b, context.scene.objects.object_count > 0 && context.scene.objects.frame_count > 0);
   for (std::size_t c = 0; c < context.scene.characters.size(); ++c)
     add_character(b, context, static_cast<int>(c), true, mat);
   add_objects(b, context, mat);
