@@ -74,9 +74,9 @@ int GlbBuilder::add(std::string& array, int& count, std::string_view json) {
   return count++;
 }
 
-int GlbBuilder::add_view(const void* data, std::size_t bytes, int target) {
+int GlbBuilder::reserve_view(std::size_t bytes, int target) {
   const std::size_t offset = bin_.size();
-  bin_.append(static_cast<const char*>(data), bytes);
+  bin_.resize(offset + bytes, '\0');
   pad(bin_, '\0');
   std::string v = "{\"buffer\":0,\"byteOffset\":";
   append_int(v, static_cast<long long>(offset));
@@ -88,7 +88,14 @@ int GlbBuilder::add_view(const void* data, std::size_t bytes, int target) {
   }
   v += '}';
   add(views_, view_count_, v);
+  view_offset_.push_back(offset);
   return view_count_ - 1;
+}
+
+int GlbBuilder::add_view(const void* data, std::size_t bytes, int target) {
+  const int view = reserve_view(bytes, target);
+  if (bytes > 0) std::memcpy(view_data(view), data, bytes);
+  return view;
 }
 
 int GlbBuilder::add_accessor(int view, int component_type, int count, const char* type,
@@ -160,7 +167,7 @@ void GlbBuilder::add_channel(int node, const char* path, int input, int output,
   add(channels_, channel, c);
 }
 
-std::string GlbBuilder::finish(std::string_view animation_name) const {
+FileContent GlbBuilder::finish(std::string_view animation_name) {
   // Fixed key order (asset, scene, scenes, nodes, ...), so the file is easy to read back.
   std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"Glance\"}";
   json += ",\"scene\":0,\"scenes\":[{\"nodes\":[";
@@ -189,21 +196,27 @@ std::string GlbBuilder::finish(std::string_view animation_name) const {
   json += '}';
   pad(json, ' ');
 
-  std::string glb;
-  glb.reserve(12 + 8 + json.size() + 8 + bin_.size());
-  const std::size_t total = 12 + 8 + json.size() + (bin_.empty() ? 0 : 8 + bin_.size());
+  // The buffer stays where it is; header, JSON chunk and the BIN chunk's header follow it.
+  const std::size_t bin_size = bin_.size();
+  const std::size_t total = 12 + 8 + json.size() + (bin_.empty() ? 0 : 8 + bin_size);
+  FileContent content;
+  content.storage = std::make_unique<std::string>(std::move(bin_));
+  std::string& glb = *content.storage;
+  glb.reserve(bin_size + 12 + 8 + json.size() + 8);
   append_u32(glb, 0x46546C67u);  // "glTF"
   append_u32(glb, 2u);
   append_u32(glb, static_cast<std::uint32_t>(total));
   append_u32(glb, static_cast<std::uint32_t>(json.size()));
   append_u32(glb, 0x4E4F534Au);  // "JSON"
   glb += json;
-  if (!bin_.empty()) {
-    append_u32(glb, static_cast<std::uint32_t>(bin_.size()));
+  if (bin_size > 0) {
+    append_u32(glb, static_cast<std::uint32_t>(bin_size));
     append_u32(glb, 0x004E4942u);  // "BIN\0"
-    glb += bin_;
   }
-  return glb;
+  const std::string_view all(glb);
+  content.pieces = {all.substr(bin_size), all.substr(0, bin_size)};
+  bin_.clear();
+  return content;
 }
 
 }  // namespace glance

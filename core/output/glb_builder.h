@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/io/file_io.h"
 
 namespace glance {
 
@@ -25,6 +28,11 @@ class GlbBuilder {
 
   // Copies `bytes` bytes into the buffer (padded to 4) as a new buffer view; its index.
   int add_view(const void* data, std::size_t bytes, int target);
+  // A new zeroed buffer view of `bytes` bytes, to be filled in place through view_data(); its
+  // index.
+  int reserve_view(std::size_t bytes, int target);
+  // The bytes of view `view`; valid until the next view is added.
+  char* view_data(int view) { return bin_.data() + view_offset_[static_cast<std::size_t>(view)]; }
   // An accessor of `count` elements of `type` ("SCALAR", "VEC3", ...) with `components` values
   // of `component_type` each, over view `view`; `min`/`max` (of `components` values each) are
   // written when given. Its index.
@@ -46,15 +54,17 @@ class GlbBuilder {
 
   int node_count() const { return node_count_; }
 
-  // The whole .glb file: header, JSON chunk (generator "Glance", glTF 2.0), BIN chunk.
-  std::string finish(std::string_view animation_name) const;
+  // The whole .glb file: header, JSON chunk (generator "Glance", glTF 2.0), BIN chunk. The
+  // buffer moves into the content (header and JSON are stored after it, written first), so
+  // the binary data is never copied again.
+  FileContent finish(std::string_view animation_name);
 
  private:
   static int add(std::string& array, int& count, std::string_view json);
 
   std::string bin_;
-  std::string nodes_, meshes_, skins_, materials_, accessors_, views_, samplers_, channels_,
-      roots_;
+  std::vector<std::size_t> view_offset_;
+  std::string nodes_, meshes_, skins_, materials_, accessors_, views_, samplers_, channels_, roots_;
   int node_count_ = 0, mesh_count_ = 0, skin_count_ = 0, material_count_ = 0;
   int accessor_count_ = 0, view_count_ = 0, sampler_count_ = 0, root_count_ = 0;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/gaze/head_frame.h"
+#include "core/kinematics/fast_sincos.h"
 #include "core/kinematics/pose.h"
 #include "core/output/glb_builder.h"
 
@@ -155,8 +157,7 @@ void frame_around(const dvec3& w, dvec3& u, dvec3& v) {
   v = glm::cross(w, u);
 }
 
-void add_capsule(MeshData& m, const Rigid& place, const dvec3& a, const dvec3& b, double r,
-                 int j) {
+void add_capsule(MeshData& m, const Rigid& place, const dvec3& a, const dvec3& b, double r, int j) {
   const dvec3 w = glm::normalize(b - a);
   dvec3 u, v;
   frame_around(w, u, v);
@@ -186,11 +187,10 @@ std::string primitive_json(GlbBuilder& b, const MeshData& m, int material) {
   if (m.index.empty()) return {};
   const int n = m.vertex_count();
   std::string s = "{\"attributes\":{\"POSITION\":";
-  s += std::to_string(
-      b.add_floats(m.position.data(), n, "VEC3", 3, GlbBuilder::kArrayBuffer, true));
+  s +=
+      std::to_string(b.add_floats(m.position.data(), n, "VEC3", 3, GlbBuilder::kArrayBuffer, true));
   s += ",\"NORMAL\":";
-  s += std::to_string(
-      b.add_floats(m.normal.data(), n, "VEC3", 3, GlbBuilder::kArrayBuffer, false));
+  s += std::to_string(b.add_floats(m.normal.data(), n, "VEC3", 3, GlbBuilder::kArrayBuffer, false));
   if (!m.joint.empty()) {
     const int jv = b.add_view(m.joint.data(), m.joint.size() * 2, GlbBuilder::kArrayBuffer);
     s += ",\"JOINTS_0\":";
@@ -199,11 +199,10 @@ std::string primitive_json(GlbBuilder& b, const MeshData& m, int material) {
     s += std::to_string(
         b.add_floats(m.weight.data(), n, "VEC4", 4, GlbBuilder::kArrayBuffer, false));
   }
-  const int iv =
-      b.add_view(m.index.data(), m.index.size() * 4, GlbBuilder::kElementArrayBuffer);
+  const int iv = b.add_view(m.index.data(), m.index.size() * 4, GlbBuilder::kElementArrayBuffer);
   s += "},\"indices\":";
-  s += std::to_string(b.add_accessor(iv, GlbBuilder::kUnsignedInt,
-                                     static_cast<int>(m.index.size()), "SCALAR", 1));
+  s += std::to_string(
+      b.add_accessor(iv, GlbBuilder::kUnsignedInt, static_cast<int>(m.index.size()), "SCALAR", 1));
   s += ",\"material\":" + std::to_string(material) + "}";
   return s;
 }
@@ -244,8 +243,7 @@ Materials add_materials(GlbBuilder& b, bool objects) {
     return b.add_material(s);
   };
   return {add("body", 0.75, 0.6, 0.5, 0.8), add("sclera", 0.95, 0.95, 0.92, 0.3),
-          add("iris", 0.12, 0.3, 0.45, 0.3),
-          objects ? add("object", 0.85, 0.35, 0.15, 0.6) : -1};
+          add("iris", 0.12, 0.3, 0.45, 0.3), objects ? add("object", 0.85, 0.35, 0.15, 0.6) : -1};
 }
 
 // Frame times f / fps.
@@ -261,15 +259,29 @@ void store(std::vector<float>& out, std::size_t at, const dvec3& v) {
   out[at + 2] = float(v.z);
 }
 
-// Keeps consecutive keys in one hemisphere, so LINEAR blends take the short way.
-void store(std::vector<float>& out, std::size_t at, dquat q, bool first) {
-  if (!first && q.x * out[at - 4] + q.y * out[at - 3] + q.z * out[at - 2] + q.w * out[at - 1] < 0)
-    q = -q;
-  out[at] = float(q.x);
-  out[at + 1] = float(q.y);
-  out[at + 2] = float(q.z);
-  out[at + 3] = float(q.w);
-}
+// Per-frame keys written straight into a buffer view (float after float, little-endian).
+struct Keys {
+  char* at = nullptr;
+  void put(std::size_t i, double v) const {
+    const auto f = static_cast<float>(v);
+    std::memcpy(at + 4 * i, &f, 4);
+  }
+  void put(std::size_t key, const dvec3& v) const {
+    put(key * 3, v.x);
+    put(key * 3 + 1, v.y);
+    put(key * 3 + 2, v.z);
+  }
+  void put(std::size_t key, const dquat& q) const {
+    put(key * 4, q.x);
+    put(key * 4 + 1, q.y);
+    put(key * 4 + 2, q.z);
+    put(key * 4 + 3, q.w);
+  }
+};
+
+// `q`, or -q when that is nearer `previous`: consecutive keys in one hemisphere, so LINEAR
+// blends take the short way.
+dquat near(const dquat& q, const dquat& previous) { return glm::dot(q, previous) < 0.0 ? -q : q; }
 
 // Character c's joints, figure, skin and animation channels; its top node (the placement node
 // when `placed`, else the root joint) and its mesh node are made scene roots.
@@ -285,8 +297,7 @@ void add_character(GlbBuilder& b, const OutputContext& ctx, int c, bool placed,
   const bool eyes = static_cast<bool>(head_frame);
   const int head = eyes ? head_frame->bone : -1;
   const int joints = n + (eyes ? 2 : 0);
-  const Rigid place =
-      placed ? Rigid{who.placement.rotation, who.placement.offset * m} : Rigid{};
+  const Rigid place = placed ? Rigid{who.placement.rotation, who.placement.offset * m} : Rigid{};
 
   // The rest pose (every channel zero, the root at its ASF position) is the bind pose.
   Pose rest;
@@ -369,8 +380,8 @@ void add_character(GlbBuilder& b, const OutputContext& ctx, int c, bool placed,
     std::string skin = "{\"name\":";
     append_json_string(skin, who.name);
     skin += ",\"inverseBindMatrices\":";
-    skin += std::to_string(
-        b.add_floats(ibm.data(), joints, "MAT4", 16, GlbBuilder::kNoTarget, false));
+    skin +=
+        std::to_string(b.add_floats(ibm.data(), joints, "MAT4", 16, GlbBuilder::kNoTarget, false));
     skin += ",\"skeleton\":" + std::to_string(base);
     append_int_list(skin, "joints", joint_nodes);
     skin += '}';
@@ -386,7 +397,6 @@ void add_character(GlbBuilder& b, const OutputContext& ctx, int c, bool placed,
   const int frames = motion.frame_count();
   if (frames == 0) return;
   const auto count = static_cast<std::size_t>(frames);
-  std::vector<float> rotation(static_cast<std::size_t>(joints) * count * 4);
   std::vector<int> moving;
   for (int i = 0; i < n; ++i) {
     const int parent = s.parent(i);
@@ -394,55 +404,113 @@ void add_character(GlbBuilder& b, const OutputContext& ctx, int c, bool placed,
       moving.push_back(i);
   }
   const int eye_count = eyes ? 2 : 0;
-  std::vector<float> translation((moving.size() + eye_count) * count * 3);
+  // Views first (the buffer grows only here), then every key written in place.
+  const int input = add_times(b, frames, ctx.scene.fps);
+  std::vector<int> rotation_view(static_cast<std::size_t>(joints));
+  std::vector<int> translation_view(moving.size() + static_cast<std::size_t>(eye_count));
+  for (int j = 0; j < joints; ++j) {
+    const int view = b.reserve_view(count * 16, GlbBuilder::kNoTarget);
+    rotation_view[static_cast<std::size_t>(j)] = view;
+    b.add_channel(base + j, "rotation", input,
+                  b.add_accessor(view, GlbBuilder::kFloat, frames, "VEC4", 4), "LINEAR");
+  }
+  for (std::size_t k = 0; k < translation_view.size(); ++k) {
+    const int view = b.reserve_view(count * 12, GlbBuilder::kNoTarget);
+    translation_view[k] = view;
+    const int node =
+        base + (k < moving.size() ? moving[k] : n + static_cast<int>(k - moving.size()));
+    b.add_channel(node, "translation", input,
+                  b.add_accessor(view, GlbBuilder::kFloat, frames, "VEC3", 3), "LINEAR");
+  }
+  std::vector<Keys> rotation(rotation_view.size()), translation(translation_view.size());
+  for (std::size_t j = 0; j < rotation.size(); ++j) rotation[j].at = b.view_data(rotation_view[j]);
+  for (std::size_t k = 0; k < translation.size(); ++k)
+    translation[k].at = b.view_data(translation_view[k]);
+  std::vector<dquat> previous(static_cast<std::size_t>(joints));
+
+  // A joint's local rotation is C * M * C^-1 of its own channels alone (R_parent^T * R), so
+  // no forward kinematics is needed for it: M from half-angle sines and cosines of every
+  // channel in one pass, as quaternions. Poses are computed only for the translations of bones
+  // below the root that move (rare); otherwise the head (for the eyes) follows from the local
+  // rotations down its chain.
+  std::vector<dquat> axis(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) axis[static_cast<std::size_t>(i)] = to_quat(s.axis(i));
+  const bool full_pose = moving.size() > 1;
+  std::vector<double> half_sin(static_cast<std::size_t>(s.channel_count()));
+  std::vector<double> half_cos(half_sin.size());
   Pose pose;
   pose.resize(n);
   for (int f = 0; f < frames; ++f) {
     const auto fi = static_cast<std::size_t>(f);
-    compute_pose(s, motion.frame(f), motion.angle_scale(), pose);
-    for (int i = 0; i < n; ++i)
-      store(rotation, (static_cast<std::size_t>(i) * count + fi) * 4,
-            to_quat(local_of(pose, i).r), f == 0);
-    for (std::size_t k = 0; k < moving.size(); ++k)
-      store(translation, (k * count + fi) * 3, local_of(pose, moving[k]).t);
-    if (!eyes || f >= track.frame_count) continue;
-    const dmat3 head_t = glm::transpose(pose.rotation[head]);
-    for (int e = 0; e < 2; ++e) {
-      const dvec3 centre = who.placement.to_local(track.eye_centre[e][fi]);
-      const dvec3 dir = who.placement.dir_to_local(track.eye_dir[e][fi]);
-      store(translation, ((moving.size() + e) * count + fi) * 3,
-            head_t * (centre - pose.start[head]) * m);
-      const dvec3 gaze = head_t * dir;
-      const dquat q = glm::dot(gaze, gaze) > 0.0
-                          ? minimal_rotation(head_frame->forward, glm::normalize(gaze)) * eye_rest
-                          : eye_rest;
-      store(rotation, (static_cast<std::size_t>(n + e) * count + fi) * 4, q, f == 0);
-    }
-  }
-  if (eyes)  // frames past the gaze track (none in practice) hold its last eye pose
-    for (int e = 0; e < 2; ++e)
-      for (int f = std::max(track.frame_count, 1); f < frames; ++f) {
-        const auto fi = static_cast<std::size_t>(f);
-        for (int k = 0; k < 4; ++k)
-          rotation[(static_cast<std::size_t>(n + e) * count + fi) * 4 + k] =
-              rotation[(static_cast<std::size_t>(n + e) * count + fi - 1) * 4 + k];
-        for (int k = 0; k < 3; ++k)
-          translation[((moving.size() + e) * count + fi) * 3 + k] =
-              translation[((moving.size() + e) * count + fi - 1) * 3 + k];
+    const double* channels = motion.frame(f);
+    fast_sincos_batch(channels, 0.5 * motion.angle_scale(), s.channel_count(), half_sin.data(),
+                      half_cos.data());
+    for (int i = 0; i < n; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      const BoneChannels& ch = s.channels(i);
+      dquat q = make_quat(1.0, 0.0, 0.0, 0.0);
+      if (ch.rot_count > 0) {
+        dquat mq = q;  // M = R(last dof) ... R(first dof): the first dof applies first
+        for (int r = 0; r < ch.rot_count; ++r) {
+          const auto c = static_cast<std::size_t>(ch.rot_channel[static_cast<std::size_t>(r)]);
+          dquat step;
+          step.w = half_cos[c];
+          step.x = step.y = step.z = 0.0;
+          step[ch.rot_axis[static_cast<std::size_t>(r)]] = half_sin[c];
+          mq = step * mq;
+        }
+        q = glm::normalize(axis[ii] * mq * glm::conjugate(axis[ii]));
       }
-
-  const int input = add_times(b, frames, ctx.scene.fps);
-  for (int j = 0; j < joints; ++j)
-    b.add_channel(base + j, "rotation", input,
-                  b.add_floats(rotation.data() + static_cast<std::size_t>(j) * count * 4, frames,
-                               "VEC4", 4, GlbBuilder::kNoTarget, false),
-                  "LINEAR");
-  for (std::size_t k = 0; k < moving.size() + eye_count; ++k) {
-    const int node = base + (k < moving.size() ? moving[k] : n + static_cast<int>(k - moving.size()));
-    b.add_channel(node, "translation", input,
-                  b.add_floats(translation.data() + k * count * 3, frames, "VEC3", 3,
-                               GlbBuilder::kNoTarget, false),
-                  "LINEAR");
+      previous[ii] = f == 0 ? q : near(q, previous[ii]);
+      rotation[ii].put(fi, previous[ii]);
+    }
+    dmat3 head_rotation(1.0);
+    dvec3 head_start(0.0);
+    if (full_pose) {
+      compute_pose(s, channels, motion.angle_scale(), pose);
+      for (std::size_t k = 0; k < moving.size(); ++k)
+        translation[k].put(fi, local_of(pose, moving[k]).t);
+      if (eyes) {
+        head_rotation = pose.rotation[head];
+        head_start = pose.start[head];
+      }
+    } else {
+      // Only the root moves: the head from the local rotations down its chain.
+      const BoneChannels& rc = s.channels(0);
+      dvec3 start = s.root_position();
+      for (int a = 0; a < 3; ++a)
+        if (rc.trans_channel[static_cast<std::size_t>(a)] >= 0)
+          start[a] = channels[rc.trans_channel[static_cast<std::size_t>(a)]];
+      translation[0].put(fi, start * m);
+      if (eyes) {
+        dquat w = previous[0];
+        for (std::size_t k = 1; k < head_frame->chain.size(); ++k) {
+          const int b = head_frame->chain[k];
+          start += glm::mat3_cast(w) * s.bone_vector(s.parent(b));
+          w = w * previous[static_cast<std::size_t>(b)];
+        }
+        head_rotation = glm::mat3_cast(w);
+        head_start = start;
+      }
+    }
+    if (!eyes) continue;
+    // Frames past the gaze track (none in practice) hold its last eye pose.
+    const auto g = static_cast<std::size_t>(std::clamp(f, 0, track.frame_count - 1));
+    const dmat3 head_t = glm::transpose(head_rotation);
+    for (int e = 0; e < 2; ++e) {
+      const auto ji = static_cast<std::size_t>(n + e);
+      dvec3 centre = head_frame->eye_offset[e] * m;
+      dquat q = eye_rest;
+      if (track.frame_count > 0) {
+        centre = head_t * (who.placement.to_local(track.eye_centre[e][g]) - head_start) * m;
+        const dvec3 gaze = head_t * who.placement.dir_to_local(track.eye_dir[e][g]);
+        if (glm::dot(gaze, gaze) > 0.0)
+          q = minimal_rotation(head_frame->forward, glm::normalize(gaze)) * eye_rest;
+      }
+      translation[moving.size() + static_cast<std::size_t>(e)].put(fi, centre);
+      previous[ji] = f == 0 ? q : near(q, previous[ji]);
+      rotation[ji].put(fi, previous[ji]);
+    }
   }
 }
 
@@ -514,7 +582,7 @@ FileContent gltf_character_content(const OutputContext& context) {
   GlbBuilder b(bin_estimate(context, false));
   const Materials mat = add_materials(b, false);
   add_character(b, context, context.character, false, mat);
-  return FileContent::of_text(b.finish(context.who().name));
+  return b.finish(context.who().name);
 }
 
 FileContent gltf_scene_content(const OutputContext& context) {
@@ -524,7 +592,7 @@ FileContent gltf_scene_content(const OutputContext& context) {
   for (std::size_t c = 0; c < context.scene.characters.size(); ++c)
     add_character(b, context, static_cast<int>(c), true, mat);
   add_objects(b, context, mat);
-  return FileContent::of_text(b.finish("scene"));
+  return b.finish("scene");
 }
 
 }  // namespace glance

@@ -76,8 +76,8 @@ class Parser {
 
  private:
   void skip() {
-    while (at_ < t_.size() && (t_[at_] == ' ' || t_[at_] == '\n' || t_[at_] == '\t' ||
-                               t_[at_] == '\r'))
+    while (at_ < t_.size() &&
+           (t_[at_] == ' ' || t_[at_] == '\n' || t_[at_] == '\t' || t_[at_] == '\r'))
       ++at_;
   }
   bool peek(char c) {
@@ -88,7 +88,8 @@ class Parser {
     return false;
   }
   Json fail(const char* what) {
-    if (error_.empty()) error_ = std::string("JSON: expected ") + what + " at " + std::to_string(at_);
+    if (error_.empty())
+      error_ = std::string("JSON: expected ") + what + " at " + std::to_string(at_);
     at_ = t_.size();
     return {};
   }

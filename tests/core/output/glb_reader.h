@@ -17,7 +17,7 @@ struct Json {
   Kind kind = Kind::null;
   double number = 0.0;
   std::string text;
-  std::vector<Json> items;               // array
+  std::vector<Json> items;              // array
   std::map<std::string, Json> members;  // object
 
   bool has(const std::string& key) const { return members.count(key) != 0; }

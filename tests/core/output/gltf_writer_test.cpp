@@ -91,8 +91,9 @@ void expect_follows_fk(const test::Glb& glb, const Exported& e, int c, bool plac
   const auto nodes = glb.json["nodes"];
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     const std::string& name = nodes[n]["name"].text;
-    const int bone = name == "lefteye" ? s.bone_count() : name == "righteye" ? s.bone_count() + 1
-                                                                           : s.find(name);
+    const int bone = name == "lefteye"    ? s.bone_count()
+                     : name == "righteye" ? s.bone_count() + 1
+                                          : s.find(name);
     if (bone >= 0 && node[static_cast<std::size_t>(bone)] < 0 && under_top(static_cast<int>(n)))
       node[static_cast<std::size_t>(bone)] = static_cast<int>(n);
   }
@@ -111,10 +112,10 @@ void expect_follows_fk(const test::Glb& glb, const Exported& e, int c, bool plac
     for (int eye = 0; eye < 2; ++eye) {
       const auto fi = static_cast<std::size_t>(f);
       const glm::dmat4& w = gp.world(node[static_cast<std::size_t>(s.bone_count() + eye)]);
-      const dvec3 centre = placed ? track.eye_centre[eye][fi]
-                                  : who.placement.to_local(track.eye_centre[eye][fi]);
-      const dvec3 dir = placed ? track.eye_dir[eye][fi]
-                               : who.placement.dir_to_local(track.eye_dir[eye][fi]);
+      const dvec3 centre =
+          placed ? track.eye_centre[eye][fi] : who.placement.to_local(track.eye_centre[eye][fi]);
+      const dvec3 dir =
+          placed ? track.eye_dir[eye][fi] : who.placement.dir_to_local(track.eye_dir[eye][fi]);
       worst_eye_m = std::max(worst_eye_m, glm::length(position(w) - centre * m));
       worst_deg = std::max(worst_deg, degrees_between(dvec3(w[2]), dir));
     }
@@ -174,7 +175,8 @@ TEST(GltfWriter, TheContainerIsAlignedAndNamesGlance) {
   EXPECT_EQ(chunk[chunk.find_last_not_of(' ')], '}');
   ASSERT_GT(glb.json["accessors"].size(), 40u);
   for (const test::Json& a : glb.json["accessors"].items) {
-    const test::Json& v = glb.json["bufferViews"][static_cast<std::size_t>(a["bufferView"].integer())];
+    const test::Json& v =
+        glb.json["bufferViews"][static_cast<std::size_t>(a["bufferView"].integer())];
     EXPECT_EQ(static_cast<long>(v["byteOffset"].number + a["byteOffset"].number) % 4, 0);
   }
   // One animation; every sampler LINEAR over frame times with their bounds.
@@ -189,7 +191,8 @@ TEST(GltfWriter, TheContainerIsAlignedAndNamesGlance) {
     EXPECT_EQ(s["interpolation"].text, "LINEAR");
   }
   // Every bone plus two eyes rotates; the root moves.
-  EXPECT_EQ(anim["channels"].size(), static_cast<std::size_t>(e.scene.characters[0].skeleton.bone_count() + 2 + 1 + 2));
+  EXPECT_EQ(anim["channels"].size(),
+            static_cast<std::size_t>(e.scene.characters[0].skeleton.bone_count() + 2 + 1 + 2));
 }
 
 TEST(GltfWriter, JointsAreTheAsfBonesAndTheEyesHangFromTheHead) {
@@ -224,7 +227,8 @@ TEST(GltfWriter, JointsAreTheAsfBonesAndTheEyesHangFromTheHead) {
   // Eyeballs of 24 mm: the sclera's vertices lie 12 mm from their eye's rest centre.
   const test::Json& prims = glb.json["meshes"][0]["primitives"];
   ASSERT_EQ(prims.size(), 3u);
-  const std::vector<float> ball = test::accessor_floats(glb, prims[1]["attributes"]["POSITION"].integer());
+  const std::vector<float> ball =
+      test::accessor_floats(glb, prims[1]["attributes"]["POSITION"].integer());
   const dvec3 left = position(rest.world(gp.find("lefteye")));
   const dvec3 right = position(rest.world(gp.find("righteye")));
   ASSERT_FALSE(ball.empty());
