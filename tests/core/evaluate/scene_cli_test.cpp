@@ -15,6 +15,7 @@
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
 #include "core/io/file_io.h"
+#include "core/output/output_files.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/evaluate/augment_test_support.h"
 #include "tests/core/evaluate/scene_test_support.h"
@@ -37,7 +38,12 @@ TEST_F(SceneCli, WritesOneAmcAndOneEyeFilePerCharacter) {
   ASSERT_TRUE(want);
   int files = 0;
   for (const auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
-  EXPECT_EQ(files, 10);  // nothing else, no temporary left behind
+  // Every file of the output list (5 characters' AMC, eye file, glTF; scene.glb), nothing
+  // else, no temporary left behind.
+  const auto listed = scene_output_files(*scene, out);
+  EXPECT_EQ(files, static_cast<int>(listed.size()));
+  EXPECT_GE(files, 16);
+  for (const OutputFile& f : listed) EXPECT_TRUE(fs::is_regular_file(f.path)) << f.path;
   for (size_t c = 0; c < scene->characters.size(); ++c) {
     const SceneCharacter& sc = scene->characters[c];
     auto amc = read_file(out + "/" + sc.name + ".amc");
