@@ -4,6 +4,7 @@
 // along the eye file's gaze.
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "core/output/gltf_writer.h"
 #include "core/output/output_files.h"
 #include "core/scene/scene_loader.h"
+#include "tests/core/gaze/gaze_test_support.h"
 #include "tests/core/output/glb_reader.h"
 #include "tests/core/support/shared_data.h"
 
@@ -41,9 +43,9 @@ struct Exported {
   }
 };
 
-Exported gaze(const SceneFiles& files) {
+Exported gaze(const SceneFiles& files, GazeModel model = GazeModel::natural) {
   SceneLoadOptions options;
-  options.params.model = GazeModel::natural;
+  options.params.model = model;
   Exported e;
   auto scene = load_scene(files, options);
   EXPECT_TRUE(scene) << scene.error().str();
@@ -265,6 +267,37 @@ TEST(GltfWriter, AnObjectVanishesOnFramesWhereItDoesNotExist) {
   const test::Glb glb = read(e.bytes(gltf_scene_content, -1));
   EXPECT_EQ(expect_objects_follow_the_environment(glb, e), 517 - 151);
   expect_follows_fk(glb, e, 0, true, 3);
+}
+
+TEST(GltfWriter, ABoneThatMovesAndStretchesIsAnimatedToo) {
+  // A hand-built figure whose spine slides (tx) and stretches (l): its translation and its
+  // children's are keyed, and every joint still lands on forward kinematics.
+  std::string asf = test::test_asf();
+  const std::string spine_dofs =
+      "name spine\n    direction 0 1 0\n    length 2\n"
+      "    axis 0 0 0 XYZ\n    dof rx ry rz";
+  ASSERT_NE(asf.find(spine_dofs), std::string::npos);
+  asf.replace(asf.find(spine_dofs), spine_dofs.size(), spine_dofs + " tx l");
+  const Skeleton s = test::make_skeleton(asf);
+  std::vector<std::vector<double>> frames;
+  for (int f = 0; f < 6; ++f) {
+    std::vector<double> v(static_cast<std::size_t>(s.channel_count()));
+    for (int c = 0; c < s.channel_count(); ++c)
+      v[static_cast<std::size_t>(c)] = 8.0 * std::sin(0.7 * f + c);
+    frames.push_back(v);
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "glance_gltf_moving";
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(write_file_atomic((dir / "t.asf").string(), asf));
+  ASSERT_TRUE(write_file_atomic((dir / "t.amc").string(), test::amc_text(s, frames)));
+  const Exported e =
+      gaze(SceneFiles{(dir / "t.asf").string(), (dir / "t.amc").string(), ""}, GazeModel::thesis);
+  ASSERT_EQ(e.results.size(), 1u);
+  const test::Glb glb = read(e.bytes(gltf_character_content, 0));
+  // Rotations of 6 bones and 2 eyes; translations of the root, the spine, its 3 children, eyes.
+  EXPECT_EQ(glb.json["animations"][0]["channels"].size(), 8u + 5u + 2u);
+  expect_follows_fk(glb, e, 0, false, 1);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
