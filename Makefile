@@ -40,7 +40,7 @@ build: deps
 demo: build
 	./tests/with_display.sh --demo $(BUILD)/bin/glance
 
-test: build test-deps
+test: test-deps build
 	./tests/with_display.sh ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 bench: build

@@ -4,6 +4,7 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/output/bvh_writer.h"
 #include "core/output/asf_writer.h"
+#include "core/output/gltf_writer.h"
 #include "core/output/output_files.h"
 
 namespace glance {
@@ -32,6 +33,11 @@ const OutputFormat kFormats[] = {
      "Eye CSV\t*.csv", S::character, true, write_eyes},
     {"bvh", "out-bvh", ".bvh", "the skeleton, its gazed motion and the eyes (Biovision BVH)",
      "Export BVH...", "Biovision BVH\t*.bvh", S::character, true, write_bvh},
+    {"gltf", "out-gltf", ".glb", "the character as an animated, skinned figure (glTF binary)",
+     "Export glTF (GLB)...", "glTF binary\t*.glb", S::character, true, gltf_character_content},
+    {"scene-gltf", nullptr, "scene.glb",
+     "every character and the environment's objects (glTF binary)", "Export Scene glTF (GLB)...",
+     "glTF binary\t*.glb", S::scene, true, gltf_scene_content},
     {"asf", "out-asf", ".asf",
      "the skeleton with eye bones (ASF); needs --out-amc, whose AMC then moves them",
      "Export Skeleton with Eye Bones (ASF)...", "Acclaim skeleton\t*.asf", S::character, false,

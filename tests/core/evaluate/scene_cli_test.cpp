@@ -38,12 +38,12 @@ TEST_F(SceneCli, WritesOneAmcAndOneEyeFilePerCharacter) {
   ASSERT_TRUE(want);
   int files = 0;
   for (const auto& e : fs::directory_iterator(out)) files += e.is_regular_file();
-  // Every output of the folder (an AMC, an eye file, ... per character), nothing else, no
-  // temporary left behind.
-  const auto outputs = scene_output_files(*scene, out);
-  EXPECT_GE(outputs.size(), 2 * scene->characters.size());
-  EXPECT_EQ(files, static_cast<int>(outputs.size()));
-  for (const OutputFile& o : outputs) EXPECT_TRUE(fs::is_regular_file(o.path)) << o.path;
+  // Every file of the output list (5 characters' AMC, eye file, glTF; scene.glb), nothing
+  // else, no temporary left behind.
+  const auto listed = scene_output_files(*scene, out);
+  EXPECT_EQ(files, static_cast<int>(listed.size()));
+  EXPECT_GE(files, 16);
+  for (const OutputFile& f : listed) EXPECT_TRUE(fs::is_regular_file(f.path)) << f.path;
   for (size_t c = 0; c < scene->characters.size(); ++c) {
     const SceneCharacter& sc = scene->characters[c];
     auto amc = read_file(out + "/" + sc.name + ".amc");
