@@ -1,5 +1,8 @@
 #include "heap_warmup.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include <cstdlib>
 
 #include <malloc.h>
@@ -25,14 +28,21 @@ void warm_heap(std::size_t bytes) {
 }
 
 std::size_t heap_budget(int argc, char** argv) {
-  std::size_t total = 0;
+  std::size_t total = 0, outputs = 0;
   for (int i = 2; i < argc; ++i) {
+    // An output file's old size says nothing about the run; each output costs its text.
+    if (std::strncmp(argv[i], "--out-", 6) == 0 && std::strcmp(argv[i], "--out-dir") != 0) {
+      ++outputs;
+      ++i;
+      continue;
+    }
     struct stat st {};
     if (stat(argv[i], &st) == 0 && S_ISREG(st.st_mode))
       total += static_cast<std::size_t>(st.st_size);
   }
-  // Parsed clips, tracks and the output texts come to about six times the inputs.
-  std::size_t budget = total * 6 + (2u << 20);
+  // Parsed clips and tracks come to about four times the inputs, each output text to about
+  // the inputs' size again (the classic pair: six times).
+  std::size_t budget = total * (4 + std::max<std::size_t>(outputs, 2)) + (2u << 20);
   const std::size_t cap = std::size_t{512} << 20;
   return budget < cap ? budget : cap;
 }
