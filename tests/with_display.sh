@@ -14,7 +14,8 @@ if [ -z "${DISPLAY:-}" ] && [ "$demo" = 1 ] && [ -z "${GLANCE_XVFB:-}" ]; then
   mkdir -p "$out"
   echo "No display: running the bundled demo headless into $out/ (GLANCE_XVFB=1 starts the viewer under Xvfb)."
   "$bin/glance-cli" augment --asf assets/demo/glance-demo.asf --amc assets/demo/stick-swing.amc \
-    --env assets/demo/stick-ball.environment --out-amc "$out/stick-swing-gaze.amc" --out-eyes "$out/stick-swing-eyes.csv"
+    --env assets/demo/stick-ball.environment --out-amc "$out/stick-swing-gaze.amc" --out-eyes "$out/stick-swing-eyes.csv" \
+    --out-bvh "$out/stick-swing.bvh" --out-gltf "$out/stick-swing.glb"
   "$bin/glance-cli" render --asf assets/demo/glance-demo.asf --amc assets/demo/stick-swing.amc \
     --env assets/demo/stick-ball.environment --frame 300 --out "$out/stick-swing-300.png"
   ls -l "$out"
