@@ -106,7 +106,7 @@ void indent(std::string& out, int depth) { out.append(static_cast<std::size_t>(d
 // turn about one axis: Y is then 0 and Z carries their sum.
 glm::dvec3 euler_zxy(const glm::dmat3& m) {
   // glm is column-major: m[column][row].
-  const double cx = std::hypot(m[1][0], m[1][1]);
+  const double cx = std::sqrt(m[1][0] * m[1][0] + m[1][1] * m[1][1]);  // no over/underflow here
   const double x = std::atan2(m[1][2], cx);
   if (cx < 1e-12) return {std::atan2(m[0][1], m[0][0]), x, 0.0};
   return {std::atan2(-m[1][0], m[1][1]), x, std::atan2(-m[0][2], m[2][2])};
@@ -122,8 +122,9 @@ glm::dmat3 minimal_rotation(const glm::dvec3& from, const glm::dvec3& to) {
     axis = glm::cross(from, std::abs(from.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0));
   }
   axis = glm::normalize(axis);
-  const double angle = std::atan2(s, c);
-  const double sa = std::sin(angle), ca = std::cos(angle);
+  // For unit vectors |from x to| and from . to are the angle's sine and cosine already.
+  const double norm = std::sqrt(s * s + c * c);
+  const double sa = s / norm, ca = c / norm;
   const glm::dmat3 k(0.0, axis.z, -axis.y, -axis.z, 0.0, axis.x, axis.y, -axis.x, 0.0);
   return glm::dmat3(1.0) + sa * k + (1.0 - ca) * (k * k);
 }
