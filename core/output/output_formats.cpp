@@ -2,8 +2,8 @@
 
 #include "core/io/amc_writer.h"
 #include "core/io/eye_csv_writer.h"
-#include "core/output/bvh_writer.h"
 #include "core/output/asf_writer.h"
+#include "core/output/bvh_writer.h"
 #include "core/output/gltf_writer.h"
 #include "core/output/output_files.h"
 
@@ -13,7 +13,8 @@ namespace {
 
 FileContent write_amc(const OutputContext& c) {
   // Beside an ASF with eye bones, the AMC is that skeleton's: its frames move the eyes too.
-  if (c.writes("asf")) return write_amc_with_eyes(c);
+  // (An output folder writes that pair under its own names and keeps this AMC plain.)
+  if (c.writes("asf") && !c.writes("amc-eyebones")) return write_amc_with_eyes(c);
   return amc_file_content(c.motion(), c.who().skeleton);
 }
 
@@ -38,10 +39,15 @@ const OutputFormat kFormats[] = {
     {"scene-gltf", nullptr, "scene.glb",
      "every character and the environment's objects (glTF binary)", "Export Scene glTF (GLB)...",
      "glTF binary\t*.glb", S::scene, true, gltf_scene_content},
-    {"asf", "out-asf", ".asf",
+    {"asf", "out-asf", "-eyebones.asf",
      "the skeleton with eye bones (ASF); needs --out-amc, whose AMC then moves them",
-     "Export Skeleton with Eye Bones (ASF)...", "Acclaim skeleton\t*.asf", S::character, false,
+     "Export Skeleton with Eye Bones (ASF)...", "Acclaim skeleton\t*.asf", S::character, true,
      write_asf_with_eyes, "amc"},
+    // The AMC of that skeleton under a name of its own, so that an output folder holds the
+    // pair (<character>-eyebones.asf and .amc) beside the plain <character>.amc.
+    {"amc-eyebones", nullptr, "-eyebones.amc", "the AMC of the skeleton with eye bones",
+     "Export Motion for the Eye Bones (AMC)...", "Acclaim motion\t*.amc", S::character, true,
+     write_amc_with_eyes},
 };
 
 }  // namespace

@@ -48,9 +48,9 @@ TEST(OutputFormats, RowsAreDistinctAndFindable) {
   for (const OutputFormat& f : output_formats()) {
     EXPECT_TRUE(names.insert(f.name).second) << f.name;
     EXPECT_TRUE(suffixes.insert(f.suffix).second) << f.suffix;
-    // Only a whole-scene file may lack a flag (it is written into output folders alone).
+    // A row without a flag is a file only output folders get (the whole scene's glTF, the
+    // eye-bone skeleton's AMC under its own name).
     if (!f.flag) {
-      EXPECT_EQ(f.scope, OutputScope::scene) << f.name;
       EXPECT_TRUE(f.in_folder) << f.name;
       continue;
     }
@@ -74,7 +74,7 @@ TEST(OutputFiles, ASceneWritesCharacterAndSuffixInTheFolder) {
   for (const OutputFormat& f : output_formats())
     if (f.in_folder) ++(f.scope == OutputScope::character ? per_character : whole_scene);
   ASSERT_EQ(files.size(), scene->characters.size() * per_character + whole_scene);
-  ASSERT_LT(per_character, output_formats().size());  // the ASF with eye bones stays out
+  ASSERT_EQ(per_character, output_formats().size() - 1);  // all but the whole-scene glTF
   for (const OutputFile& f : files) EXPECT_TRUE(f.format->in_folder) << f.path;
   EXPECT_EQ(files[0].path, "out/ana.amc");
   EXPECT_EQ(files[0].character, 0);
