@@ -16,6 +16,8 @@ namespace glance::cli {
 void warm_heap(std::size_t bytes) {
   if (bytes == 0) return;
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  // Threads (the export's writers) allocate from this pre-mapped heap too, not fresh arenas.
+  mallopt(M_ARENA_MAX, 1);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, static_cast<int>(bytes));
   void* first = std::malloc(64);  // makes malloc grow the heap by the pad now

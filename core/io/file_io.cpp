@@ -1,5 +1,6 @@
 #include "core/io/file_io.h"
 
+#include "core/util/parallel_for.h"
 #include "core/util/prefault.h"
 
 #include <cerrno>
@@ -121,20 +122,29 @@ void remove_temporaries(std::vector<Temporary>& temps) {
 }  // namespace
 
 Expected<void> write_files_atomic(std::span<FileWrite> files) {
+  // Every temporary is written first, each file on its own core; then all are renamed.
   std::vector<Temporary> temps(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
+  std::vector<Error> errors(files.size());
+  std::vector<char> failed(files.size(), 0);
+  parallel_for(files.size(), [&](std::size_t i) {
     if (auto opened = open_temporary(files[i].path, temps[i]); !opened) {
-      remove_temporaries(temps);
-      return opened.error();
+      errors[i] = opened.error();
+      failed[i] = 1;
+      return;
     }
     const bool written = write_pieces(temps[i].fd, files[i].content.pieces);
     const bool closed = ::close(temps[i].fd) == 0;
     temps[i].fd = -1;
     if (!written || !closed) {
-      remove_temporaries(temps);
-      return Error{files[i].path, 0, "write failed (disk full?)"};
+      errors[i] = Error{files[i].path, 0, "write failed (disk full?)"};
+      failed[i] = 1;
     }
-  }
+  });
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (failed[i]) {
+      remove_temporaries(temps);
+      return errors[i];
+    }
   for (std::size_t i = 0; i < temps.size(); ++i) {
     std::error_code ec;
     fs::rename(temps[i].path, temps[i].target, ec);

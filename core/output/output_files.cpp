@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/io/file_io.h"
+#include "core/util/parallel_for.h"
 
 namespace glance {
 
@@ -58,12 +59,13 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
 Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
                              const std::vector<const CharacterGaze*>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit) {
-  std::vector<FileWrite> files;
-  files.reserve(outputs.size());
-  for (const OutputFile& out : outputs) {
+  // The files are independent: each is made on its own core.
+  std::vector<FileWrite> files(outputs.size());
+  parallel_for(outputs.size(), [&](std::size_t i) {
+    const OutputFile& out = outputs[i];
     const OutputContext context{scene, out.character, motions, gaze, outputs, metres_per_unit};
-    files.push_back({out.path, out.format->write(context)});
-  }
+    files[i] = {out.path, out.format->write(context)};
+  });
   return write_files_atomic(files);
 }
 
