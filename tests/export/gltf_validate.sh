@@ -17,6 +17,10 @@ mocap=$shared/mocap
 "$cli" augment --asf "$mocap/135-martialArts.asf" --amc "$mocap/135_06-martialArts.amc" \
   --env "$src/tests/bench/data/five-moving-objects.environment" --model natural \
   --out-gltf "$work/135_06.glb"
+# A skeleton of another make (tabs, units as words, millimetres) and the bundled demo clip.
+"$cli" augment --asf "$mocap/nonCMU-tabs.asf" --amc "$mocap/nonCMU-tabs.amc" --out-gltf "$work/noncmu.glb"
+"$cli" augment --asf "$src/assets/demo/glance-demo.asf" --amc "$src/assets/demo/stick-swing.amc" \
+  --env "$src/assets/demo/stick-ball.environment" --out-gltf "$work/demo.glb"
 "$cli" augment --scene "$src/assets/demo/street.scene" --model natural --out-dir "$work/street"
 [ -f "$work/street/scene.glb" ] || { echo "FAIL: no scene.glb in the output folder"; exit 1; }
 "$node" "$src/tests/export/validate_gltf.js" "$modules" "$work"/*.glb "$work"/street/*.glb
