@@ -26,6 +26,7 @@
 #include "core/output/output_formats.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/support/cli_fixture.h"
+#include "tests/core/support/temp_files.h"
 
 namespace glance {
 namespace {
@@ -35,18 +36,8 @@ namespace fs = std::filesystem;
 const std::string kMocap = std::string(GLANCE_SHARED_DIR) + "/mocap/";
 const std::string kSource = std::string(GLANCE_SOURCE_DIR) + "/";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("glance_asf_export_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  auto text = read_file(p.string());
-  EXPECT_TRUE(text) << p;
-  return text ? *text : std::string();
-}
+using test::fresh_dir;
+using test::slurp;
 
 // The AMC text without the eye bones' lines.
 std::string without_eye_lines(const std::string& amc) {

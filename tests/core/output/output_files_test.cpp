@@ -15,6 +15,7 @@
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
 #include "core/scene/scene_loader.h"
+#include "tests/core/support/temp_files.h"
 
 namespace glance {
 namespace {
@@ -23,18 +24,8 @@ namespace fs = std::filesystem;
 
 const std::string kDemo = std::string(GLANCE_SOURCE_DIR) + "/assets/demo/";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("glance_output_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  auto text = read_file(p.string());
-  EXPECT_TRUE(text) << p;
-  return text ? *text : std::string();
-}
+using test::fresh_dir;
+using test::slurp;
 
 std::vector<std::string> listing(const fs::path& d) {
   std::vector<std::string> names;
