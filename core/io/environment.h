@@ -1,10 +1,11 @@
 #pragma once
-// The objects a character can look at. `Environment` is the file's content: per object, its
-// keys (frame, position, radius) in frame order. `EnvironmentTrack` is the runtime form: every
-// object sampled at every clip frame into flat frame-major arrays, so per-frame code reads one
-// contiguous row per frame.
+// The objects a character can look at. `Environment` is the file's content: per object, either
+// its keys (frame, position, radius) in frame order, or the bone that carries it. An
+// `EnvironmentTrack` is the runtime form: every object sampled at every clip frame into flat
+// frame-major arrays, so per-frame code reads one contiguous row per frame.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,13 +20,33 @@ struct EnvironmentKey {
   double radius = 0.0;    // the object's size
 };
 
+// An object carried by a bone: `attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]`.
+// It sits at the bone's end plus `offset` expressed in the bone's posed axis frame R·C.
+struct EnvironmentAttachment {
+  // As written: "<bone>" for a lone clip, "<character>/<bone>" in a .scene's environment.
+  std::string bone;
+  glm::dvec3 offset{};  // in the bone's axis frame R·C, ASF length units
+  double radius = 0.0;
+  bool ranged = false;  // exists only on AMC frames [first, last] (inclusive)
+  int first = 0;
+  int last = 0;
+};
+
 struct EnvironmentObject {
   std::string name;
-  std::vector<EnvironmentKey> keys;  // sorted by frame, one per frame at most
+  std::vector<EnvironmentKey> keys;  // keyed: sorted by frame, one per frame at most
+  // Set: the object rides on a bone and has no keys.
+  std::optional<EnvironmentAttachment> attachment;
+  int line = 0;  // the file line that first names it (0 when made in the editor)
+
+  bool attached() const { return attachment.has_value(); }
 };
 
 struct Environment {
-  std::string file;                        // where it was read from, for messages
+  std::string file;  // where it was read from, for messages
+  // The file's leading comment block, each line as written (with its '#') and '\n'-terminated;
+  // saving writes it back first.
+  std::string header;
   std::vector<EnvironmentObject> objects;  // in order of first appearance in the file
 };
 

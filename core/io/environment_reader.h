@@ -1,7 +1,14 @@
 #pragma once
-// Reads .environment files: plain text, '#' starts a comment, one line per object per frame:
+// Reads .environment files: plain text, '#' starts a comment. Two kinds of line:
 //   <frame> <name> <x> <y> <z> <size>
-// frame an AMC frame number (integer >= 0), position in world ASF units, size the radius (>= 0).
+//     a key: frame an AMC frame number (integer >= 0), position in world ASF units, size the
+//     radius (>= 0); between keys the object moves linearly.
+//   attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]
+//     an object carried by a bone: at the bone's end plus (dx, dy, dz) in its posed axis frame
+//     R·C; with first and last (AMC frame numbers) only on those frames. In a .scene's
+//     environment the bone is written <character>/<bone>. The bone is checked against the
+//     skeletons when the scene loads (core/scene/scene_environment.h), not here.
+// The leading comment block is kept in Environment::header.
 
 #include <string>
 #include <string_view>
@@ -13,7 +20,8 @@ namespace glance {
 
 // Parses environment text; `file` names it in errors. Fails with file:line on a wrong field
 // count, a non-integer or negative frame, a non-numeric or non-finite number, a negative size,
-// or an object listed twice for the same frame.
+// an object listed twice for the same frame, a name used both keyed and attached, an object
+// attached twice, or a range whose first frame is after its last.
 Expected<Environment> parse_environment(std::string_view text, const std::string& file);
 // Reads `path` and parses it; fails when the file cannot be read or does not parse.
 Expected<Environment> load_environment(const std::string& path);

@@ -75,8 +75,10 @@ struct Scene {
   bool has_motion() const;
 };
 
-// Samples `scene.environment` at the scene's frames and `scene.fps` into `scene.objects`;
-// call after the characters, the environment or the frame rate changed. Allocates.
+// Samples `scene.environment` at the scene's frames and `scene.fps` into `scene.objects`
+// (keyed objects by interpolation, attached ones by forward kinematics of the carrying bone in
+// the captured motion; both get velocities from their world path); call after the characters,
+// the environment or the frame rate changed. Allocates.
 void sample_scene_environment(Scene& scene);
 
 // Sets the frame rate of the scene and every character's parameters, and resamples.
