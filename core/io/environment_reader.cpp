@@ -14,8 +14,11 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-// Splits one line (comment already cut off) into at most 8 words; returns the word count.
-int split_words(std::string_view line, std::string_view (&words)[8]) {
+// The most words a line can have (an attach line with its range).
+constexpr int kMaxWords = 9;
+
+// Splits one line (comment already cut off) into at most kMaxWords words; returns the word count.
+int split_words(std::string_view line, std::string_view (&words)[kMaxWords]) {
   int n = 0;
   size_t i = 0;
   while (i < line.size()) {
@@ -23,7 +26,7 @@ int split_words(std::string_view line, std::string_view (&words)[8]) {
     if (i >= line.size()) break;
     size_t j = i;
     while (j < line.size() && !is_space(line[j])) ++j;
-    if (n < 8) words[n] = line.substr(i, j - i);
+    if (n < kMaxWords) words[n] = line.substr(i, j - i);
     ++n;
     i = j;
   }
@@ -36,6 +39,12 @@ double parse_number(std::string_view w, const char* what, int line) {
   if (!parse_double(w, v))  // exact and fast; rejects nan, inf and junk
     throw ParseFailure{line, std::string("expected a finite number for ") + what + ", got '" +
                                  std::string(w) + "'"};
+  return v;
+}
+
+double parse_size(std::string_view w, int line) {
+  const double v = parse_number(w, "size", line);
+  if (v < 0.0) throw ParseFailure{line, "size must be >= 0, got '" + std::string(w) + "'"};
   return v;
 }
 
@@ -57,6 +66,51 @@ struct KeyLine {
   int line = 0;
 };
 
+// `attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]`, its word count already known
+// to be 7 or 9.
+EnvironmentAttachment parse_attachment(const std::string_view (&w)[kMaxWords], int n, int line) {
+  EnvironmentAttachment a;
+  a.bone = std::string(w[2]);
+  a.offset = {parse_number(w[3], "dx", line), parse_number(w[4], "dy", line),
+              parse_number(w[5], "dz", line)};
+  a.radius = parse_size(w[6], line);
+  if (n == 9) {
+    a.ranged = true;
+    a.first = parse_frame(w[7], line);
+    a.last = parse_frame(w[8], line);
+    if (a.first > a.last)
+      throw ParseFailure{line, "first frame " + std::to_string(a.first) + " is after last frame " +
+                                   std::to_string(a.last)};
+  }
+  return a;
+}
+
+// The leading comment block: '#' lines and the blank lines between them, before any data line.
+class HeaderBlock {
+ public:
+  // Takes `line` (without its line ending) while the block lasts; false once a data line ends it.
+  bool take(std::string_view line) {
+    if (done_) return false;
+    if (line.find_first_not_of(" \t\r\v\f") == std::string_view::npos) {
+      if (!header_.empty()) blanks_.append(line).push_back('\n');
+      return true;
+    }
+    if (line[line.find_first_not_of(" \t\r\v\f")] != '#') {
+      done_ = true;
+      return false;
+    }
+    header_ += blanks_;
+    blanks_.clear();
+    header_.append(line).push_back('\n');
+    return true;
+  }
+  std::string& text() { return header_; }
+
+ private:
+  std::string header_, blanks_;
+  bool done_ = false;
+};
+
 }  // namespace
 
 Expected<Environment> parse_environment(std::string_view text, const std::string& file) {
@@ -64,20 +118,58 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
   env.file = file;
   std::unordered_map<std::string, int> index;  // name -> object
   std::vector<std::vector<KeyLine>> lines_of;  // per object, with source lines for messages
+  std::vector<int> attach_line;                // per object: its attach line, 0 when keyed
+  HeaderBlock header;
   auto parsed = parse_reporting(file, [&] {
     int line_no = 0;
     int last_object = -1;
     size_t pos = 0;
+    // The object called `name`, added (first named on `line_no`) when new.
+    auto object_named = [&](std::string_view name) {
+      auto [it, added] = index.emplace(std::string(name), static_cast<int>(env.objects.size()));
+      if (added) {
+        EnvironmentObject o;
+        o.name = it->first;
+        o.line = line_no;
+        env.objects.push_back(std::move(o));
+        lines_of.emplace_back();
+        attach_line.push_back(0);
+      }
+      return it->second;
+    };
     while (pos < text.size()) {
       size_t end = text.find('\n', pos);
       if (end == std::string_view::npos) end = text.size();
       std::string_view line = text.substr(pos, end - pos);
       pos = end + 1;
       ++line_no;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      if (header.take(line)) continue;
       if (size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-      std::string_view w[8];
+      std::string_view w[kMaxWords];
       const int n = split_words(line, w);
       if (n == 0) continue;
+      if (w[0] == "attach") {
+        if (n != 7 && n != 9)
+          throw ParseFailure{line_no,
+                             "expected 7 fields 'attach <name> <bone> <dx> <dy> <dz> <size>' or 9 "
+                             "fields 'attach <name> <bone> <dx> <dy> <dz> <size> <first> "
+                             "<last>', got " +
+                                 std::to_string(n)};
+        EnvironmentAttachment a = parse_attachment(w, n, line_no);
+        const int object = object_named(w[1]);
+        EnvironmentObject& o = env.objects[object];
+        if (attach_line[object] > 0)
+          throw ParseFailure{line_no, "object '" + o.name + "' attached twice (also on line " +
+                                          std::to_string(attach_line[object]) + ")"};
+        if (!lines_of[object].empty())
+          throw ParseFailure{line_no, "object '" + o.name + "' is keyed (line " +
+                                          std::to_string(lines_of[object].front().line) +
+                                          "), so it cannot also be attached"};
+        o.attachment = std::move(a);
+        attach_line[object] = line_no;
+        continue;
+      }
       if (n != 6)
         throw ParseFailure{line_no, "expected 6 fields '<frame> <name> <x> <y> <z> <size>', got " +
                                         std::to_string(n)};
@@ -86,24 +178,18 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
       k.key.frame = parse_frame(w[0], line_no);
       k.key.position = {parse_number(w[2], "x", line_no), parse_number(w[3], "y", line_no),
                         parse_number(w[4], "z", line_no)};
-      k.key.radius = parse_number(w[5], "size", line_no);
-      if (k.key.radius < 0.0)
-        throw ParseFailure{line_no, "size must be >= 0, got '" + std::string(w[5]) + "'"};
+      k.key.radius = parse_size(w[5], line_no);
       // Lines usually cycle through the same few objects: try the one after the last first.
       int object = -1;
       if (!env.objects.empty()) {
         int guess = last_object + 1 < static_cast<int>(env.objects.size()) ? last_object + 1 : 0;
         if (env.objects[guess].name == w[1]) object = guess;
       }
-      if (object < 0) {
-        std::string name(w[1]);
-        auto [it, added] = index.emplace(name, static_cast<int>(env.objects.size()));
-        if (added) {
-          env.objects.push_back({name, {}});
-          lines_of.emplace_back();
-        }
-        object = it->second;
-      }
+      if (object < 0) object = object_named(w[1]);
+      if (attach_line[object] > 0)
+        throw ParseFailure{line_no, "object '" + env.objects[object].name + "' is attached (line " +
+                                        std::to_string(attach_line[object]) +
+                                        "), so it cannot also have keys"};
       last_object = object;
       lines_of[object].push_back(k);
     }
@@ -123,6 +209,7 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
     }
   });
   if (!parsed) return parsed.error();
+  env.header = std::move(header.text());
   return env;
 }
 

@@ -95,7 +95,10 @@ inline glm::dvec3 local_eye_mid(const SceneCharacter& c, const HeadFrame& h, int
 // A still object `name` of radius `r` at `p` from AMC frame 1 to `last`.
 inline EnvironmentObject still_object(const std::string& name, const glm::dvec3& p, double r,
                                       int last) {
-  return {name, {{1, p, r}, {last, p, r}}};
+  EnvironmentObject o;
+  o.name = name;
+  o.keys = {{1, p, r}, {last, p, r}};
+  return o;
 }
 
 }  // namespace glance::test

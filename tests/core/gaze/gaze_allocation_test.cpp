@@ -83,5 +83,32 @@ TEST(GazeAllocation, SteppingTheThesisModelAllocatesNothing) {
   EXPECT_LT(fixated, m->frame_count());
 }
 
+// Resampling one object in place (an editor dragging it) allocates nothing either.
+TEST(GazeAllocation, ResamplingOneObjectInPlaceAllocatesNothing) {
+  Environment env;
+  EnvironmentObject obj;
+  obj.name = "moving";
+  for (int f = 1; f <= 3000; f += 7) obj.keys.push_back({f, {0.01 * f, 1.0, -0.02 * f}, 1.0});
+  env.objects.push_back(obj);
+  obj.name = "carried";
+  obj.keys.clear();
+  obj.attachment = EnvironmentAttachment{};
+  env.objects.push_back(obj);
+  std::vector<int> numbers(3000);
+  for (int f = 0; f < 3000; ++f) numbers[f] = f + 1;
+  EnvironmentTrack track = sample_environment(env, numbers, 120.0);
+  env.objects[0].keys[10].position.y = 5.0;
+#ifdef GLANCE_COUNT_NEW
+  const long before = g_allocations.load();
+#endif
+  sample_environment_object(env, 0, numbers, 120.0, track);
+  sample_environment_object(env, 1, numbers, 120.0, track);
+  fill_object_velocity(track, 0, numbers, 120.0);
+#ifdef GLANCE_COUNT_NEW
+  EXPECT_EQ(g_allocations.load() - before, 0);
+#endif
+  EXPECT_EQ(track.frame(70).position[0].y, 5.0);  // AMC frame 71 is key 10's
+}
+
 }  // namespace
 }  // namespace glance
