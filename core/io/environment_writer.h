@@ -11,6 +11,8 @@
 
 namespace glance {
 
+// The text of `env`; never fails. Names and bones are written as they are: one holding a space
+// or '#' would not read back as the same word.
 std::string format_environment(const Environment& env);
 
 }  // namespace glance
