@@ -35,7 +35,10 @@ const char* kUsage =
     "frame (angles in degrees, yaw positive to the character's left, pitch positive up).\n"
     "Without --env, or with nothing ever in view, the output AMC equals the input.\n"
     "\n"
-    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines, '#' comments\n";
+    "  --env FILE         objects: '<frame> <name> <x> <y> <z> <size>' lines (keys), or\n"
+    "                     'attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]' (carried\n"
+    "                     by a bone: its end plus the offset in its axis frame; in a scene's\n"
+    "                     environment <character>/<bone>); '#' comments\n";
 
 const char* kGazeOptions =
     "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n"

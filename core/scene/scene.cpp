@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "core/io/environment_track.h"
-
 namespace glance {
 
 int Scene::frame_count() const {
@@ -59,9 +57,8 @@ double metres_per_asf_unit(double length, const std::string& length_word) {
   return 0.0254 / length;
 }
 
-void sample_scene_environment(Scene& scene) {
-  scene.objects = sample_environment(scene.environment, scene.frame_numbers(), scene.fps);
-}
+// sample_scene_environment() lives in scene_environment.cpp, beside the sampling of attached
+// objects that it shares with sample_scene_object().
 
 void set_scene_fps(Scene& scene, double fps) {
   scene.fps = fps;

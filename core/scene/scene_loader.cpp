@@ -7,6 +7,7 @@
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/file_io.h"
+#include "core/scene/scene_environment.h"
 
 namespace glance {
 
@@ -80,6 +81,7 @@ Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& optio
     if (!env) return env.error();
     scene.environment_path = files.environment;
     scene.environment = std::move(*env);
+    if (auto bones = check_attachments(scene); !bones) return bones.error();
   }
   finish(scene, options);
   return scene;
@@ -149,6 +151,8 @@ Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& option
     }
     scene.environment_path = desc.environment_path;
     scene.environment = std::move(*env);
+    if (auto bones = check_attachments(scene); !bones)
+      return fail("environment: " + bones.error().str());
   }
   finish(scene, options);
   return scene;

@@ -28,15 +28,17 @@ struct SceneLoadOptions {
   FileAccess access = FileAccess::copy;
 };
 
-// Loads `files`. A lone clip fails with the failing file's own error (file:line: message);
-// an AMC without an ASF fails; no files at all give a scene without characters. A .scene
-// fails as load_scene(SceneDesc) does, or when the file cannot be read or parsed.
+// Loads `files`. A lone clip fails with the failing file's own error (file:line: message),
+// an attached object whose bone the skeleton lacks included (environment file:line); an AMC
+// without an ASF fails; no files at all give a scene without characters. A .scene fails as
+// load_scene(SceneDesc) does, or when the file cannot be read or parsed.
 Expected<Scene> load_scene(const SceneFiles& files, const SceneLoadOptions& options = {});
 
 // Loads every file `desc` names: each ASF, each AMC (against its ASF) and the environment. Fails
 // whole, with the scene file and the line naming the file, when a file is missing or does not
-// load (the message then carries the file's own error), or when a character's name is also the
-// name of an environment object (targets are named after characters).
+// load (the message then carries the file's own error) or an attached object names no bone of
+// the scene's characters (check_attachments(), wrapped the same way), or when a character's
+// name is also the name of an environment object (targets are named after characters).
 Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& options = {});
 
 // Reads, parses and loads the scene file at `path` with default options.
