@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <sstream>
 
@@ -34,20 +35,46 @@ void roll(std::vector<ObjectKey>& keys, std::string_view name, double size, int 
   }
 }
 
+// What a key line holds, for the files' headers.
+constexpr const char* kKeyFormat = "frame name x y z size (world ASF units; size is the radius)";
+
+// `comment`'s lines, then each of `formats`, as '#' lines.
+std::string header_text(std::string_view comment, std::initializer_list<std::string_view> formats) {
+  std::string out;
+  std::istringstream lines{std::string(comment)};
+  for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
+  for (std::string_view f : formats) out.append("# ").append(f).append("\n");
+  return out;
+}
+
 }  // namespace
 
-std::vector<ObjectKey> stick_ball_keys(const std::vector<glm::dvec3>& hand_end,
-                                       const std::vector<glm::dvec3>& hand_direction) {
-  std::vector<ObjectKey> keys;
-  const int frames = static_cast<int>(hand_end.size());
-  for (int i = 0; i < frames; ++i)
-    keys.push_back({i + 1, "ball", hand_end[i] + kStickLength * hand_direction[i], 1.2});
+Environment stick_ball_environment(const Skeleton& skeleton, int frame_count,
+                                   std::string_view comment) {
+  Environment env;
+  env.header = header_text(comment, {"attach name bone dx dy dz size (from the bone's end, in its "
+                                     "axis frame R*C, ASF units)",
+                                     kKeyFormat});
+  // R·C·offset = R·direction·kStickLength: the stick continues the hand, whatever its axis.
+  const int hand = skeleton.find("rhand");
+  EnvironmentAttachment stick;
+  stick.bone = "rhand";
+  stick.offset = kStickLength * (skeleton.axis_inverse(hand) * skeleton.direction(hand));
+  stick.radius = 1.2;
+  EnvironmentObject ball;
+  ball.name = "ball";
+  ball.attachment = stick;
+  env.objects.push_back(std::move(ball));
   // Two still things in the room: a lamp high on the right, a pot on the floor to the left.
-  for (int f : {1, frames}) {
-    keys.push_back({f, "lamp", {-26.0, 34.0, 42.0}, 3.0});
-    keys.push_back({f, "pot", {20.0, 2.5, 32.0}, 2.5});
-  }
-  return keys;
+  auto still = [&](const char* name, const glm::dvec3& p, double r) {
+    EnvironmentObject o;
+    o.name = name;
+    o.keys = {{1, p, r}, {frame_count, p, r}};
+    env.objects.push_back(std::move(o));
+  };
+  still("lamp", {-26.0, 34.0, 42.0}, 3.0);
+  still("pot", {20.0, 2.5, 32.0}, 2.5);
+  return env;
 }
 
 std::vector<ObjectKey> bee_keys(const glm::dvec3& head, int frame_count) {
@@ -95,9 +122,7 @@ std::string environment_text(std::string_view comment, std::vector<ObjectKey> ke
   std::stable_sort(keys.begin(), keys.end(),
                    [](const ObjectKey& a, const ObjectKey& b) { return a.frame < b.frame; });
   std::ostringstream out;
-  std::istringstream lines{std::string(comment)};
-  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  out << "# frame name x y z size (world ASF units; size is the radius)\n";
+  out << header_text(comment, {kKeyFormat});
   for (const ObjectKey& k : keys)
     out << k.frame << " " << k.name << " " << number_text(k.position.x, 4) << " "
         << number_text(k.position.y, 4) << " " << number_text(k.position.z, 4) << " "

@@ -7,6 +7,9 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/io/environment.h"
+#include "core/kinematics/skeleton.h"
+
 namespace glance::demo {
 
 // One line of an .environment file.
@@ -20,10 +23,11 @@ struct ObjectKey {
 // The stick's length from the end of the right hand to the ball's centre (0.79 m).
 inline constexpr double kStickLength = 14.0;
 
-// Ball keys for every frame (numbers from 1) from the right hand's end and unit direction
-// per frame, plus two static objects that compete for attention.
-std::vector<ObjectKey> stick_ball_keys(const std::vector<glm::dvec3>& hand_end,
-                                       const std::vector<glm::dvec3>& hand_direction);
+// The stick demo's objects on frames 1 to `frame_count`: the ball, carried by `rhand` of
+// `skeleton` at kStickLength beyond the hand's end along the hand (an attach line), and two
+// still objects that compete for attention; `comment` becomes its '#' header.
+Environment stick_ball_environment(const Skeleton& skeleton, int frame_count,
+                                   std::string_view comment);
 // A bee circling `head` (world) over `frame_count` frames: mostly in front, once behind.
 std::vector<ObjectKey> bee_keys(const glm::dvec3& head, int frame_count);
 // Spheres rolling on the ground past a row of characters standing along X at z = 0.

@@ -1,13 +1,12 @@
 #include "assets/generator/demo_files.h"
 
-#include <glm/geometric.hpp>
-
 #include "assets/generator/demo_environment.h"
 #include "assets/generator/demo_motion.h"
 #include "assets/generator/demo_scene.h"
 #include "assets/generator/demo_skeleton.h"
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
+#include "core/io/environment_writer.h"
 #include "core/kinematics/pose.h"
 
 namespace glance::demo {
@@ -44,32 +43,25 @@ Expected<std::vector<DemoFile>> make_demo_files() {
   files.push_back({"idle-shift.amc", amc_text("idle-shift", kSceneFrames, idle_shift)});
   files.push_back({"walk-in-place.amc", amc_text("walk-in-place", kSceneFrames, walk_in_place)});
 
-  // The ball sits on the stick, which continues the right hand: from forward kinematics of
-  // every frame as stored (rounded) in the AMC.
+  // The ball rides on the stick, which continues the right hand: an attach line, so readers
+  // place it by forward kinematics of the clip as stored.
   Expected<LoadedClip> swing = load_clip(asf, stick, "stick-swing.amc");
   if (!swing) return swing.error();
-  const int hand = swing->skeleton.find("rhand");
-  Pose pose;
-  pose.resize(swing->skeleton.bone_count());
-  std::vector<glm::dvec3> hand_end, hand_direction;
-  for (int f = 0; f < swing->motion.frame_count(); ++f) {
-    compute_pose(swing->skeleton, swing->motion.frame(f), swing->motion.angle_scale(), pose);
-    hand_end.push_back(pose.end[hand]);
-    hand_direction.push_back(glm::normalize(pose.end[hand] - pose.start[hand]));
-  }
   files.push_back({"stick-ball.environment",
-                   environment_text("Glance demo environment for stick-swing.amc, written by "
-                                    "glance-make-demo: regenerate, do not edit.\n"
-                                    "ball: on the end of a stick held in the right hand, " +
-                                        std::to_string(static_cast<int>(kStickLength)) +
-                                        " units from the hand's end along the hand;\n"
-                                        "lamp and pot: still things that compete for attention.",
-                                    stick_ball_keys(hand_end, hand_direction))});
+                   format_environment(stick_ball_environment(
+                       swing->skeleton, swing->motion.frame_count(),
+                       "Glance demo environment for stick-swing.amc, written by glance-make-demo: "
+                       "regenerate, do not edit.\n"
+                       "ball: carried by rhand, on the end of a " +
+                           std::to_string(static_cast<int>(kStickLength)) +
+                           "-unit stick that continues the right hand;\n"
+                           "lamp and pot: still things that compete for attention."))});
 
   // The bee circles the middle of the head bone of the still posture's first frame.
   Expected<LoadedClip> rest = load_clip(asf, still, "still.amc");
   if (!rest) return rest.error();
   const int head = rest->skeleton.find("head");
+  Pose pose;
   pose.resize(rest->skeleton.bone_count());
   compute_pose(rest->skeleton, rest->motion.frame(0), rest->motion.angle_scale(), pose);
   const glm::dvec3 head_centre = 0.5 * (pose.start[head] + pose.end[head]);

@@ -31,16 +31,17 @@ struct Clip {
   EnvironmentTrack track;
 };
 
-// The demo skeleton, `amc` and `environment`, sampled at the clip's frames.
+// The demo skeleton, `amc` and `environment`, sampled at the clip's frames as the tools load
+// them (attached objects by forward kinematics).
 Clip load_clip(const std::string& amc, const std::string& environment) {
-  Expected<Skeleton> skeleton = load_asf(kDemoDir + "/glance-demo.asf");
-  EXPECT_TRUE(skeleton.ok()) << skeleton.error().str();
-  Expected<Motion> motion = load_amc(kDemoDir + "/" + amc, *skeleton);
-  EXPECT_TRUE(motion.ok()) << motion.error().str();
-  Expected<Environment> env = load_environment(kDemoDir + "/" + environment);
-  EXPECT_TRUE(env.ok()) << env.error().str();
-  EnvironmentTrack track = sample_environment(*env, motion->frame_numbers, kFps);
-  return {std::move(*skeleton), std::move(*motion), std::move(track)};
+  SceneLoadOptions options;
+  options.params.fps = kFps;
+  Expected<Scene> scene = load_scene(
+      SceneFiles{kDemoDir + "/glance-demo.asf", kDemoDir + "/" + amc, kDemoDir + "/" + environment},
+      options);
+  EXPECT_TRUE(scene.ok()) << scene.error().str();
+  SceneCharacter& c = scene->characters[0];
+  return {std::move(c.skeleton), std::move(c.motion), std::move(scene->objects)};
 }
 
 int object_index(const EnvironmentTrack& track, const std::string& name) {
@@ -65,9 +66,11 @@ TEST(DemoScenes, BallStaysOnTheEndOfTheStickInTheRightHand) {
     ASSERT_TRUE(objects.present[ball]) << f;
     const glm::dvec3 stick = objects.position[ball] - pose.end[hand];
     const glm::dvec3 along = glm::normalize(pose.end[hand] - pose.start[hand]);
-    // Positions are written with 4 decimals: 1e-3 covers their rounding.
-    ASSERT_NEAR(glm::length(stick), stick_length, 1e-3) << "frame " << f + 1;
-    ASSERT_NEAR(glm::length(stick - stick_length * along), 0.0, 1e-3) << "frame " << f + 1;
+    // The ball is carried by the hand (an attach line): on the stick to rounding.
+    ASSERT_NEAR(glm::length(stick), stick_length, 1e-12) << "frame " << f + 1;
+    ASSERT_LE(glm::length(objects.position[ball] - (pose.end[hand] + stick_length * along)),
+              1e-12 * glm::length(objects.position[ball]))
+        << "frame " << f + 1;
     lo = glm::min(lo, objects.position[ball]);
     hi = glm::max(hi, objects.position[ball]);
   }

@@ -108,7 +108,7 @@ void expect_round_trip(const std::string& text, const std::string& name) {
 }
 
 TEST(EnvironmentWriter, EveryEnvironmentFileOfTheProjectReadsBackTheSame) {
-  int files = 0;
+  int files = 0, attached = 0;
   for (const char* folder : {"assets", "tests"})
     for (const auto& entry :
          fs::recursive_directory_iterator(fs::path(GLANCE_SOURCE_DIR) / folder)) {
@@ -120,9 +120,11 @@ TEST(EnvironmentWriter, EveryEnvironmentFileOfTheProjectReadsBackTheSame) {
       auto env = parse_environment(*text, entry.path().string());
       ASSERT_TRUE(env);
       EXPECT_FALSE(env->header.empty());  // every file of the project starts with comments
+      for (const EnvironmentObject& o : env->objects) attached += o.attached();
       ++files;
     }
   EXPECT_GE(files, 6);
+  EXPECT_GE(attached, 1);  // the stick demo's ball
 }
 
 TEST(EnvironmentWriter, AttachLinesAndAwkwardNumbersReadBackBitForBit) {

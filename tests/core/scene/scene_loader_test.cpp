@@ -25,9 +25,12 @@ TEST(LoadScene, DemoSceneLoadsEveryPart) {
   EXPECT_EQ(s->objects.frame_count, 600);
   ASSERT_EQ(s->objects.object_count, 3);
   EXPECT_EQ(s->objects.names[0], "ball");
-  // Frame 1 of the file: the ball at (-4.4043, 22.7398, 25.4363), radius 1.2.
-  EXPECT_NEAR(s->objects.frame(0).position[0].x, -4.4043, 1e-12);
-  EXPECT_NEAR(s->objects.frame(0).position[0].z, 25.4363, 1e-12);
+  // Frame 1: the ball, carried by the right hand, at (-4.4043, 22.7398, 25.4363) to the 4
+  // decimals the demo file once listed it with; radius 1.2.
+  EXPECT_TRUE(s->environment.objects[0].attached());
+  EXPECT_NEAR(s->objects.frame(0).position[0].x, -4.4043, 5e-5);
+  EXPECT_NEAR(s->objects.frame(0).position[0].y, 22.7398, 5e-5);
+  EXPECT_NEAR(s->objects.frame(0).position[0].z, 25.4363, 5e-5);
   EXPECT_DOUBLE_EQ(s->objects.frame(0).radius[0], 1.2);
 }
 
