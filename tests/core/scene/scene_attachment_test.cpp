@@ -96,9 +96,16 @@ void expect_row(const Scene& scene, const std::string& name, const std::vector<g
   EXPECT_GT(present, 1) << name;
 }
 
-// An environment file `text` in a fresh folder named after the test.
+// A fresh folder of its own for the running test (ctest runs tests side by side).
+fs::path test_dir(const std::string& tag) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return test::fresh_dir(std::string("attach_") + info->test_suite_name() + "_" + info->name() +
+                         "_" + tag);
+}
+
+// An environment file `text` in a fresh folder named after the test and `tag`.
 std::string write_env(const std::string& tag, const std::string& text) {
-  const fs::path dir = test::fresh_dir("attach_" + tag);
+  const fs::path dir = test_dir(tag);
   const std::string path = (dir / "objects.environment").string();
   EXPECT_TRUE(write_file_atomic(path, text));
   return path;
@@ -196,7 +203,7 @@ TEST(SceneAttachment, BonesOfAClipResolveAndUnknownOnesFailWithTheLine) {
 // carrying things named <character>/<bone>, in a scene read from files.
 class SceneAttachmentFiles : public ::testing::Test {
  protected:
-  void SetUp() override { dir_ = test::fresh_dir("attach_scene"); }
+  void SetUp() override { dir_ = test_dir("scene"); }
   std::string write(const std::string& name, const std::string& text) {
     const std::string path = (dir_ / name).string();
     EXPECT_TRUE(write_file_atomic(path, text));
