@@ -2,7 +2,8 @@
 // Reads .environment files: plain text, '#' starts a comment. Two kinds of line:
 //   <frame> <name> <x> <y> <z> <size>
 //     a key: frame an AMC frame number (integer >= 0), position in world ASF units, size the
-//     radius (>= 0); between keys the object moves linearly.
+//     radius (>= 0); an object keyed once is static (there on every frame), one keyed more
+//     often exists from its first to its last key and moves linearly between them.
 //   attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]
 //     an object carried by a bone: at the bone's end plus (dx, dy, dz) in its posed axis frame
 //     R·C; with first and last (AMC frame numbers) only on those frames. In a .scene's

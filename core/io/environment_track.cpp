@@ -47,6 +47,16 @@ void sample_environment_object(const Environment& env, int o, const std::vector<
   const EnvironmentObject& obj = env.objects[o];
   const auto& keys = obj.keys;
   if (obj.attached() || keys.empty()) return;
+  if (keys.size() == 1) {
+    // Listed once: a static object, there on every frame, at rest.
+    for (int f = 0; f < nf; ++f) {
+      const size_t at = static_cast<size_t>(f) * no + o;
+      t.position[at] = keys[0].position;
+      t.radius[at] = keys[0].radius;
+      t.present[at] = 1;
+    }
+    return;
+  }
   // Clip frame numbers normally ascend: walk the keys with a cursor, and search again only
   // when a number goes backwards.
   size_t k = 0;

@@ -42,48 +42,58 @@ struct KeyRef {
   const EnvironmentKey* key;
 };
 
+void put_key(std::string& out, const std::string& name, const EnvironmentKey& k) {
+  put_int(out, k.frame);
+  out.push_back(' ');
+  out += name;
+  put_number(out, k.position.x);
+  put_number(out, k.position.y);
+  put_number(out, k.position.z);
+  put_number(out, k.radius);
+  out.push_back('\n');
+}
+
+void put_attach(std::string& out, const std::string& name, const EnvironmentAttachment& a) {
+  out += "attach ";
+  out += name;
+  out.push_back(' ');
+  out += a.bone;
+  put_number(out, a.offset.x);
+  put_number(out, a.offset.y);
+  put_number(out, a.offset.z);
+  put_number(out, a.radius);
+  if (a.ranged) {
+    out.push_back(' ');
+    put_int(out, a.first);
+    out.push_back(' ');
+    put_int(out, a.last);
+  }
+  out.push_back('\n');
+}
+
 }  // namespace
 
 std::string format_environment(const Environment& env) {
   std::string out;
   put_header(out, env.header);
+  // Objects are numbered by their first line when read back: each object's first line (its
+  // attach line or its first key) comes first, in document order, so the order survives.
   std::vector<KeyRef> keys;
   for (std::size_t o = 0; o < env.objects.size(); ++o) {
     const EnvironmentObject& obj = env.objects[o];
-    if (!obj.attached()) {
-      for (const EnvironmentKey& k : obj.keys) keys.push_back({k.frame, static_cast<int>(o), &k});
+    if (obj.attached()) {
+      put_attach(out, obj.name, *obj.attachment);
       continue;
     }
-    const EnvironmentAttachment& a = *obj.attachment;
-    out += "attach ";
-    out += obj.name;
-    out.push_back(' ');
-    out += a.bone;
-    put_number(out, a.offset.x);
-    put_number(out, a.offset.y);
-    put_number(out, a.offset.z);
-    put_number(out, a.radius);
-    if (a.ranged) {
-      out.push_back(' ');
-      put_int(out, a.first);
-      out.push_back(' ');
-      put_int(out, a.last);
-    }
-    out.push_back('\n');
+    if (obj.keys.empty()) continue;
+    put_key(out, obj.name, obj.keys.front());
+    for (std::size_t k = 1; k < obj.keys.size(); ++k)
+      keys.push_back({obj.keys[k].frame, static_cast<int>(o), &obj.keys[k]});
   }
-  // Frame by frame; within a frame, objects in document order (each object's keys ascend).
+  // The other keys frame by frame; within a frame, objects in document order.
   std::stable_sort(keys.begin(), keys.end(),
                    [](const KeyRef& a, const KeyRef& b) { return a.frame < b.frame; });
-  for (const KeyRef& k : keys) {
-    put_int(out, k.frame);
-    out.push_back(' ');
-    out += env.objects[k.object].name;
-    put_number(out, k.key->position.x);
-    put_number(out, k.key->position.y);
-    put_number(out, k.key->position.z);
-    put_number(out, k.key->radius);
-    out.push_back('\n');
-  }
+  for (const KeyRef& k : keys) put_key(out, env.objects[k.object].name, *k.key);
   return out;
 }
 

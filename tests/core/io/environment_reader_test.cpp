@@ -224,17 +224,27 @@ TEST(EnvironmentTrack, VelocityIsCentralInsideOneSidedAtEnds) {
   EXPECT_DOUBLE_EQ(t.frame(3).velocity[0].x, (9.0 - 4.0) * 30.0);  // backward difference
 }
 
-TEST(EnvironmentTrack, HonoursGapsInFrameNumbersAndSingleFrameObjects) {
+TEST(EnvironmentTrack, HonoursGapsInFrameNumbersAndObjectsListedOnce) {
   auto env = parse_environment("0 b 0 0 0 1\n10 b 10 0 0 1\n5 once 1 2 3 4\n", "e");
   ASSERT_TRUE(env);
   // Clip frames numbered 0, 5, 10: steps of 5 frames = 5 units, at 100 fps -> 100 units/s.
   EnvironmentTrack t = sample_environment(*env, {0, 5, 10}, 100.0);
   for (int f = 0; f < 3; ++f) EXPECT_DOUBLE_EQ(t.frame(f).velocity[0].x, 100.0) << f;
-  EXPECT_EQ(t.frame(0).present[1], 0);
-  EXPECT_EQ(t.frame(1).present[1], 1);
-  EXPECT_EQ(t.frame(2).present[1], 0);
-  EXPECT_DOUBLE_EQ(t.frame(1).radius[1], 4.0);
-  EXPECT_DOUBLE_EQ(glm::length(t.frame(1).velocity[1]), 0.0);
+  // Listed once: static, on every frame (before and after its line too), at rest.
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_EQ(t.frame(f).present[1], 1) << f;
+    EXPECT_EQ(t.frame(f).position[1], glm::dvec3(1.0, 2.0, 3.0)) << f;
+    EXPECT_DOUBLE_EQ(t.frame(f).radius[1], 4.0);
+    EXPECT_DOUBLE_EQ(glm::length(t.frame(f).velocity[1]), 0.0);
+  }
+  // Listed twice: only from the first to the last of its frames.
+  auto twice = parse_environment("5 b 1 2 3 4\n6 b 1 2 3 4\n", "e");
+  ASSERT_TRUE(twice);
+  EnvironmentTrack u = sample_environment(*twice, {4, 5, 6, 7}, 100.0);
+  EXPECT_EQ(u.frame(0).present[0], 0);
+  EXPECT_EQ(u.frame(1).present[0], 1);
+  EXPECT_EQ(u.frame(2).present[0], 1);
+  EXPECT_EQ(u.frame(3).present[0], 0);
 }
 
 TEST(EnvironmentTrack, AttachedObjectsGetTheirRowButStayAbsent) {

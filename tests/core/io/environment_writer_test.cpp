@@ -87,9 +87,9 @@ TEST(EnvironmentWriter, WritesAHandBuiltEnvironmentExactly) {
             "\n"
             "#  second\n"
             "# not yet a comment\n"
+            "1 pot 20 2.5 32 2.5\n"
             "attach ball rhand 0.1 -14 1e-20 1.2\n"
             "attach cup alice/lhand 1 -0 0.3333333333333333 0.5 10 20\n"
-            "1 pot 20 2.5 32 2.5\n"
             "1 bee -1.5 0 1e+06 0.3\n"
             "3 bee 2 1e-07 0.25 0\n"
             "5 pot 20 2.5 32 2.5\n");
@@ -143,25 +143,28 @@ TEST(EnvironmentWriter, AttachLinesAndAwkwardNumbersReadBackBitForBit) {
 
 // The written form lists the attached objects first, then the keys frame by frame: a file
 // already in that order keeps its objects' order (above), another one is reordered.
-TEST(EnvironmentWriter, ListsAttachedObjectsFirstThenKeyedOnesByFirstFrame) {
+TEST(EnvironmentWriter, KeepsTheObjectOrderWhateverTheirKindsAndFirstFrames) {
+  // Objects are numbered by their first line: each one's first line comes first, in order,
+  // then the other keys frame by frame.
   auto env = parse_environment(
-      "5 late 1 1 1 1\n1 early 2 2 2 2\nattach ball rhand 0 1 0 1\n6 late 1 1 1 1\n", "e");
+      "5 late 1 1 1 1\n1 early 2 2 2 2\nattach ball rhand 0 1 0 1\n6 late 1 1 1 1\n"
+      "3 early 2 2 2 3\n",
+      "e");
   ASSERT_TRUE(env) << env.error().str();
   const std::string written = format_environment(*env);
   EXPECT_EQ(written,
-            "attach ball rhand 0 1 0 1\n"
-            "1 early 2 2 2 2\n"
             "5 late 1 1 1 1\n"
+            "1 early 2 2 2 2\n"
+            "attach ball rhand 0 1 0 1\n"
+            "3 early 2 2 2 3\n"
             "6 late 1 1 1 1\n");
   auto again = parse_environment(written, "e");
   ASSERT_TRUE(again);
   ASSERT_EQ(again->objects.size(), 3u);
-  EXPECT_EQ(again->objects[0].name, "ball");
+  EXPECT_EQ(again->objects[0].name, "late");
   EXPECT_EQ(again->objects[1].name, "early");
-  EXPECT_EQ(again->objects[2].name, "late");
-  Environment reordered = *env;
-  reordered.objects = {env->objects[2], env->objects[1], env->objects[0]};
-  EXPECT_TRUE(same_content(reordered, *again));
+  EXPECT_EQ(again->objects[2].name, "ball");
+  EXPECT_TRUE(same_content(*env, *again));
 }
 
 }  // namespace
