@@ -61,6 +61,8 @@ struct GazeParams {
 
   // The natural model's own parameters (natural_params.h); the thesis model ignores them.
   NaturalParams natural;
+
+  bool operator==(const GazeParams&) const = default;
 };
 
 // Empty when `params` is usable; otherwise a message naming the first bad field as the CLI

@@ -4,9 +4,47 @@
 #include <cctype>
 #include <utility>
 
+#include "core/io/environment_writer.h"
+#include "core/io/file_io.h"
+#include "core/scene/scene_environment.h"
+
 namespace glance::ui {
 
 namespace {
+
+bool same_attachment(const std::optional<EnvironmentAttachment>& a,
+                     const std::optional<EnvironmentAttachment>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  return a->bone == b->bone && a->offset == b->offset && a->radius == b->radius &&
+         a->ranged == b->ranged && (!a->ranged || (a->first == b->first && a->last == b->last));
+}
+
+// The same objects, keys and attachments (file names and line numbers aside).
+bool same_objects(const Environment& a, const Environment& b) {
+  if (a.objects.size() != b.objects.size()) return false;
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    const EnvironmentObject& x = a.objects[i];
+    const EnvironmentObject& y = b.objects[i];
+    if (x.name != y.name || x.keys.size() != y.keys.size() ||
+        !same_attachment(x.attachment, y.attachment))
+      return false;
+    for (std::size_t k = 0; k < x.keys.size(); ++k)
+      if (x.keys[k].frame != y.keys[k].frame || x.keys[k].position != y.keys[k].position ||
+          x.keys[k].radius != y.keys[k].radius)
+        return false;
+  }
+  return true;
+}
+
+// Whether `a` and `b` list the same objects by name, in order (the evaluators only depend on
+// that, not on where the objects are).
+bool same_object_names(const Environment& a, const Environment& b) {
+  if (a.objects.size() != b.objects.size()) return false;
+  for (std::size_t i = 0; i < a.objects.size(); ++i)
+    if (a.objects[i].name != b.objects[i].name) return false;
+  return true;
+}
 
 std::string lower_extension(const std::string& path) {
   std::string name = base_name(path);
@@ -70,10 +108,69 @@ Expected<void> Document::open_files(const std::vector<std::string>& paths) {
   state_.params.assign(scene_.characters.size(), params);
   state_.character_targets = scene_.options.character_targets;
   state_.environment = scene_.environment;
-  history_.clear();
-  undo_at_ = saved_at_ = 0;
+  environment_path_ = scene_.environment_path;
+  previewing_ = false;
+  reset_history();
   ++revision_;
   return {};
+}
+
+void Document::reset_history() {
+  history_.clear();
+  undo_at_ = 0;
+  merge_open_ = false;
+  saved_params_ = state_;
+  saved_environment_ = state_.environment;
+}
+
+bool Document::params_modified() const {
+  return has_motion() &&
+         !(state_.all_params == saved_params_.all_params && state_.params == saved_params_.params &&
+           state_.character_targets == saved_params_.character_targets);
+}
+
+bool Document::environment_modified() const {
+  return !same_objects(state_.environment, saved_environment_);
+}
+
+void Document::mark_saved() { saved_params_ = state_; }
+
+Expected<void> Document::save_environment(const std::string& path) {
+  Environment env = state_.environment;
+  env.file = path;
+  if (env.header.empty())
+    env.header =
+        "# Glance environment, saved by the viewer.\n"
+        "# <frame> <name> <x> <y> <z> <size>   a key (world ASF units; size is the radius)\n"
+        "# attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]   carried by a bone\n";
+  if (auto written = write_file_atomic(path, format_environment(env)); !written)
+    return written.error();
+  environment_path_ = path;
+  saved_environment_ = state_.environment;
+  return {};
+}
+
+Expected<void> Document::new_environment() {
+  auto made = edit("New Environment", [](DocumentState& s) -> Expected<void> {
+    s.environment = Environment{};
+    return {};
+  });
+  if (made) environment_path_.clear();
+  return made;
+}
+
+void Document::preview_object(int o, const EnvironmentObject& object) {
+  if (o < 0 || o >= static_cast<int>(scene_.environment.objects.size())) return;
+  scene_.environment.objects[static_cast<std::size_t>(o)] = object;
+  sample_scene_object(scene_, o);
+  previewing_ = true;
+  ++objects_revision_;
+}
+
+void Document::end_preview() {
+  if (!previewing_) return;
+  previewing_ = false;
+  apply(state_);
 }
 
 const GazeParams& Document::params(int c) const {
@@ -83,6 +180,11 @@ const GazeParams& Document::params(int c) const {
 }
 
 void Document::apply(const DocumentState& state) {
+  const bool rebuild = !same_object_names(state.environment, scene_.environment) ||
+                       !(state.all_params == state_.all_params && state.params == state_.params &&
+                         state.character_targets == state_.character_targets) ||
+                       state.all_params.fps != scene_.fps;
+  previewing_ = false;
   state_ = state;
   for (std::size_t c = 0; c < scene_.characters.size(); ++c)
     scene_.characters[c].params = state_.params[c];
@@ -90,42 +192,52 @@ void Document::apply(const DocumentState& state) {
   scene_.environment = state_.environment;
   scene_.fps = state_.all_params.fps;
   sample_scene_environment(scene_);
-  ++revision_;
+  if (rebuild)
+    ++revision_;
+  else
+    ++objects_revision_;
 }
 
 Expected<void> Document::edit(const std::string& label,
-                              const std::function<Expected<void>(DocumentState&)>& change) {
+                              const std::function<Expected<void>(DocumentState&)>& change,
+                              EditMerge merge) {
   DocumentState next = state_;
   if (auto changed = change(next); !changed) return changed;
   if (std::string why = validate_params(next.all_params); !why.empty()) return Error{"", 0, why};
   for (const GazeParams& p : next.params)
     if (std::string why = validate_params(p); !why.empty()) return Error{"", 0, why};
-  history_.resize(undo_at_);
-  if (saved_at_ > undo_at_) saved_at_ = kNever;
-  history_.push_back({label, state_, next});
-  if (history_.size() > kUndoDepth) {
-    history_.erase(history_.begin());
-    saved_at_ = saved_at_ == 0 || saved_at_ == kNever ? kNever : saved_at_ - 1;
+  const bool fold = merge == EditMerge::continuing && merge_open_ && undo_at_ > 0 &&
+                    undo_at_ == history_.size() && history_.back().label == label;
+  if (fold) {
+    history_.back().after = next;
+  } else {
+    history_.resize(undo_at_);
+    history_.push_back({label, state_, next});
+    if (history_.size() > kUndoDepth) history_.erase(history_.begin());
+    undo_at_ = history_.size();
   }
-  undo_at_ = history_.size();
+  merge_open_ = merge == EditMerge::continuing;
   apply(next);
   return {};
 }
 
-Expected<void> Document::set_params(int c, const GazeParams& params) {
-  return edit("Change Parameters", [&](DocumentState& s) -> Expected<void> {
-    const double fps = params.fps;
-    if (c >= 0 && c < static_cast<int>(s.params.size())) {
-      s.params[static_cast<std::size_t>(c)] = params;
-    } else {
-      s.all_params = params;
-      s.params.assign(s.params.size(), params);
-    }
-    // The frame rate belongs to the whole scene.
-    s.all_params.fps = fps;
-    for (GazeParams& p : s.params) p.fps = fps;
-    return {};
-  });
+Expected<void> Document::set_params(int c, const GazeParams& params, EditMerge merge) {
+  return edit(
+      "Change Parameters",
+      [&](DocumentState& s) -> Expected<void> {
+        const double fps = params.fps;
+        if (c >= 0 && c < static_cast<int>(s.params.size())) {
+          s.params[static_cast<std::size_t>(c)] = params;
+        } else {
+          s.all_params = params;
+          s.params.assign(s.params.size(), params);
+        }
+        // The frame rate belongs to the whole scene.
+        s.all_params.fps = fps;
+        for (GazeParams& p : s.params) p.fps = fps;
+        return {};
+      },
+      merge);
 }
 
 Expected<void> Document::set_character_targets(bool on) {
@@ -146,6 +258,7 @@ std::string Document::redo_label() const {
 
 bool Document::undo() {
   if (!can_undo()) return false;
+  merge_open_ = false;
   --undo_at_;
   apply(history_[undo_at_].before);
   return true;
@@ -153,6 +266,7 @@ bool Document::undo() {
 
 bool Document::redo() {
   if (!can_redo()) return false;
+  merge_open_ = false;
   apply(history_[undo_at_].after);
   ++undo_at_;
   return true;

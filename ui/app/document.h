@@ -1,8 +1,9 @@
 #pragma once
 // The viewer's document: the loaded scene (core/scene) and everything the user changes in it,
 // behind one edit interface with undo and redo. Every change to what the gaze depends on
-// (parameters, character targets, the environment) goes through edit(), so it can be undone,
-// and bumps revision() so the evaluation knows to rebuild. No FLTK: tests drive it alone.
+// (parameters, character targets, the environment's objects) goes through edit(), so it can be
+// undone, and bumps revision() (the evaluation rebuilds) or, when only where objects are
+// changed, objects_revision() (the evaluation only runs again). No FLTK: tests drive it alone.
 
 #include <functional>
 #include <string>
@@ -31,6 +32,13 @@ struct DocumentState {
   Environment environment;         // the objects, as keyed
 };
 
+// Whether an edit may fold into the previous one: a slider or an object being dragged makes one
+// undo step of many changes.
+enum class EditMerge {
+  separate,    // a step of its own
+  continuing,  // joins the previous step when it had the same label and is still open
+};
+
 class Document {
  public:
   Document();
@@ -54,12 +62,17 @@ class Document {
 
   // --- The edit interface. Each edit is one undo step, labelled for menus. ---
   // Applies `change` to a copy of the state; fails (nothing changed, nothing recorded) when
-  // `change` returns an error or the new parameters are invalid.
+  // `change` returns an error or the new parameters are invalid. A `continuing` edit replaces
+  // the previous step's result instead of adding a step while that step is open (same label,
+  // nothing else done since, end_merge() not called).
   Expected<void> edit(const std::string& label,
-                      const std::function<Expected<void>(DocumentState&)>& change);
+                      const std::function<Expected<void>(DocumentState&)>& change,
+                      EditMerge merge = EditMerge::separate);
+  // Closes the open step (a drag or a slider was released).
+  void end_merge() { merge_open_ = false; }
   // Sets the parameters of character c (c < 0: of all characters, replacing each one's). The
   // frame rate belongs to the whole scene: a new fps applies to every character.
-  Expected<void> set_params(int c, const GazeParams& params);
+  Expected<void> set_params(int c, const GazeParams& params, EditMerge merge = EditMerge::separate);
   Expected<void> set_character_targets(bool on);
 
   bool can_undo() const { return undo_at_ > 0; }
@@ -72,13 +85,38 @@ class Document {
   // How many steps undo keeps (the oldest go first).
   static constexpr std::size_t kUndoDepth = 1000;
 
-  // Whether the document differs from what was last loaded or saved (exports and saves call
-  // mark_saved()); undoing back to that point clears it. A scene without a motion has nothing
-  // to export, so it is never modified.
-  bool modified() const { return has_motion() && undo_at_ != saved_at_; }
-  void mark_saved() { saved_at_ = undo_at_; }
-  // Increases on every load and every change of what the gaze depends on.
+  // Whether the gaze parameters differ from those last loaded or exported (exports call
+  // mark_saved()); undoing back to them clears it. A scene without a motion has nothing to
+  // export, so its parameters are never modified.
+  bool params_modified() const;
+  // Whether the objects differ from those last loaded or saved (save_environment()).
+  bool environment_modified() const;
+  bool modified() const { return params_modified() || environment_modified(); }
+  void mark_saved();
+
+  // --- The environment file. ---
+  // Where Save writes: the environment loaded or last saved ("" for a new one).
+  const std::string& environment_path() const { return environment_path_; }
+  // Writes the objects to `path` (core/io/environment_writer.h: keys and attach lines, the
+  // header kept) atomically; then `path` is the environment's file and it is unmodified.
+  // Refusing inputs and asking before replacing are the caller's (ViewerSession) part.
+  Expected<void> save_environment(const std::string& path);
+  // An empty environment with no file (one undo step; the file is forgotten).
+  Expected<void> new_environment();
+
+  // --- Live preview of a drag: shown, not recorded. ---
+  // Puts `object` in place of object o in the scene and resamples that object alone; no undo
+  // step. The drag's final edit() (or end_preview()) ends it.
+  void preview_object(int o, const EnvironmentObject& object);
+  // Drops a preview that no edit followed: the scene shows the state again.
+  void end_preview();
+
+  // Increases on every load and every change that needs the evaluation rebuilt (parameters,
+  // options, which objects there are).
   long revision() const { return revision_; }
+  // Increases whenever objects moved, changed size or presence but stayed the same objects:
+  // the evaluation runs again without being rebuilt.
+  long objects_revision() const { return objects_revision_; }
 
  private:
   struct Step {
@@ -87,15 +125,22 @@ class Document {
   };
   // Puts `state` into the scene (parameters, options, environment) and resamples.
   void apply(const DocumentState& state);
+  // Starts a new history with the current state as loaded and saved.
+  void reset_history();
 
   Scene scene_;
   SceneFiles files_;
   DocumentState state_;
   std::vector<Step> history_;
-  std::size_t undo_at_ = 0;   // history_[0, undo_at_) are done
-  std::size_t saved_at_ = 0;  // undo_at_ when last saved; kNever once that point is gone
-  static constexpr std::size_t kNever = static_cast<std::size_t>(-1);
+  std::size_t undo_at_ = 0;  // history_[0, undo_at_) are done
+  bool merge_open_ = false;  // the last step may still take continuing edits
+  bool previewing_ = false;
+  // What was last loaded, exported or saved.
+  DocumentState saved_params_;
+  Environment saved_environment_;
+  std::string environment_path_;
   long revision_ = 0;
+  long objects_revision_ = 0;
 };
 
 }  // namespace glance::ui

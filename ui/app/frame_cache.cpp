@@ -38,6 +38,11 @@ void FrameCache::prepare(const Scene& scene) {
       offsets_.push_back(scene::copy_offset(c, requested_copies_, scale_.height));
 }
 
+void FrameCache::objects_changed() {
+  for (auto& g : gaze_) g->reset();
+  shown_frame_ = -1;
+}
+
 void FrameCache::evaluate(int frame, bool force) {
   if (!scene_ || (frame == shown_frame_ && !force)) return;
   shown_frame_ = frame;

@@ -32,6 +32,9 @@ class FrameCache {
   // after a load and whenever what the gaze depends on changed. Allocates. Without a usable
   // model the characters still move; gaze_error() then says why.
   void prepare(const Scene& scene);
+  // The scene's objects moved or changed size (the same objects, in place): the next
+  // evaluate() runs the gaze again (a stateful model from frame 0) without rebuilding.
+  void objects_changed();
   // Evaluates scene frame `frame` unless it is the one already shown; `force` evaluates it
   // again anyway (benchmarks). Allocates nothing once the views have been filled once.
   void evaluate(int frame, bool force = false);

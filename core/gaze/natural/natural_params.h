@@ -68,6 +68,8 @@ struct NaturalParams {
   double blink_shift_probability = 0.7;  // chance that such a shift blinks
 
   double seed = 1.0;  // random seed (integer) of blinks and idle saccades
+
+  bool operator==(const NaturalParams&) const = default;
 };
 
 // One row of the parameter table.
