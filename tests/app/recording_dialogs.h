@@ -1,6 +1,7 @@
 #pragma once
 // Dialogs for tests: they record what the viewer said and answer at once, never blocking.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,10 @@ namespace glance::test {
 struct RecordingDialogs {
   std::vector<std::string> alerts;
   std::vector<std::string> questions;
-  bool answer = true;            // what confirm() replies
-  std::string next_file;         // what choose_file() returns
-  std::vector<bool> file_saves;  // the `save` flag of each choose_file() call
+  bool answer = true;                    // what confirm() replies
+  std::string next_file;                 // what choose_file() returns
+  std::vector<bool> file_saves;          // the `save` flag of each choose_file() call
+  std::optional<std::string> next_text;  // what ask_text() returns
 
   ui::Dialogs make() {
     ui::Dialogs d;
@@ -25,6 +27,10 @@ struct RecordingDialogs {
     d.choose_file = [this](const std::string&, const std::string&, bool save) {
       file_saves.push_back(save);
       return next_file;
+    };
+    d.ask_text = [this](const std::string& q, const std::string&) {
+      questions.push_back(q);
+      return next_text;
     };
     return d;
   }

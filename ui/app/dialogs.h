@@ -3,6 +3,7 @@
 // dialogs, tests install functions that record the message and answer without blocking.
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace glance::ui {
@@ -15,6 +16,9 @@ struct Dialogs {
   // Asks for a file to open (save = false) or to write (save = true); "" when cancelled.
   std::function<std::string(const std::string& title, const std::string& pattern, bool save)>
       choose_file;
+  // Asks for a line of text, starting from `initial`; nullopt when cancelled.
+  std::function<std::optional<std::string>(const std::string& question, const std::string& initial)>
+      ask_text;
 };
 
 // Dialogs built on fl_alert, fl_choice and Fl_Native_File_Chooser.

@@ -1,36 +1,70 @@
 #include "ui/app/viewer_session.h"
 
 #include <cstdio>
+#include <filesystem>
 
 namespace glance::ui {
 
 ViewerSession::ViewerSession(Dialogs dialogs) : dialogs_(std::move(dialogs)) { sync(); }
 
+namespace {
+
+// Whether a and b name the same file (both existing), or the same path.
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
+}  // namespace
+
 void ViewerSession::sync() {
-  if (prepared_revision_ == document_.revision()) return;
-  prepared_revision_ = document_.revision();
-  playback_.set_clip(document_.frame_count(), document_.fps());
-  frames_.prepare(document_.scene());
+  if (prepared_revision_ != document_.revision()) {
+    prepared_revision_ = document_.revision();
+    prepared_objects_ = document_.objects_revision();
+    playback_.set_clip(document_.frame_count(), document_.fps());
+    frames_.prepare(document_.scene());
+  } else if (prepared_objects_ != document_.objects_revision()) {
+    prepared_objects_ = document_.objects_revision();
+    frames_.objects_changed();
+  }
+}
+
+bool ViewerSession::may_discard(const std::string& action, bool params_too, bool objects_too) {
+  const bool params = params_too && document_.params_modified();
+  const bool objects = objects_too && document_.environment_modified();
+  if (!params && !objects) return true;
+  std::string what = params && objects ? "The gaze parameters changed since the last export "
+                                         "and the objects have unsaved changes."
+                     : params          ? "The gaze parameters changed since the last export."
+                                       : "The objects have unsaved changes.";
+  return dialogs_.confirm && dialogs_.confirm(what + " " + action + " anyway?");
 }
 
 bool ViewerSession::open_files(const std::vector<std::string>& paths) {
   bool new_motion = false;
   for (const std::string& p : paths)
     new_motion = new_motion || file_kind(p) == FileKind::motion || file_kind(p) == FileKind::scene;
+  // Every load reads the environment from its file again (the parameters carry over).
+  std::string names;
+  for (const std::string& p : paths) names += (names.empty() ? "" : ", ") + base_name(p);
+  if (!paths.empty() && !may_discard("Open " + names, false, true)) return false;
   const bool first_motion = !document_.has_motion();
   if (auto opened = document_.open_files(paths); !opened) {
     if (dialogs_.alert) dialogs_.alert(opened.error().str());
     return false;
   }
   selected_ = -1;
+  editor_.select(-1);
+  written_environment_.clear();
   sync();
   if (new_motion) playback_.set_frame(0);
   if (first_motion && document_.has_motion()) view_.reset_camera(frames(), 16.0f / 9.0f);
   return true;
 }
 
-bool ViewerSession::set_params(const GazeParams& params) {
-  if (auto set = document_.set_params(selected_, params); !set) {
+bool ViewerSession::set_params(const GazeParams& params, EditMerge merge) {
+  if (auto set = document_.set_params(selected_, params, merge); !set) {
     if (dialogs_.alert) dialogs_.alert(set.error().str());
     return false;
   }
@@ -89,10 +123,56 @@ void ViewerSession::set_copies(int n) {
   force_ = true;
 }
 
-bool ViewerSession::may_quit() {
-  if (!document_.modified()) return true;
-  return dialogs_.confirm &&
-         dialogs_.confirm("The gaze parameters changed since the last export. Quit anyway?");
+bool ViewerSession::may_quit() { return may_discard("Quit", true, true); }
+
+bool ViewerSession::save_environment() {
+  if (document_.environment_path().empty()) return save_environment_as();
+  return save_environment_to(document_.environment_path());
+}
+
+bool ViewerSession::save_environment_as() {
+  if (!dialogs_.choose_file) return false;
+  const std::string path =
+      dialogs_.choose_file("Save Environment", "Environment\t*.{environment,env}", true);
+  if (path.empty()) return false;
+  return save_environment_to(path);
+}
+
+bool ViewerSession::save_environment_to(const std::string& path) {
+  const Scene& sc = scene();
+  for (const std::string& input : sc.input_paths()) {
+    if (input == sc.environment_path || !same_file(input, path)) continue;
+    if (dialogs_.alert)
+      dialogs_.alert(path + ": is one of the scene's input files (" + base_name(input) +
+                     "); choose another name for the environment");
+    return false;
+  }
+  std::error_code ec;
+  const bool ours = !written_environment_.empty() && same_file(written_environment_, path);
+  if (std::filesystem::exists(path, ec) && !ours &&
+      !(dialogs_.confirm && dialogs_.confirm("Replace " + path + "?")))
+    return false;
+  if (auto saved = document_.save_environment(path); !saved) {
+    if (dialogs_.alert) dialogs_.alert(saved.error().str());
+    return false;
+  }
+  written_environment_ = path;
+  return true;
+}
+
+bool ViewerSession::new_environment() {
+  if (document_.environment_modified() &&
+      !(dialogs_.confirm && dialogs_.confirm("The objects have unsaved changes. Start a new "
+                                             "environment anyway?")))
+    return false;
+  if (auto made = document_.new_environment(); !made) {
+    if (dialogs_.alert) dialogs_.alert(made.error().str());
+    return false;
+  }
+  editor_.select(-1);
+  written_environment_.clear();
+  sync();
+  return true;
 }
 
 std::string ViewerSession::title() const {
@@ -123,6 +203,13 @@ std::string ViewerSession::status() {
     std::snprintf(head, sizeof head, "   head %+.1f\xc2\xb0 yaw %+.1f\xc2\xb0 pitch",
                   g.head_yaw_deg, g.head_pitch_deg);
     s += head;
+  }
+  if (const EnvironmentObject* o = editor_.selected_object()) {
+    const ObjectPlace p = editor_.selected_place();
+    char place[160];
+    std::snprintf(place, sizeof place, " at (%.4g, %.4g, %.4g)%s", p.position.x, p.position.y,
+                  p.position.z, p.present ? "" : " (not on this frame)");
+    s += "   selected " + o->name + place;
   }
   return s;
 }

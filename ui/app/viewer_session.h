@@ -10,6 +10,7 @@
 #include "ui/app/document.h"
 #include "ui/app/exports.h"
 #include "ui/app/frame_cache.h"
+#include "ui/app/object_editor.h"
 #include "ui/app/playback.h"
 #include "ui/app/view_state.h"
 
@@ -27,19 +28,24 @@ class ViewerSession {
   const Playback& playback() const { return playback_; }
   ViewState& view_state() { return view_; }
   Exports& exports() { return exports_; }
+  ObjectEditor& editor() { return editor_; }
+  const ObjectEditor& editor() const { return editor_; }
   Dialogs& dialogs() { return dialogs_; }
   const Scene& scene() const { return document_.scene(); }
 
   // --- Loading: the one path used by the menu, the command line and drag and drop. ---
   // Opens files (Document::open_files); on any error the dialog shows it, the previous scene
-  // stays loaded and the result is false. A new motion starts at frame 0.
+  // stays loaded and the result is false. A new motion starts at frame 0. With unsaved
+  // changes that the new files would replace, asks first (false when the user keeps them).
   bool open_files(const std::vector<std::string>& paths);
   bool open(const std::string& path) { return open_files({path}); }
 
   // --- Parameters of the selected character (-1: all characters). ---
   const GazeParams& params() const { return document_.params(selected_); }
-  // Replaces them (an invalid set is refused with a dialog, false); one undo step.
-  bool set_params(const GazeParams& params);
+  // Replaces them (an invalid set is refused with a dialog, false); one undo step, or part of
+  // the open one with EditMerge::continuing (a slider being dragged; end_merge() closes it).
+  bool set_params(const GazeParams& params, EditMerge merge = EditMerge::separate);
+  void end_merge() { document_.end_merge(); }
   // Back to the defaults (the chosen model and the clip frame rate stay).
   void reset_params();
   // With a .scene: which character the parameters apply to, -1 for all of them.
@@ -60,7 +66,21 @@ class ViewerSession {
   void recompute() { force_ = true; }
   void set_copies(int n);
 
-  // Asks before quitting with unexported changes; true means quitting is fine.
+  // --- The environment file. ---
+  // Writes the objects to the environment's file, or asks for one (save_environment_as)
+  // when it has none. Replacing a file this session did not write asks first.
+  bool save_environment();
+  // Asks for a file and writes the objects there. Refuses the scene's skeleton, motion and
+  // .scene files; asks before replacing any other file.
+  bool save_environment_as();
+  // Writes the objects to `path`, with the same refusals and questions; the menu's paths end
+  // here.
+  bool save_environment_to(const std::string& path);
+  // Replaces the objects with none (asks first when they have unsaved changes).
+  bool new_environment();
+
+  // Asks before quitting with unexported parameter changes or unsaved objects; true means
+  // quitting is fine.
   bool may_quit();
   // "Glance — walk.amc", or "Glance" with no motion loaded.
   std::string title() const;
@@ -71,6 +91,9 @@ class ViewerSession {
  private:
   // Brings the playback clock and the frame cache in step with the document.
   void sync();
+  // Asks whether losing the unsaved parameter and/or object changes to `action` ("Quit",
+  // "Open walk.amc") is fine; true without such changes.
+  bool may_discard(const std::string& action, bool params_too, bool objects_too);
 
   Dialogs dialogs_;
   Document document_;
@@ -78,8 +101,11 @@ class ViewerSession {
   ViewState view_;
   FrameCache frames_;
   Exports exports_{document_, dialogs_};
+  ObjectEditor editor_{document_, playback_, dialogs_};
+  std::string written_environment_;  // the file this session last wrote the objects to
   int selected_ = -1;
   long prepared_revision_ = -1;
+  long prepared_objects_ = -1;
   bool force_ = false;
 };
 
