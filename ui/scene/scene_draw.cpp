@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -148,6 +149,24 @@ void append_frame(const Scene& scene, const FrameView& view, const DrawScale& sc
                            static_cast<float>(0.6 * scale.eye_radius + 0.004 * scale.height),
                            colors::fixation});
   if (layers.field_of_view) append_fov(g, scale, fov_h_deg, fov_v_deg, head, out);
+}
+
+void append_selection(const ObjectView& object, const glm::dvec3& offset, render::DrawList& out) {
+  constexpr int kSegments = 48;
+  const double r = object.radius * 1.25 + 1e-3;
+  const glm::dvec3 c = object.center + offset;
+  auto ring_point = [&](int axis, double a) {
+    glm::dvec3 p(0.0);
+    p[(axis + 1) % 3] = r * std::cos(a);
+    p[(axis + 2) % 3] = r * std::sin(a);
+    return to_f(c + p);
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int i = 0; i < kSegments; ++i) {
+      const double a0 = 2.0 * std::numbers::pi * i / kSegments,
+                   a1 = 2.0 * std::numbers::pi * (i + 1) / kSegments;
+      out.lines.push_back({ring_point(axis, a0), ring_point(axis, a1), colors::selected});
+    }
 }
 
 }  // namespace glance::scene

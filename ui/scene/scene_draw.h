@@ -49,6 +49,7 @@ inline constexpr glm::vec4 axis_left{0.95f, 0.20f, 0.20f, 1.0f};     // red
 inline constexpr glm::vec4 axis_up{0.20f, 0.90f, 0.25f, 1.0f};       // green
 inline constexpr glm::vec4 axis_forward{0.25f, 0.45f, 1.00f, 1.0f};  // blue
 inline constexpr glm::vec4 fov{0.60f, 0.60f, 0.75f, 1.0f};
+inline constexpr glm::vec4 selected{1.00f, 1.00f, 1.00f, 1.0f};  // the object being edited
 }  // namespace colors
 
 // Sets the frame-wide settings (grid, background) and clears the lists.
@@ -61,5 +62,9 @@ void begin_draw_list(const Scene& scene, const DrawScale& scale, const Layers& l
 void append_frame(const Scene& scene, const FrameView& view, const DrawScale& scale,
                   const Layers& layers, double fov_h_deg, double fov_v_deg,
                   const glm::dvec3& offset, render::DrawList& out);
+
+// Rings around the object being edited (three great circles a little outside its surface),
+// shifted by `offset`. Allocates nothing once `out` has grown.
+void append_selection(const ObjectView& object, const glm::dvec3& offset, render::DrawList& out);
 
 }  // namespace glance::scene

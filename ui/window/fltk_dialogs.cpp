@@ -6,6 +6,7 @@
 namespace glance::ui {
 
 Dialogs fltk_dialogs() {
+  fl_message_title_default("Glance");  // every question and alert is titled "Glance"
   Dialogs d;
   d.alert = [](const std::string& message) { fl_alert("%s", message.c_str()); };
   d.confirm = [](const std::string& question) {
@@ -21,6 +22,12 @@ Dialogs fltk_dialogs() {
                       : Fl_Native_File_Chooser::BROWSE_FILE);
     if (chooser.show() != 0 || !chooser.filename()) return std::string();
     return std::string(chooser.filename());
+  };
+  d.ask_text = [](const std::string& question,
+                  const std::string& initial) -> std::optional<std::string> {
+    const char* answer = fl_input("%s", initial.c_str(), question.c_str());
+    if (!answer) return std::nullopt;
+    return std::string(answer);
   };
   return d;
 }

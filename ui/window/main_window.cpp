@@ -11,16 +11,28 @@ namespace glance::ui {
 
 namespace {
 
-constexpr int kMenuH = 26, kTimelineH = 44, kStatusH = 24, kPanelW = 300;
+constexpr int kMenuH = 26, kTimelineH = 44, kStatusH = 24, kPanelW = 300, kObjectPanelH = 250;
 
 enum Action : long {
   kOpenSkeleton,
   kOpenMotion,
   kOpenEnvironment,
   kOpenScene,
+  kNewEnvironment,
+  kSaveEnvironment,
+  kSaveEnvironmentAs,
   kQuit,
   kUndo,
   kRedo,
+  kAddObject,
+  kRenameObject,
+  kDeleteObject,
+  kSetKey,
+  kDeleteKey,
+  kPreviousKey,
+  kNextKey,
+  kAttach,
+  kDetach,
   kLayerSkeleton,
   kLayerGhost,
   kLayerHeadAxes,
@@ -57,9 +69,22 @@ const MenuEntry kMenu[] = {
     {"&File/Open &Motion (AMC)...", FL_COMMAND + 'o', kOpenMotion, 0},
     {"&File/Open &Environment...", FL_COMMAND + 'e', kOpenEnvironment, 0},
     {"&File/Open S&cene (several characters)...", FL_COMMAND + 'k', kOpenScene, FL_MENU_DIVIDER},
+    {"&File/&New Environment", 0, kNewEnvironment, 0},
+    {"&File/&Save Environment", FL_COMMAND + 's', kSaveEnvironment, 0},
+    {"&File/Save Environment &As...", FL_COMMAND + FL_SHIFT + 's', kSaveEnvironmentAs,
+     FL_MENU_DIVIDER},
     {"&File/&Quit", FL_COMMAND + 'q', kQuit, 0},
     {"&Edit/&Undo", FL_COMMAND + 'z', kUndo, 0},
-    {"&Edit/&Redo", FL_COMMAND + FL_SHIFT + 'z', kRedo, 0},
+    {"&Edit/&Redo", FL_COMMAND + FL_SHIFT + 'z', kRedo, FL_MENU_DIVIDER},
+    {"&Edit/&Add Object", 'a', kAddObject, 0},
+    {"&Edit/Re&name Object...", FL_F + 2, kRenameObject, 0},
+    {"&Edit/&Delete Object", FL_Delete, kDeleteObject, FL_MENU_DIVIDER},
+    {"&Edit/Set &Key", 'k', kSetKey, 0},
+    {"&Edit/Delete K&ey", FL_SHIFT + FL_Delete, kDeleteKey, 0},
+    {"&Edit/&Previous Key", ',', kPreviousKey, 0},
+    {"&Edit/Ne&xt Key", '.', kNextKey, FL_MENU_DIVIDER},
+    {"&Edit/Attach to &Bone...", 'b', kAttach, 0},
+    {"&Edit/De&tach", FL_SHIFT + 'b', kDetach, 0},
     {"&View/&Skeleton", '1', kLayerSkeleton, FL_MENU_TOGGLE},
     {"&View/&Ghost of original motion", '2', kLayerGhost, FL_MENU_TOGGLE},
     {"&View/&Head axes", '3', kLayerHeadAxes, FL_MENU_TOGGLE},
@@ -130,7 +155,9 @@ MainWindow::MainWindow(int w, int h, ViewerSession& model)
   const int body_h = h - kMenuH - kTimelineH - kStatusH;
   viewport_ = new Viewport(0, kMenuH, w - kPanelW, body_h, model_);
   viewport_->end();
-  panel_ = new ParamPanel(w - kPanelW, kMenuH, kPanelW, body_h, model_);
+  panel_ = new ParamPanel(w - kPanelW, kMenuH, kPanelW, body_h - kObjectPanelH, model_);
+  objects_ =
+      new ObjectPanel(w - kPanelW, kMenuH + body_h - kObjectPanelH, kPanelW, kObjectPanelH, model_);
   timeline_ = new Timeline(0, kMenuH + body_h, w, kTimelineH, model_);
   status_ = new Fl_Box(0, h - kStatusH, w, kStatusH);
   status_->box(FL_FLAT_BOX);
@@ -145,6 +172,8 @@ MainWindow::MainWindow(int w, int h, ViewerSession& model)
   callback(close_cb, this);
 
   panel_->on_change = [this] { refresh(); };
+  objects_->on_change = [this] { refresh(); };
+  viewport_->on_edit = [this] { refresh(); };
   timeline_->on_change = [this] {
     start_or_stop_timer();
     refresh();
@@ -156,11 +185,12 @@ MainWindow::MainWindow(int w, int h, ViewerSession& model)
 
 MainWindow::~MainWindow() { Fl::remove_timeout(tick, this); }
 
-// Shortcuts of the export entries, by output format (the others have none).
+// Shortcuts of the export entries, by output format (the others have none). Ctrl+S saves the
+// environment, the document the viewer edits.
 int export_shortcut(const OutputFormat& f) {
   const std::string name = f.name;
-  if (name == "amc") return FL_COMMAND + 's';
-  if (name == "eyes") return FL_COMMAND + FL_SHIFT + 's';
+  if (name == "amc") return FL_COMMAND + FL_SHIFT + 'e';
+  if (name == "eyes") return FL_COMMAND + FL_ALT + 'e';
   return 0;
 }
 
@@ -237,6 +267,15 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
     case kOpenScene:
       win->open_dialog("Open Scene", "Glance scene\t*.scene");
       break;
+    case kNewEnvironment:
+      m.new_environment();
+      break;
+    case kSaveEnvironment:
+      m.save_environment();
+      break;
+    case kSaveEnvironmentAs:
+      m.save_environment_as();
+      break;
     case kUndo:
       m.undo();
       win->panel_->sync_from_model();
@@ -244,6 +283,36 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
     case kRedo:
       m.redo();
       win->panel_->sync_from_model();
+      break;
+    case kAddObject:
+      win->viewport_->add_object_under_mouse();
+      break;
+    case kRenameObject:
+      if (const EnvironmentObject* o = m.editor().selected_object(); o && m.dialogs().ask_text)
+        if (auto name = m.dialogs().ask_text("New name for '" + o->name + "':", o->name))
+          m.editor().rename_selected(*name);
+      break;
+    case kDeleteObject:
+      m.editor().delete_selected();
+      break;
+    case kSetKey:
+      m.editor().set_key();
+      break;
+    case kDeleteKey:
+      m.editor().delete_key();
+      break;
+    case kPreviousKey:
+    case kNextKey:
+      if (int f = m.editor().adjacent_key(action == kNextKey ? 1 : -1); f >= 0) {
+        m.playback().set_playing(false);
+        m.playback().set_frame(f);
+      }
+      break;
+    case kAttach:
+      if (m.editor().selected_object()) win->viewport_->start_bone_pick();
+      break;
+    case kDetach:
+      m.editor().detach_selected();
       break;
     case kQuit:
       if (m.may_quit()) win->hide();
@@ -325,9 +394,22 @@ void MainWindow::close_cb(Fl_Widget*, void* data) {
 }
 
 int MainWindow::handle(int event) {
+  // Keys the focus did not take are the menus' first (arrows step frames, ',' and '.' go to
+  // keys), before FLTK's focus navigation would turn an arrow into a move to the next widget.
+  // Text entries keep their keys: they took them already.
+  if (event == FL_KEYBOARD && menu_->handle(FL_SHORTCUT)) return 1;
   const int used = Fl_Double_Window::handle(event);
   if (used) return used;
   switch (event) {
+    case FL_SHORTCUT:
+      // Ctrl+Y redoes too (the menu shows Ctrl+Shift+Z).
+      if (Fl::event_command() && (Fl::event_key() == 'y' || Fl::event_key() == 'Y')) {
+        model_.redo();
+        panel_->sync_from_model();
+        refresh();
+        return 1;
+      }
+      return 0;
     case FL_DND_ENTER:
     case FL_DND_DRAG:
     case FL_DND_LEAVE:
@@ -391,8 +473,12 @@ void MainWindow::refresh() {
   model_.view();  // the status reads the evaluated gaze
   model_.view_state().update_follow(model_.frames());
   timeline_->sync_from_model();
+  objects_->sync_from_model();
   sync_menu();
-  const std::string status = model_.status();
+  std::string status = model_.status();
+  if (viewport_->picking_bone())
+    if (const EnvironmentObject* o = model_.editor().selected_object())
+      status = "Click the bone that should carry '" + o->name + "' (Esc cancels)";
   if (status != status_cache_) {
     status_cache_ = status;
     status_->copy_label((" " + status).c_str());

@@ -1,6 +1,7 @@
 #pragma once
-// Glance's main window: menu bar, OpenGL viewport, gaze parameter panel, timeline and status
-// bar around one ViewerSession. Every callback changes the model and then refresh()es.
+// Glance's main window: menu bar, OpenGL viewport, gaze parameter panel, object panel,
+// timeline and status bar around one ViewerSession. Every callback changes the model and then
+// refresh()es.
 
 #include <chrono>
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include "core/output/output_formats.h"
 #include "ui/app/viewer_session.h"
+#include "ui/window/object_panel.h"
 #include "ui/window/param_panel.h"
 #include "ui/window/timeline.h"
 #include "ui/window/viewport.h"
@@ -31,6 +33,7 @@ class MainWindow : public Fl_Double_Window {
   Fl_Menu_Bar* menu() { return menu_; }
   Viewport* viewport() { return viewport_; }
   ParamPanel* panel() { return panel_; }
+  ObjectPanel* object_panel() { return objects_; }
   Timeline* timeline() { return timeline_; }
   const char* status_text() const { return status_->label(); }
 
@@ -59,6 +62,7 @@ class MainWindow : public Fl_Double_Window {
   Fl_Menu_Bar* menu_ = nullptr;
   Viewport* viewport_ = nullptr;
   ParamPanel* panel_ = nullptr;
+  ObjectPanel* objects_ = nullptr;
   Timeline* timeline_ = nullptr;
   Fl_Box* status_ = nullptr;
   std::string title_, status_cache_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <FL/Fl.H>
 #include <FL/Fl_Box.H>
 
 #include "core/gaze/natural/natural_params.h"
@@ -106,6 +107,7 @@ ParamPanel::ParamPanel(int x, int y, int w, int h, ViewerSession& model)
     in->textcolor(theme::text);
     in->copy_tooltip(r.tooltip.c_str());
     in->when(FL_WHEN_ENTER_KEY | FL_WHEN_RELEASE);
+    s->when(FL_WHEN_CHANGED | FL_WHEN_RELEASE_ALWAYS);  // the release ends the undo step
     s->callback(slider_cb, this);
     in->callback(input_cb, this);
     labels_.push_back(label);
@@ -156,13 +158,13 @@ void ParamPanel::sync_from_model() {
   }
 }
 
-void ParamPanel::apply(int i, double value) {
+void ParamPanel::apply(int i, double value, EditMerge merge) {
   const ParamRow& r = rows_[static_cast<size_t>(i)];
   value = std::clamp(value, r.lo, r.hi);
   if (r.step >= 1.0) value = std::round(value);
   GazeParams p = model_.params();
   r.set(p, value);
-  model_.set_params(p);
+  if (r.get(p) != r.get(model_.params())) model_.set_params(p, merge);
   sliders_[static_cast<size_t>(i)]->value(r.get(model_.params()));
   inputs_[static_cast<size_t>(i)]->value(r.get(model_.params()));
   if (on_change) on_change();
@@ -176,7 +178,12 @@ int ParamPanel::index_of(const Fl_Widget* w) const {
 
 void ParamPanel::slider_cb(Fl_Widget* w, void* data) {
   auto* panel = static_cast<ParamPanel*>(data);
-  if (int i = panel->index_of(w); i >= 0) panel->apply(i, static_cast<Fl_Slider*>(w)->value());
+  // A drag of the slider is one undo step: every change while the button is down joins it.
+  const bool held = Fl::event() == FL_PUSH || Fl::event() == FL_DRAG;
+  if (int i = panel->index_of(w); i >= 0)
+    panel->apply(i, static_cast<Fl_Slider*>(w)->value(),
+                 held ? EditMerge::continuing : EditMerge::separate);
+  if (!held) panel->model_.end_merge();
 }
 
 void ParamPanel::input_cb(Fl_Widget* w, void* data) {

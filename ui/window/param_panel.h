@@ -65,7 +65,7 @@ class ParamPanel : public Fl_Group {
   static void model_cb(Fl_Widget* w, void* data);
   static void character_cb(Fl_Widget* w, void* data);
   static void reset_cb(Fl_Widget* w, void* data);
-  void apply(int i, double value);
+  void apply(int i, double value, EditMerge merge = EditMerge::separate);
   // The row whose slider or entry `w` is; -1 for none.
   int index_of(const Fl_Widget* w) const;
 

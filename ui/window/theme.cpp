@@ -1,6 +1,7 @@
 #include "ui/window/theme.h"
 
 #include <FL/Fl.H>
+#include <FL/Fl_Button.H>
 #include <FL/Fl_Tooltip.H>
 
 namespace glance::ui::theme {
@@ -15,6 +16,15 @@ void apply() {
   Fl::set_color(FL_SELECTION_COLOR, 0x4a, 0x6f, 0xa5);
   Fl_Tooltip::color(0xf4f1de00);
   Fl_Tooltip::textcolor(FL_BLACK);
+}
+
+Fl_Button* button(int x, int y, int w, int h, const char* label, const char* tip, int label_size) {
+  auto* b = new Fl_Button(x, y, w, h, label);
+  b->labelsize(label_size);
+  b->color(field);
+  b->labelcolor(text);
+  b->tooltip(tip);
+  return b;
 }
 
 }  // namespace glance::ui::theme

@@ -3,22 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <FL/Fl.H>
+#include <FL/fl_draw.H>
+
 #include "ui/window/theme.h"
 
 namespace glance::ui {
-
-namespace {
-
-Fl_Button* bar_button(int x, int y, int w, int h, const char* label, const char* tip) {
-  auto* b = new Fl_Button(x, y, w, h, label);
-  b->labelsize(13);
-  b->color(theme::field);
-  b->labelcolor(theme::text);
-  b->tooltip(tip);
-  return b;
-}
-
-}  // namespace
 
 Timeline::Timeline(int x, int y, int w, int h, ViewerSession& model)
     : Fl_Group(x, y, w, h), model_(model) {
@@ -26,11 +16,11 @@ Timeline::Timeline(int x, int y, int w, int h, ViewerSession& model)
   color(theme::panel);
   const int by = y + (h - 26) / 2, bw = 34;
   int cx = x + 8;
-  first_ = bar_button(cx, by, bw, 26, "@|<", "First frame (Home)");
-  back_ = bar_button(cx += bw + 2, by, bw, 26, "@<|", "Step back (Left)");
-  play_ = bar_button(cx += bw + 2, by, 44, 26, "@>", "Play / pause (Space)");
-  forward_ = bar_button(cx += 46, by, bw, 26, "@|>", "Step forward (Right)");
-  last_ = bar_button(cx += bw + 2, by, bw, 26, "@>|", "Last frame (End)");
+  first_ = theme::button(cx, by, bw, 26, "@|<", "First frame (Home)");
+  back_ = theme::button(cx += bw + 2, by, bw, 26, "@<|", "Step back (Left)");
+  play_ = theme::button(cx += bw + 2, by, 44, 26, "@>", "Play / pause (Space)");
+  forward_ = theme::button(cx += 46, by, bw, 26, "@|>", "Step forward (Right)");
+  last_ = theme::button(cx += bw + 2, by, bw, 26, "@>|", "Last frame (End)");
   cx += bw + 12;
   const int right = 190;
   slider_ = new Fl_Slider(cx, by + 3, x + w - right - cx, 20);
@@ -75,6 +65,39 @@ void Timeline::sync_from_model() {
         std::abs(kSpeeds[best] - model_.playback().speed()))
       best = i;
   speed_->value(best);
+  const long key[3] = {model_.editor().selected(), model_.document().revision(),
+                       model_.document().objects_revision()};
+  if (!std::equal(key, key + 3, ticks_for_)) {
+    std::copy(key, key + 3, ticks_for_);
+    std::vector<int> ticks = model_.editor().key_frames();
+    if (ticks != ticks_) {
+      ticks_ = std::move(ticks);
+      damage(FL_DAMAGE_ALL);
+    }
+  }
+}
+
+int Timeline::tick_x(int frame) const {
+  // Where Fl_Slider draws its knob's centre for this value (Fl_Slider::draw, a nice slider).
+  const Fl_Slider* s = slider_;
+  const int W = s->w() - Fl::box_dw(s->box()), H = s->h() - Fl::box_dh(s->box());
+  const double lo = s->minimum(), hi = s->maximum();
+  const double v = hi > lo ? std::clamp((frame - lo) / (hi - lo), 0.0, 1.0) : 0.5;
+  int S = static_cast<int>(s->slider_size() * W + 0.5);
+  const int T = H / 2 + 1 + 4;
+  if (S < T) S = T;
+  return s->x() + Fl::box_dx(s->box()) + static_cast<int>(v * (W - S) + 0.5) + S / 2;
+}
+
+void Timeline::draw() {
+  Fl_Group::draw();
+  if (ticks_.empty()) return;
+  fl_color(theme::accent);
+  const int top = slider_->y() - 9;
+  for (int f : ticks_) {
+    const int x = tick_x(f);
+    fl_polygon(x - 3, top, x + 3, top, x, top + 6);
+  }
 }
 
 void Timeline::button_cb(Fl_Widget* w, void* data) {

@@ -1,8 +1,10 @@
 #pragma once
-// The timeline bar: first, step back, play/pause, step forward, last, the frame slider,
-// loop and speed. It changes the ViewerSession; `on_change` lets the window redraw.
+// The timeline bar: first, step back, play/pause, step forward, last, the frame slider (with
+// a tick above it at every key of the selected object), loop and speed. It changes the
+// ViewerSession; `on_change` lets the window redraw.
 
 #include <functional>
+#include <vector>
 
 #include <FL/Fl_Button.H>
 #include <FL/Fl_Check_Button.H>
@@ -18,8 +20,12 @@ class Timeline : public Fl_Group {
  public:
   Timeline(int x, int y, int w, int h, ViewerSession& model);
 
-  // Shows the model's frame, clip length, playing state, loop and speed.
+  // Shows the model's frame, clip length, playing state, loop, speed and key ticks.
   void sync_from_model();
+  void draw() override;
+  // The frames the key ticks mark, and the x pixel of frame f's tick.
+  const std::vector<int>& key_ticks() const { return ticks_; }
+  int tick_x(int frame) const;
 
   Fl_Slider* frame_slider() { return slider_; }
   Fl_Button* play_button() { return play_; }
@@ -42,6 +48,9 @@ class Timeline : public Fl_Group {
   Fl_Slider* slider_ = nullptr;
   Fl_Check_Button* loop_ = nullptr;
   Fl_Choice* speed_ = nullptr;
+  std::vector<int> ticks_;
+  // What ticks_ was computed for: selected object, document and object revisions.
+  long ticks_for_[3] = {-2, -1, -1};
 };
 
 // Playback speeds the speed menu offers, as multiples of the clip's frame rate.

@@ -1,11 +1,15 @@
 #include "ui/window/viewport.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include <FL/Fl.H>
 #include <FL/gl.h>
 #include <GL/glx.h>
 
+#include <glm/geometric.hpp>
+
+#include "ui/app/scene_picking.h"
 #include "ui/scene/scene_draw.h"
 #include "ui/window/single_sample_gl.h"
 
@@ -85,6 +89,75 @@ void Viewport::build_draw_list() {
   for (int c = 0; c < frames.count(); ++c)
     scene::append_frame(sc, frames.view(c), frames.draw_scale(), layers, p.fov_h, p.fov_v,
                         frames.offset(c), list_);
+  const int selected = model_.editor().selected();
+  if (selected >= 0 && frames.count() > 0)
+    for (const scene::ObjectView& o : frames.view(0).objects)
+      if (o.index == selected) scene::append_selection(o, frames.offset(0), list_);
+}
+
+render::Ray Viewport::ray_at(int x, int y) const {
+  return model_.view_state().camera.ray_through_pixel(x + 0.5, y + 0.5, w(), h());
+}
+
+void Viewport::edited() {
+  redraw();
+  if (on_edit) on_edit();
+}
+
+bool Viewport::add_object_under_mouse() {
+  const int x = hover_ ? hover_x_ : w() / 2, y = hover_ ? hover_y_ : h() / 2;
+  const render::Ray ray = ray_at(x, y);
+  const FrameCache& frames = model_.frames();
+  const double radius = 0.03 * frames.draw_scale().height;
+  const PickHit hit = pick(frames, ray);
+  glm::dvec3 at;
+  switch (hit.kind) {
+    case PickHit::Kind::object:
+    case PickHit::Kind::bone:
+      at = hit.point - radius * glm::normalize(ray.dir);  // in front of what was hit
+      break;
+    case PickHit::Kind::ground:
+      at = hit.point + glm::dvec3(0.0, radius, 0.0);  // resting on it
+      break;
+    case PickHit::Kind::none:
+      // Looking at the sky: in front of the camera, at the distance of its target.
+      at = ray.at(model_.view_state().camera.distance);
+      break;
+  }
+  const bool added = model_.editor().add_object(at, radius);
+  edited();
+  return added;
+}
+
+bool Viewport::begin_object_drag(int x, int y, bool along_ground) {
+  ObjectEditor& ed = model_.editor();
+  const render::Ray ray = ray_at(x, y);
+  const PickHit hit = pick(model_.frames(), ray, {true, false, false});
+  if (hit.kind == PickHit::Kind::object) ed.select(hit.object);
+  if (!ed.begin_drag()) return false;
+  const render::OrbitCamera& cam = model_.view_state().camera;
+  drag_plane_point_ = ed.drag_start().position;
+  drag_plane_normal_ =
+      along_ground ? glm::dvec3(0.0, 1.0, 0.0)
+                   : glm::normalize(glm::dvec3(cam.target) - glm::dvec3(cam.eye_position()));
+  const auto grab = render::ray_plane(ray, drag_plane_point_, drag_plane_normal_);
+  drag_grab_ = grab ? drag_plane_point_ - *grab : glm::dvec3(0.0);
+  object_drag_ = true;
+  edited();
+  return true;
+}
+
+void Viewport::click(int x, int y) {
+  ObjectEditor& ed = model_.editor();
+  // Picking a bone sees only bones; otherwise a click selects the object under it, or none.
+  const PickHit hit = pick(model_.frames(), ray_at(x, y), {!bone_pick_, bone_pick_, false});
+  if (bone_pick_) {
+    bone_pick_ = false;
+    if (hit.kind == PickHit::Kind::bone) ed.attach_selected(hit.bone);
+  } else {
+    ed.select(hit.kind == PickHit::Kind::object ? hit.object : -1);
+  }
+  edited();
 }
 
 void Viewport::draw() {
@@ -103,18 +176,31 @@ void Viewport::draw() {
 }
 
 int Viewport::handle(int event) {
+  if (on_mouse && (event == FL_PUSH || event == FL_DRAG || event == FL_RELEASE || event == FL_MOVE))
+    on_mouse(event);
   switch (event) {
     case FL_PUSH:
       Fl::focus(this);
-      last_x_ = Fl::event_x();
-      last_y_ = Fl::event_y();
+      last_x_ = press_x_ = Fl::event_x();
+      last_y_ = press_y_ = Fl::event_y();
       button_ = Fl::event_button();
+      moved_ = false;
+      if (button_ == FL_LEFT_MOUSE && Fl::event_ctrl())
+        begin_object_drag(press_x_, press_y_, Fl::event_shift());
       return 1;
     case FL_DRAG: {
       const float dx = static_cast<float>(Fl::event_x() - last_x_);
       const float dy = static_cast<float>(Fl::event_y() - last_y_);
       last_x_ = Fl::event_x();
       last_y_ = Fl::event_y();
+      if (std::abs(last_x_ - press_x_) + std::abs(last_y_ - press_y_) > 3) moved_ = true;
+      if (object_drag_) {
+        if (auto p =
+                render::ray_plane(ray_at(last_x_, last_y_), drag_plane_point_, drag_plane_normal_))
+          model_.editor().drag_to(*p + drag_grab_);
+        edited();
+        return 1;
+      }
       // Left orbits (Shift+left pans), middle pans, right zooms; with or without Alt, as in
       // Maya.
       if (button_ == FL_MIDDLE_MOUSE || (button_ == FL_LEFT_MOUSE && Fl::event_shift()))
@@ -128,8 +214,31 @@ int Viewport::handle(int event) {
       return 1;
     }
     case FL_RELEASE:
+      if (object_drag_) {
+        object_drag_ = false;
+        model_.editor().end_drag();
+        edited();
+      } else if (button_ == FL_LEFT_MOUSE && !moved_) {
+        click(Fl::event_x(), Fl::event_y());
+      }
       button_ = 0;
       return 1;
+    case FL_ENTER:
+    case FL_MOVE:
+      hover_ = true;
+      hover_x_ = Fl::event_x();
+      hover_y_ = Fl::event_y();
+      return 1;
+    case FL_LEAVE:
+      hover_ = false;
+      return 1;
+    case FL_KEYBOARD:
+      if (Fl::event_key() == FL_Escape && bone_pick_) {
+        bone_pick_ = false;
+        edited();
+        return 1;
+      }
+      return Fl_Gl_Window::handle(event);
     case FL_MOUSEWHEEL:
       model_.view_state().camera.zoom(std::pow(1.15f, -static_cast<float>(Fl::event_dy())));
       redraw();

@@ -1,7 +1,12 @@
 #!/bin/sh
 # Runs a command with an X display: the current $DISPLAY, or a private Xvfb started for it
-# (and stopped after), so the viewer's tests run on machines without a screen.
-if [ -n "$DISPLAY" ]; then exec "$@"; fi
+# (and stopped after), so the viewer's tests run on machines without a screen. With --private
+# it always starts its own Xvfb: tests that move the real mouse need a screen where no other
+# test's window lies over theirs.
+#   with_display.sh [--private] COMMAND [ARGS...]
+private=0
+if [ "${1:-}" = "--private" ]; then private=1; shift; fi
+if [ -n "${DISPLAY:-}" ] && [ $private = 0 ]; then exec "$@"; fi
 command -v Xvfb >/dev/null 2>&1 || { echo "with_display.sh: no DISPLAY and no Xvfb" >&2; exit 1; }
 fifo_dir=$(mktemp -d) || exit 1
 # -displayfd: Xvfb picks a free display number and writes it once it accepts connections.

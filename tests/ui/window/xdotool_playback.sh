@@ -15,7 +15,8 @@ fail() {
   kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"; exit 1
 }
 # The window appears with the demo's motion in its title.
-win=$(timeout 20 xdotool search --sync --onlyvisible --name '^Glance' | head -n1)
+# This process's window (other tests may share the display).
+win=$(timeout 20 xdotool search --sync --onlyvisible --pid $pid --name '^Glance' | head -n1)
 [ -n "$win" ] || fail "no Glance window appeared"
 # The title names the clip once it has loaded (the window may show before that).
 i=0
