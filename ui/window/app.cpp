@@ -12,6 +12,10 @@
 #include <FL/Fl.H>
 #include <FL/gl.h>
 
+#include <glm/geometric.hpp>
+
+#include "core/io/file_io.h"
+#include "ui/window/event_recording.h"
 #include "ui/window/main_window.h"
 #include "ui/window/theme.h"
 
@@ -40,6 +44,11 @@ void usage(FILE* out) {
                "  With no files, opens the bundled demo scene.\n"
                "  --benchmark-frames N  draw N frames as fast as possible (gaze recomputed\n"
                "                        every frame), print frames/s and exit\n"
+               "  --benchmark-drag FILE replay the mouse events recorded in FILE (a drag of an\n"
+               "                        object, every character's gaze following), print the\n"
+               "                        frames/s while dragging and exit\n"
+               "  --record-events FILE  write the viewport's mouse events from the first press\n"
+               "                        on to FILE (for --benchmark-drag)\n"
                "  --copies C            show C copies of the character side by side\n"
                "  --width W --height H  viewport size in pixels (default 1280x720)\n"
                "  --fps F               the clip's frame rate (default 120)\n"
@@ -55,6 +64,7 @@ struct Options {
   double fps = GazeParams{}.fps;
   GazeModel model = GazeModel::natural;  // the viewer's default; thesis stays exact
   bool print_status = false;
+  std::string benchmark_drag, record_events;
 };
 
 bool parse_long(const char* text, long lo, long& out) {
@@ -106,6 +116,12 @@ int parse_options(int argc, char** argv, Options& o) {
       ++i;
     } else if (a == "--print-status") {
       o.print_status = true;
+    } else if (a == "--benchmark-drag" || a == "--record-events") {
+      if (i + 1 >= argc || !argv[i + 1][0]) {
+        std::fprintf(stderr, "glance: %s needs a file\n", a.c_str());
+        return 2;
+      }
+      (a == "--benchmark-drag" ? o.benchmark_drag : o.record_events) = argv[++i];
     } else if (a.rfind("--", 0) == 0) {
       std::fprintf(stderr, "glance: unknown option %s\n", a.c_str());
       usage(stderr);
@@ -117,14 +133,19 @@ int parse_options(int argc, char** argv, Options& o) {
   return 0;
 }
 
-int run_benchmark(MainWindow& win, ViewerSession& model, long frames) {
-  Viewport* vp = win.viewport();
-  // Wait until the viewport has drawn once: its GL context exists and the renderer is up.
+// Waits until the viewport has drawn once: its GL context exists and the renderer is up.
+bool wait_for_gl(Viewport* vp) {
   for (int i = 0; i < 200 && vp->draw_count() == 0 && vp->gl_error().empty(); ++i) Fl::wait(0.02);
   if (!vp->gl_error().empty() || vp->draw_count() == 0) {
     std::fprintf(stderr, "glance: no OpenGL 3.3 core context: %s\n", vp->gl_error().c_str());
-    return 1;
+    return false;
   }
+  return true;
+}
+
+int run_benchmark(MainWindow& win, ViewerSession& model, long frames) {
+  Viewport* vp = win.viewport();
+  if (!wait_for_gl(vp)) return 1;
   model.view_state().frame_all(model.frames(), vp->aspect());
   const int n = std::max(model.playback().frame_count(), 1);
   const long before = vp->draw_count();
@@ -144,6 +165,60 @@ int run_benchmark(MainWindow& win, ViewerSession& model, long frames) {
               vp->pixel_w(), vp->pixel_h(), vp->renderer().context_description().c_str(),
               drawn / s);
   return drawn == frames ? 0 : 1;
+}
+
+// Replays a recorded drag: every event is handled and drawn as it would be live (the gaze of
+// every character evaluated again each time the object moves); the rate counts the drag events.
+int run_drag_benchmark(MainWindow& win, ViewerSession& model, const std::string& path) {
+  auto text = read_file(path);
+  if (!text) {
+    std::fprintf(stderr, "glance: %s\n", text.error().str().c_str());
+    return 2;
+  }
+  auto recording = parse_event_recording(*text, path);
+  if (!recording) {
+    std::fprintf(stderr, "glance: %s\n", recording.error().str().c_str());
+    return 2;
+  }
+  Viewport* vp = win.viewport();
+  if (!wait_for_gl(vp)) return 1;
+  if (!recording->events.empty()) model.playback().set_frame(recording->events.front().frame);
+  win.refresh();
+  Fl::flush();
+  long drags = 0;
+  double seconds = 0.0;
+  glm::dvec3 start(0.0);
+  for (const RecordedEvent& e : recording->events) {
+    if (e.frame != model.playback().frame()) {
+      model.playback().set_frame(e.frame);
+      win.refresh();
+      Fl::flush();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    replay_event(win, e);
+    win.refresh();
+    Fl::flush();
+    if (e.event == FL_DRAG) {
+      vp->make_current();
+      glFinish();
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++drags;
+    }
+    if (e.event == FL_PUSH) start = model.editor().selected_place().position;
+  }
+  const EnvironmentObject* moved = model.editor().selected_object();
+  if (!moved || drags == 0 || model.document().undo_label() != "Move Object") {
+    std::fprintf(stderr, "glance: %s did not drag an object\n", path.c_str());
+    return 1;
+  }
+  const double distance = glm::length(model.editor().selected_place().position - start);
+  std::printf(
+      "benchmark-drag: %ld drag events, %d %s, %dx%d, %s: %.1f frames/s "
+      "(moved %s by %.4g units)\n",
+      drags, model.frames().count(), model.scene().is_multi() ? "characters" : "copies",
+      vp->pixel_w(), vp->pixel_h(), vp->renderer().context_description().c_str(),
+      drags / std::max(seconds, 1e-9), moved->name.c_str(), distance);
+  return 0;
 }
 
 }  // namespace
@@ -190,7 +265,8 @@ int run_app(int argc, char** argv) {
   std::vector<std::string> files = opt.files.empty() ? demo_scene_files() : opt.files;
   if (opt.files.empty() && files.empty())
     std::fprintf(stderr, "glance: the demo scene (assets/demo) was not found\n");
-  if (opt.benchmark_frames > 0)
+  const bool benchmark = opt.benchmark_frames > 0 || !opt.benchmark_drag.empty();
+  if (benchmark)
     model.dialogs().alert = [](const std::string& m) {
       std::fprintf(stderr, "glance: %s\n", m.c_str());
     };
@@ -199,13 +275,37 @@ int run_app(int argc, char** argv) {
     if (model.open_files(files)) {
       model.view_state().reset_camera(model.frames(), win.viewport()->aspect());
       win.panel()->sync_from_model();
-    } else if (opt.benchmark_frames > 0) {
+    } else if (benchmark) {
       return 2;
     }
   }
   win.refresh();
   if (opt.benchmark_frames > 0) return run_benchmark(win, model, opt.benchmark_frames);
-  return Fl::run();
+  if (!opt.benchmark_drag.empty()) return run_drag_benchmark(win, model, opt.benchmark_drag);
+  FILE* record = nullptr;
+  if (!opt.record_events.empty()) {
+    record = std::fopen(opt.record_events.c_str(), "w");
+    if (!record) {
+      std::fprintf(stderr, "glance: cannot write %s\n", opt.record_events.c_str());
+      return 2;
+    }
+    std::fprintf(record, "# glance --record-events: viewport mouse events\n");
+    win.viewport()->on_mouse = [record, &model, shown = -1](int event) mutable {
+      // From the first press on; a "frame" line whenever the frame on screen changed.
+      if (shown < 0 && event != FL_PUSH) return;
+      if (model.playback().frame() != shown) {
+        shown = model.playback().frame();
+        std::fprintf(record, "frame %d\n", shown);
+      }
+      const RecordedEvent e{event, Fl::event_x(), Fl::event_y(),
+                            Fl::event_state() & (FL_CTRL | FL_SHIFT | FL_ALT), shown};
+      std::fprintf(record, "%s\n", format_event(e).c_str());
+      std::fflush(record);
+    };
+  }
+  const int rc = Fl::run();
+  if (record) std::fclose(record);
+  return rc;
 }
 
 }  // namespace glance::ui

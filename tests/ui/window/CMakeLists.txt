@@ -32,9 +32,14 @@ if(TARGET glance_ui)
     find_program(GLANCE_XDOTOOL xdotool)
     if(GLANCE_XDOTOOL)
       add_test(NAME glance_window_xdotool
-               COMMAND ${GLANCE_WITH_DISPLAY} ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_playback.sh
+               COMMAND ${GLANCE_WITH_DISPLAY} --private ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_playback.sh
                        $<TARGET_FILE:glance>)
       set_tests_properties(glance_window_xdotool PROPERTIES TIMEOUT 120)
+      # Add an object, drag it with the mouse, save with Ctrl+S, check the file.
+      add_test(NAME glance_window_xdotool_edit
+               COMMAND ${GLANCE_WITH_DISPLAY} --private ${CMAKE_CURRENT_SOURCE_DIR}/xdotool_edit.sh
+                       $<TARGET_FILE:glance> ${PROJECT_SOURCE_DIR})
+      set_tests_properties(glance_window_xdotool_edit PROPERTIES TIMEOUT 120)
     endif()
     # The benchmark mode end to end (16 copies, gaze every frame): it must draw every frame
     # and report a rate; the rate itself depends on the machine, README has the figures.
@@ -42,5 +47,14 @@ if(TARGET glance_ui)
              COMMAND ${GLANCE_WITH_DISPLAY} $<TARGET_FILE:glance> --benchmark-frames 20 --copies 16)
     set_tests_properties(glance_benchmark_smoke PROPERTIES TIMEOUT 120
                          PASS_REGULAR_EXPRESSION "benchmark: 20 frames, 16 copies, 1280x720, .*frames/s")
+    # The drag benchmark end to end: the recorded Ctrl+drag of the street scene's car replays,
+    # every character's gaze following; README has the rates.
+    add_test(NAME glance_drag_benchmark_smoke
+             COMMAND ${GLANCE_WITH_DISPLAY} $<TARGET_FILE:glance>
+                     ${PROJECT_SOURCE_DIR}/assets/demo/street.scene --benchmark-drag
+                     ${PROJECT_SOURCE_DIR}/tests/bench/data/street-drag.events)
+    set_tests_properties(glance_drag_benchmark_smoke PROPERTIES TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION
+                         "benchmark-drag: 150 drag events, 16 characters, 1280x720, .*frames/s \\(moved car by [1-9]")
   endif()
 endif()
