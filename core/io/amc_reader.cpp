@@ -230,7 +230,18 @@ class AmcParser {
   void values(int bone, std::string_view rest, int ln) {
     const BoneChannels& ch = s_.channels(bone);
     double* out = m_.values.data() + static_cast<std::size_t>(frame_) * m_.channel_count + ch.first;
+    // The usual line, read in one pass: plain numbers, as many as the bone has values.
+    const char* p = rest.data();
+    const char* const e = p + rest.size();
     int n = 0;
+    for (; n < ch.count; ++n) {
+      while (p != e && is_space(*p)) ++p;
+      if (p == e || !parse_plain_double(p, e, out[n])) break;
+    }
+    while (p != e && is_space(*p)) ++p;
+    if (n == ch.count && p == e) return;
+    // Anything else (padding, a bad or an unusual number, a wrong count) the general way.
+    rest = std::string_view(p, static_cast<std::size_t>(e - p));
     int padded = ch.count < 3 ? 3 : ch.count;
     for (std::string_view t = next_token(rest); !t.empty(); t = next_token(rest)) {
       if (n < ch.count) {

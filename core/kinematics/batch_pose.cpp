@@ -9,8 +9,9 @@ namespace {
 constexpr int L = BatchPoser::kLanes;
 
 // out = a * b for lane matrices a and a constant matrix b (column-major, b[col][row]).
+// `a` and `out` are different matrices: __restrict lets every lane loop be one vector op.
 template <class Mat>
-inline void mul_const(const Mat& a, const glm::dmat3& b, Mat& out) {
+inline void mul_const(const Mat& __restrict a, const glm::dmat3& b, Mat& __restrict out) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) {
       const double b0 = b[c][0], b1 = b[c][1], b2 = b[c][2];
@@ -22,7 +23,8 @@ inline void mul_const(const Mat& a, const glm::dmat3& b, Mat& out) {
 
 // x = x * R_axis for per-lane sines and cosines.
 template <class Mat>
-inline void right_rotate(Mat& x, int axis, const double* s, const double* c) {
+inline void right_rotate(Mat& __restrict x, int axis, const double* __restrict s,
+                         const double* __restrict c) {
   const int a = axis == 0 ? 1 : axis == 1 ? 2 : 0;
   const int b = axis == 0 ? 2 : axis == 1 ? 0 : 1;
   for (int r = 0; r < 3; ++r)

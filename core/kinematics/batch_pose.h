@@ -1,6 +1,7 @@
 #pragma once
-// Forward kinematics for many frames at once: the same maths as compute_pose(), run on four
-// frames side by side so that every multiply-add is a SIMD lane operation. For whole-clip
+// Forward kinematics for many frames at once: the same maths as compute_pose(), run on eight
+// frames side by side so that every multiply-add is a SIMD lane operation (two AVX or one
+// AVX-512 vector; eight lanes measured faster than four, README). For whole-clip
 // work (glance-cli fk, precomputing a clip); the viewer's one-frame path is compute_pose().
 
 #include <vector>
@@ -13,7 +14,7 @@ namespace glance {
 
 class BatchPoser {
  public:
-  static constexpr int kLanes = 4;
+  static constexpr int kLanes = 8;
 
   // Sizes its scratch for `skeleton` (which must outlive it); nothing is allocated later.
   explicit BatchPoser(const Skeleton& skeleton);
@@ -24,10 +25,10 @@ class BatchPoser {
   void run(const Motion& motion, int first, int count, Pose* out);
 
  private:
-  struct alignas(32) Mat {
+  struct alignas(64) Mat {
     double m[9][kLanes];  // column-major element c * 3 + r, one value per lane
   };
-  struct alignas(32) Vec {
+  struct alignas(64) Vec {
     double v[3][kLanes];
   };
   void run_lanes(const Motion& motion, int first, int lanes, Pose* out);

@@ -34,9 +34,15 @@ const Clip& clip() {
 void BM_AmcParse(benchmark::State& state) {
   const Clip& c = clip();
   for (auto _ : state) {
-    std::string text = c.text;  // parse_amc takes ownership of its text
+    // parse_amc takes ownership of its text: the copy is made outside the timed part.
+    state.PauseTiming();
+    std::string text = c.text;
+    state.ResumeTiming();
     auto m = parse_amc(std::move(text), c.skeleton, "135_06");
     benchmark::DoNotOptimize(m);
+    state.PauseTiming();
+    m = Expected<Motion>(Error{"", 0, ""});  // its memory goes back outside the timed part
+    state.ResumeTiming();
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
                           static_cast<int64_t>(c.text.size()));
