@@ -267,6 +267,41 @@ TEST_F(Editor, CtrlSSavesTheEnvironmentAndItReadsBack) {
   drag(a.x + 40, a.y - 30, a.x, a.y, FL_CTRL);
   key('s', "s", FL_CTRL);
   EXPECT_EQ(rec.questions.size(), 1u);
+  // Reloading the saved file gives the document that was saved.
+  const std::string saved = format_environment(env());
+  ASSERT_TRUE(model.open_files({env_path}));
+  EXPECT_EQ(format_environment(env()), saved);
+  EXPECT_FALSE(model.document().environment_modified());
+}
+
+TEST_F(Editor, UndoAndRedoChainsThroughTheKeyboard) {
+  const std::string loaded = format_environment(env());
+  // Five edits by mouse and keys: add, move it, move the lamp, key at another frame, delete.
+  const glm::ivec2 ground = pixel_of({30.0, 0.0, 30.0});
+  mouse(FL_MOVE, ground.x, ground.y);
+  key('a', "a");
+  const glm::ivec2 made = pixel_of(env().objects[1].keys[0].position);
+  drag(made.x, made.y, made.x + 30, made.y - 20, FL_CTRL);
+  const glm::ivec2 lamp = pixel_of({-26.0, 34.0, 42.0});
+  drag(lamp.x, lamp.y, lamp.x - 25, lamp.y + 10, FL_CTRL);
+  model.playback().set_frame(300);
+  key('k', "k");
+  key(FL_Delete, "");
+  ASSERT_EQ(env().objects.size(), 1u);
+  const std::string edited = format_environment(env());
+  int undone = 0;
+  while (model.document().can_undo()) {
+    key('z', "z", FL_CTRL);
+    ++undone;
+  }
+  EXPECT_EQ(undone, 5);
+  EXPECT_EQ(format_environment(env()), loaded);
+  EXPECT_FALSE(model.document().environment_modified());
+  // Redo by Ctrl+Shift+Z and Ctrl+Y in turn.
+  for (int i = 0; i < 5; ++i)
+    key(i % 2 ? 'y' : 'z', i % 2 ? "y" : "Z", i % 2 ? FL_CTRL : FL_CTRL | FL_SHIFT);
+  EXPECT_FALSE(model.document().can_redo());
+  EXPECT_EQ(format_environment(env()), edited);
 }
 
 TEST_F(Editor, RenameFromTheMenuAsksForTheName) {
