@@ -1,5 +1,7 @@
 #include "core/kinematics/batch_pose.h"
 
+#include <cstring>
+
 #include "core/kinematics/fast_sincos.h"
 
 namespace glance {
@@ -33,6 +35,28 @@ inline void right_rotate(Mat& __restrict x, int axis, const double* __restrict s
       x.m[a * 3 + r][l] = c[l] * xa + s[l] * xb;
       x.m[b * 3 + r][l] = c[l] * xb - s[l] * xa;
     }
+}
+
+typedef double Pair __attribute__((vector_size(16)));
+typedef long long PairIndex __attribute__((vector_size(16)));
+
+// Elements 0..n-1 of lanes l and l + 1 of `rows` (rows[e][lane]) into a[0..n-1] and
+// b[0..n-1]: exact copies, just reordered.
+inline void transpose_pair(const double (*rows)[L], int n, int l, double* a, double* b) {
+  int e = 0;
+  for (; e + 1 < n; e += 2) {
+    Pair x, y;
+    std::memcpy(&x, &rows[e][l], sizeof x);
+    std::memcpy(&y, &rows[e + 1][l], sizeof y);
+    const Pair lo = __builtin_shuffle(x, y, PairIndex{0, 2});
+    const Pair hi = __builtin_shuffle(x, y, PairIndex{1, 3});
+    std::memcpy(a + e, &lo, sizeof lo);
+    std::memcpy(b + e, &hi, sizeof hi);
+  }
+  for (; e < n; ++e) {
+    a[e] = rows[e][l];
+    b[e] = rows[e][l + 1];
+  }
 }
 
 }  // namespace
@@ -134,23 +158,33 @@ void BatchPoser::run_lanes(const Motion& motion, int first, int lanes, Pose* out
                       rot.m[2 * 3 + r][l] * d.z;
   }
 
-  // Lanes back to one Pose per frame.
-  for (int l = 0; l < lanes; ++l) {
-    Pose& pose = out[l];
-    for (int b = 0; b < sk.bone_count(); ++b) {
-      glm::dmat3& r = pose.rotation[b];
-      glm::dmat3& w = pose.frame[b];
+  // Lanes back to one Pose per frame: two lanes at a time, each pair of neighbouring elements
+  // turned by one 2x2 transpose into a 16-byte store per pose (half the stores of one by one).
+  for (int b = 0; b < sk.bone_count(); ++b) {
+    const int p = sk.parent(b);
+    const BoneChannels& ch = sk.channels(b);
+    const bool moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 ||
+                       ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0;
+    const Vec& src = p == kNoParent ? end_[b] : moves ? start_[b] : end_[p];
+    int l = 0;
+    for (; l + 1 < lanes; l += 2) {
+      transpose_pair(rotation_[b].m, 9, l, &out[l].rotation[b][0][0],
+                     &out[l + 1].rotation[b][0][0]);
+      transpose_pair(frame_[b].m, 9, l, &out[l].frame[b][0][0], &out[l + 1].frame[b][0][0]);
+      transpose_pair(end_[b].v, 3, l, &out[l].end[b][0], &out[l + 1].end[b][0]);
+      transpose_pair(src.v, 3, l, &out[l].start[b][0], &out[l + 1].start[b][0]);
+    }
+    for (; l < lanes; ++l) {
+      double* r = &out[l].rotation[b][0][0];
+      double* w = &out[l].frame[b][0][0];
       for (int e = 0; e < 9; ++e) {
-        r[e / 3][e % 3] = rotation_[b].m[e][l];
-        w[e / 3][e % 3] = frame_[b].m[e][l];
+        r[e] = rotation_[b].m[e][l];
+        w[e] = frame_[b].m[e][l];
       }
-      const int p = sk.parent(b);
-      const BoneChannels& ch = sk.channels(b);
-      const bool moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 ||
-                         ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0;
-      const Vec& src = p == kNoParent ? end_[b] : moves ? start_[b] : end_[p];
-      pose.end[b] = glm::dvec3(end_[b].v[0][l], end_[b].v[1][l], end_[b].v[2][l]);
-      pose.start[b] = glm::dvec3(src.v[0][l], src.v[1][l], src.v[2][l]);
+      for (int a = 0; a < 3; ++a) {
+        out[l].end[b][a] = end_[b].v[a][l];
+        out[l].start[b][a] = src.v[a][l];
+      }
     }
   }
 }

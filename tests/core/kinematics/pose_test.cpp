@@ -154,8 +154,10 @@ void expect_same_poses(const Skeleton& s, const Motion& m) {
         ASSERT_NEAR(glm::length(got[i].end[b] - want.end[b]), 0.0, 1e-9)
             << "frame " << first + i << " bone " << b;
         ASSERT_NEAR(glm::length(got[i].start[b] - want.start[b]), 0.0, 1e-9);
-        for (int c = 0; c < 3; ++c)
+        for (int c = 0; c < 3; ++c) {
           ASSERT_NEAR(glm::length(got[i].rotation[b][c] - want.rotation[b][c]), 0.0, 1e-12);
+          ASSERT_NEAR(glm::length(got[i].frame[b][c] - want.frame[b][c]), 0.0, 1e-12);
+        }
       }
     }
   }
