@@ -3,20 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/io/file_io.h"
+
 namespace glance::ui {
 
 ViewerSession::ViewerSession(Dialogs dialogs) : dialogs_(std::move(dialogs)) { sync(); }
-
-namespace {
-
-// Whether a and b name the same file (both existing), or the same path.
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  if (std::filesystem::equivalent(a, b, ec)) return true;
-  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
-}
-
-}  // namespace
 
 void ViewerSession::sync() {
   if (prepared_revision_ != document_.revision()) {
