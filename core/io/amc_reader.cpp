@@ -67,13 +67,7 @@ class AmcParser {
   // Refuses what is not AMC text at all.
   void check_text(std::string_view text) const {
     if (text.size() >= (std::size_t{1} << 32)) fail(0, "file too large (over 4 GiB)");
-    if (text.find('\0') != std::string::npos) {
-      // Name the line the binary data sits on.
-      std::size_t z = text.find('\0');
-      int ln =
-          1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(z), '\n'));
-      fail(ln, "binary data (expected AMC text)");
-    }
+    if (int ln = binary_data_line(text); ln > 0) fail(ln, "binary data (expected AMC text)");
   }
 
   void reserve_lines(std::size_t text_size) {

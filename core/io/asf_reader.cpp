@@ -84,9 +84,12 @@ enum class Section { none, units, documentation, root, bonedata, hierarchy, skip
 
 class AsfParser {
  public:
-  AsfParser(std::string_view text, const std::string& file) : reader_(text) { desc_.file = file; }
+  AsfParser(std::string_view text, const std::string& file) : text_(text), reader_(text) {
+    desc_.file = file;
+  }
 
   SkeletonDesc run() {
+    if (int ln = binary_data_line(text_); ln > 0) fail(ln, "binary data (expected ASF text)");
     std::string_view raw;
     bool any = false;
     while (reader_.next(raw)) {
@@ -366,6 +369,7 @@ class AsfParser {
       desc_.hierarchy.push_back({std::string(first), std::string(child), ln});
   }
 
+  std::string_view text_;
   LineReader reader_;
   std::string_view current_raw_;
   SkeletonDesc desc_;

@@ -7,6 +7,7 @@
 
 #include "core/io/file_io.h"
 #include "core/io/number_parse.h"
+#include "core/io/text_lines.h"
 
 namespace glance {
 
@@ -121,6 +122,8 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
   std::vector<int> attach_line;                // per object: its attach line, 0 when keyed
   HeaderBlock header;
   auto parsed = parse_reporting(file, [&] {
+    if (int ln = binary_data_line(text); ln > 0)
+      throw ParseFailure{ln, "binary data (expected environment text)"};
     int line_no = 0;
     int last_object = -1;
     size_t pos = 0;

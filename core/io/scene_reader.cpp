@@ -98,6 +98,8 @@ Expected<SceneDesc> parse_scene(std::string_view text, const std::string& file) 
   std::map<std::string, int, std::less<>> defined_on;  // name -> line
   LineReader lines(text);
   auto parsed = parse_reporting(file, [&] {
+    if (int ln = binary_data_line(text); ln > 0)
+      throw ParseFailure{ln, "binary data (expected scene text)"};
     for (std::string_view line; lines.next(line);)
       parse_line(line, lines.line_number(), file, desc, defined_on);
   });

@@ -29,4 +29,24 @@ bool is_blank(std::string_view line) {
   return true;
 }
 
+int binary_data_line(std::string_view text) {
+  auto line_of = [&](std::size_t at) {
+    int line = 1;
+    for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n';
+    return line;
+  };
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string_view::npos) return line_of(nul);
+  const std::size_t sample = text.size() < 4096 ? text.size() : 4096;
+  std::size_t control = 0, first = 0;
+  for (std::size_t i = 0; i < sample; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') || c == 0x7f) {
+      if (control++ == 0) first = i;
+    }
+  }
+  if (control >= 4 && control * 100 > sample) return line_of(first);
+  return 0;
+}
+
 }  // namespace glance

@@ -45,4 +45,10 @@ std::string_view strip_comment(std::string_view line);
 // True when `line` has only whitespace.
 bool is_blank(std::string_view line);
 
+// Where `text` shows it is not text at all, for the "binary data" message every reader gives:
+// the 1-based line of its first NUL byte, or, when control bytes other than white space make
+// up more than 1% of its first 4 KiB (at least 4 of them), the line of the first one. 0 for
+// text (bytes >= 0x80 count as text: UTF-8 or Latin-1 comments).
+int binary_data_line(std::string_view text);
+
 }  // namespace glance

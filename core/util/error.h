@@ -3,6 +3,7 @@
 // return these instead of crashing; internal invariants are asserts.
 
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -14,9 +15,15 @@ struct Error {
   int line = 0;      // 1-based; 0 when the error is about the whole file
   std::string message;
 
-  // "file:line: message", "file: message" or just "message".
+  // "file:line: message", "file: message" or just "message", with every non-printable byte
+  // (control bytes, bytes that are not UTF-8) written as \xNN, so that a message about binary
+  // input never puts raw bytes on a terminal or into a dialog.
   std::string str() const;
 };
+
+// `text` with control bytes, DEL and bytes that do not form UTF-8 written as \xNN (a
+// backslash itself stays as it is); valid UTF-8 (names with accents, the em dash) is kept.
+std::string escape_unprintable(std::string_view text);
 
 // A value or an Error. Small on purpose: enough for parsers and loaders. Expected<void> is
 // "done, or why not" for operations with no value (writes, edits).

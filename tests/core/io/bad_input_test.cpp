@@ -8,7 +8,9 @@
 
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
+#include "core/io/environment_reader.h"
 #include "core/io/file_io.h"
+#include "core/io/scene_reader.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -253,6 +255,55 @@ TEST(BadFiles, MissingFilesAndFolders) {
   auto m = load_amc("/nonexistent/walk.amc", walk());
   ASSERT_FALSE(m);
   EXPECT_NE(m.error().str().find("cannot open"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+// A PNG's first bytes and more control bytes: binary without a single NUL.
+std::string png_like() {
+  std::string s = "\x89PNG\r\n\x1a\n";
+  for (int i = 0; i < 64; ++i) s += static_cast<char>("\x01\x02\x1b\x7f\x10\x05\x89\xff"[i % 8]);
+  return s + "\nIHDR more\n";
+}
+
+TEST(BinaryInput, EveryReaderSaysBinaryDataNamingTheLine) {
+  const std::string bin = png_like();
+  auto a = parse_asf(bin, "x.asf");
+  ASSERT_FALSE(a);
+  EXPECT_EQ(a.error().str(), "x.asf:2: binary data (expected ASF text)");
+  auto m = parse_amc(bin, walk(), "x.amc");
+  ASSERT_FALSE(m);
+  EXPECT_EQ(m.error().str(), "x.amc:2: binary data (expected AMC text)");
+  auto e = parse_environment(bin, "x.environment");
+  ASSERT_FALSE(e);
+  EXPECT_EQ(e.error().str(), "x.environment:2: binary data (expected environment text)");
+  auto s = parse_scene(bin, "x.scene");
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().str(), "x.scene:2: binary data (expected scene text)");
+  // A NUL anywhere, on its line.
+  auto z = parse_environment(std::string("1 a 0 0 0 1\n2 a 0\0 0 0 1\n", 24), "z.environment");
+  ASSERT_FALSE(z);
+  EXPECT_EQ(z.error().str(), "z.environment:2: binary data (expected environment text)");
+  // Text with a Latin-1 or UTF-8 comment and a stray tab or form feed is still text.
+  auto latin = parse_environment("# caf\xe9 \xe2\x80\x94 \f\n1 a 0 0 0 1\t\n", "l.environment");
+  EXPECT_TRUE(latin) << latin.error().str();
+}
+
+TEST(BinaryInput, MessagesNeverCarryRawBytes) {
+  // Garbage that is mostly text reaches the parser; its message quotes the bytes escaped.
+  auto a = parse_asf(":version 1.10\n:na\x01me x\n", "odd.asf");
+  ASSERT_FALSE(a);
+  const std::string msg = a.error().str();
+  EXPECT_NE(msg.find("\\x01"), std::string::npos) << msg;
+  for (unsigned char c : msg) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << msg;
+  EXPECT_EQ(escape_unprintable("a\x89PNG\r\n\x1a"), "a\\x89PNG\\x0d\\x0a\\x1a");
+  EXPECT_EQ(escape_unprintable("caf\xc3\xa9 \xe2\x80\x94 ok"), "caf\xc3\xa9 \xe2\x80\x94 ok");
+  EXPECT_EQ(escape_unprintable("bad \xc3( \xe2\x80 \xf8"), "bad \\xc3( \\xe2\\x80 \\xf8");
+  EXPECT_EQ(escape_unprintable("a\\b\tc\x7f"), "a\\b\\x09c\\x7f");
 }
 
 }  // namespace
