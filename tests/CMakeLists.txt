@@ -32,6 +32,11 @@ add_test(NAME pinned_outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pinned/pinned_outputs.sh $<TARGET_FILE:glance-cli>
                  ${PROJECT_SOURCE_DIR} ${GLANCE_SHARED_DIR})
 set_tests_properties(pinned_outputs PROPERTIES TIMEOUT 300)
+# SIGKILLs during exports leave every output old or new and no temporary after the next run.
+add_test(NAME augment_kill
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core/io/kill_test.sh $<TARGET_FILE:glance-cli>
+                 ${PROJECT_SOURCE_DIR} ${GLANCE_SHARED_DIR})
+set_tests_properties(augment_kill PROPERTIES TIMEOUT 300)
 include(export/gltf.cmake)
 if(GLANCE_BUILD_BENCH)
   add_subdirectory(bench)

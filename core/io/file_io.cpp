@@ -5,13 +5,17 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <random>
+#include <set>
 #include <system_error>
 
 #include <fcntl.h>
 #include <limits.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/uio.h>
 #include <unistd.h>
@@ -59,27 +63,87 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A temporary file beside its target, open for writing.
+// A temporary file beside its target, open for writing. Where the filesystem has O_TMPFILE it
+// has no name while it is written (a killed run leaves nothing behind); it gets one only just
+// before it is renamed over its target.
 struct Temporary {
-  fs::path target, path;
+  fs::path target, dir, path;  // path: its name, empty while it has none
   int fd = -1;
 };
 
+// ".<target name>.glance-tmp.<pid>." : the start of every temporary's name, so that those of
+// killed runs can be recognised and swept.
+std::string temporary_prefix(const fs::path& target) {
+  return "." + target.filename().string() + ".glance-tmp.";
+}
+
+// Gives the temporary a fresh name beside its target: links the unnamed file there, or (when
+// `create`) creates a named file.
+bool name_temporary(Temporary& t, bool create) {
+  std::random_device rd;
+  const std::string base = temporary_prefix(t.target) + std::to_string(::getpid()) + ".";
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const fs::path name = t.dir / (base + std::to_string(rd() % 1000000));
+    int rc;
+    if (create) {
+      t.fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+      rc = t.fd;
+    } else {
+      const std::string self = "/proc/self/fd/" + std::to_string(t.fd);
+      rc = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW);
+    }
+    if (rc >= 0) {
+      t.path = name;
+      return true;
+    }
+    if (errno != EEXIST) return false;
+  }
+  return false;
+}
+
 Expected<void> open_temporary(const std::string& target_path, Temporary& t) {
   t.target = fs::path(target_path);
-  const fs::path dir = t.target.has_parent_path() ? t.target.parent_path() : fs::path(".");
+  t.dir = t.target.has_parent_path() ? t.target.parent_path() : fs::path(".");
   std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    return Error{target_path, 0, "folder does not exist: " + dir.string()};
+  if (!fs::is_directory(t.dir, ec))
+    return Error{target_path, 0, "folder does not exist: " + t.dir.string()};
   if (fs::is_directory(t.target, ec)) return Error{target_path, 0, "is a directory"};
-  std::random_device rd;
-  for (int attempt = 0; attempt < 16 && t.fd < 0; ++attempt) {
-    t.path = dir / ("." + t.target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
-    t.fd = ::open(t.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (t.fd < 0 && errno != EEXIST) break;
-  }
-  if (t.fd < 0) return Error{target_path, 0, std::string("cannot write: ") + std::strerror(errno)};
+#ifdef O_TMPFILE
+  // GLANCE_NO_TMPFILE=1 takes the named path, as on a filesystem without O_TMPFILE (tests).
+  static const bool unnamed = std::getenv("GLANCE_NO_TMPFILE") == nullptr;
+  // The mode goes through the umask as for any new file.
+  if (unnamed) t.fd = ::open(t.dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  if (t.fd >= 0) return {};
+#endif
+  if (!name_temporary(t, true))
+    return Error{target_path, 0, std::string("cannot write: ") + std::strerror(errno)};
   return {};
+}
+
+// Removes the temporaries that runs killed before they finished left in `dir`: named ones of
+// processes that are gone. Each folder is looked through once per process (a batch writes
+// thousands of files into one), before this process's first write there.
+void sweep_stale_temporaries(const fs::path& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> swept;
+  std::error_code ec;
+  const std::string key = fs::weakly_canonical(dir, ec).string();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!swept.insert(key).second) return;
+  }
+  const std::string marker = ".glance-tmp.";
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t at = name.rfind(marker);
+    if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+    char* after = nullptr;
+    const long pid = std::strtol(name.c_str() + at + marker.size(), &after, 10);
+    if (pid <= 0 || pid == ::getpid() || !after || *after != '.') continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+    std::error_code rm;
+    fs::remove(it->path(), rm);
+  }
 }
 
 // writev in batches of up to IOV_MAX pieces, resuming after partial writes.
@@ -122,7 +186,8 @@ void remove_temporaries(std::vector<Temporary>& temps) {
 }  // namespace
 
 Expected<void> write_files_atomic(std::span<FileWrite> files) {
-  // Every temporary is written first, each file on its own core; then all are renamed.
+  // Every temporary is written first, each file on its own core; then all get their names and
+  // are renamed over their targets in one short sequence.
   std::vector<Temporary> temps(files.size());
   std::vector<Error> errors(files.size());
   std::vector<char> failed(files.size(), 0);
@@ -132,10 +197,8 @@ Expected<void> write_files_atomic(std::span<FileWrite> files) {
       failed[i] = 1;
       return;
     }
-    const bool written = write_pieces(temps[i].fd, files[i].content.pieces);
-    const bool closed = ::close(temps[i].fd) == 0;
-    temps[i].fd = -1;
-    if (!written || !closed) {
+    sweep_stale_temporaries(temps[i].dir);
+    if (!write_pieces(temps[i].fd, files[i].content.pieces)) {
       errors[i] = Error{files[i].path, 0, "write failed (disk full?)"};
       failed[i] = 1;
     }
@@ -145,6 +208,17 @@ Expected<void> write_files_atomic(std::span<FileWrite> files) {
       remove_temporaries(temps);
       return errors[i];
     }
+  for (std::size_t i = 0; i < temps.size(); ++i) {
+    Temporary& t = temps[i];
+    const bool named = !t.path.empty() || name_temporary(t, false);
+    const bool closed = ::close(t.fd) == 0;
+    t.fd = -1;
+    if (!named || !closed) {
+      const std::string why = !named ? std::strerror(errno) : "write failed (disk full?)";
+      remove_temporaries(temps);
+      return Error{files[i].path, 0, "cannot write: " + why};
+    }
+  }
   for (std::size_t i = 0; i < temps.size(); ++i) {
     std::error_code ec;
     fs::rename(temps[i].path, temps[i].target, ec);

@@ -2,6 +2,10 @@
 // Whole-file reads and atomic writes. Every file Glance writes goes through
 // write_files_atomic(): each file is written to a temporary beside it and only then renamed
 // over its name, so a reader (or a crash) sees the old file or the new one, never a part.
+// The temporary has no name while it is written where the filesystem has O_TMPFILE (a killed
+// run leaves nothing); elsewhere (or with GLANCE_NO_TMPFILE set) it is
+// ".<name>.glance-tmp.<pid>.<n>", and those of runs that were killed are removed by the next
+// write into the same folder.
 
 #include <memory>
 #include <span>

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <unistd.h>
 
@@ -59,6 +60,39 @@ TEST(WriteAmcFile, SameBytesAsFormatAmcWithChangesAndAddedLines) {
   ASSERT_TRUE(write_amc_file(path, *m, *s));
   EXPECT_EQ(*read_file(path), format_amc(*m, *s));
   fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+TEST(WriteFileAtomic, LeavesNoTemporaryAndSweepsThoseOfKilledRuns) {
+  const fs::path dir = fs::temp_directory_path() / ("glance_sweep_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A temporary of a run that was killed (a pid that cannot be running), one of a process
+  // that is running (this test's parent), and a file that only looks alike.
+  const fs::path dead = dir / ".o.amc.glance-tmp.2147483646.123";
+  const fs::path alive = dir / (".o.amc.glance-tmp." + std::to_string(getppid()) + ".7");
+  const fs::path other = dir / "notes.glance-tmp.1.txt";
+  for (const fs::path& p : {dead, alive, other}) std::ofstream(p) << "x";
+  ASSERT_TRUE(write_file_atomic((dir / "o.amc").string(), "new\n"));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(other));
+  // What is left is exactly the target and the two untouched files: nothing of this run.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 3);
+  std::ifstream in(dir / "o.amc");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "new\n");
+  fs::remove_all(dir);
 }
 
 }  // namespace
