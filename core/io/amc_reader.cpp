@@ -42,6 +42,7 @@ class AmcParser {
     seen_.assign(s.bone_count(), -1);
     missing_.assign(s.bone_count(), 0);
     first_missing_.assign(s.bone_count(), 0);
+    first_missing_line_.assign(s.bone_count(), 0);
     m_.angle_unit = s.asf_angle_unit();
   }
 
@@ -157,11 +158,13 @@ class AmcParser {
 
   void warn_missing_bones() {
     for (int b = 0; b < s_.bone_count(); ++b)
-      if (missing_[b] > 0)
+      if (missing_[b] > 0) {
+        m_.warning_lines.push_back(first_missing_line_[b]);
         m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " +
                               std::to_string(missing_[b]) + " frame(s) (first: frame " +
                               std::to_string(first_missing_[b]) +
                               "); kept at its neutral value there");
+      }
   }
 
   void header(std::string_view tok, int ln) {
@@ -179,9 +182,10 @@ class AmcParser {
                    " (expected :FULLY-SPECIFIED :DEGREES :RADIANS :FORCE-ALL-JOINTS-BE-3DOF)");
   }
 
-  void start_frame(int number, int /*ln*/) {
+  void start_frame(int number, int ln) {
     ++frame_;
     number_ = number;
+    frame_line_ = ln;
     m_.frame_numbers.push_back(number);
     if (frame_ == 1 && m_.values.capacity() < 4096) {
       // Estimate the frame count from the first frame's size to avoid regrowing.
@@ -200,7 +204,10 @@ class AmcParser {
   void finish_frame() {
     for (int b = 0; b < s_.bone_count(); ++b) {
       if (s_.channels(b).count == 0 || seen_[b] == frame_) continue;
-      if (missing_[b]++ == 0) first_missing_[b] = number_;
+      if (missing_[b]++ == 0) {
+        first_missing_[b] = number_;
+        first_missing_line_[b] = frame_line_;
+      }
       ++missing_total_;
     }
   }
@@ -269,9 +276,9 @@ class AmcParser {
   Motion& m_;
   const Skeleton& s_;
   std::unordered_map<std::string_view, int> by_name_;
-  std::vector<int> predicted_next_, seen_, missing_, first_missing_;
+  std::vector<int> predicted_next_, seen_, missing_, first_missing_, first_missing_line_;
   int first_bone_ = -1;
-  int frame_ = -1, number_ = 0, missing_total_ = 0, last_line_ = 0;
+  int frame_ = -1, number_ = 0, missing_total_ = 0, last_line_ = 0, frame_line_ = 0;
   std::size_t first_frame_begin_ = 0;
 };
 

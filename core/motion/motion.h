@@ -36,6 +36,7 @@ struct Motion {
   std::string line_ending = "\n";       // of the first line, for lines the writer adds
 
   std::vector<std::string> warnings;  // e.g. a bone missing from a frame
+  std::vector<int> warning_lines;     // the AMC line each warning is about (0: the whole file)
 
   int frame_count() const { return static_cast<int>(frame_numbers.size()); }
   const double* frame(int f) const {

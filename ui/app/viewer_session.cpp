@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/io/file_io.h"
+#include "core/scene/scene_warnings.h"
 
 namespace glance::ui {
 
@@ -48,6 +49,8 @@ bool ViewerSession::open_files(const std::vector<std::string>& paths) {
   selected_ = -1;
   editor_.select(-1);
   written_environment_.clear();
+  warnings_.clear();
+  for (const Error& w : scene_warnings(scene())) warnings_.push_back(w.str());
   sync();
   if (new_motion) playback_.set_frame(0);
   if (first_motion && document_.has_motion()) view_.reset_camera(frames(), 16.0f / 9.0f);
@@ -195,6 +198,9 @@ std::string ViewerSession::status() {
                   g.head_yaw_deg, g.head_pitch_deg);
     s += head;
   }
+  if (!warnings_.empty())
+    s += "   [!] " + std::to_string(warnings_.size()) +
+         (warnings_.size() == 1 ? " warning" : " warnings") + " (View > Warnings)";
   if (const EnvironmentObject* o = editor_.selected_object()) {
     const ObjectPlace p = editor_.selected_place();
     char place[160];

@@ -87,6 +87,9 @@ class ViewerSession {
   // "Frame 12 / 240   0.092 s   playing 60 fps   gaze: fixated on ball   head +3.1° yaw
   // -0.4° pitch" (the turn the gaze added to the head this frame).
   std::string status();
+  // What the loaded files warn about (core/scene/scene_warnings.h), as "file:line: message";
+  // the status bar shows their count.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   // Brings the playback clock and the frame cache in step with the document.
@@ -103,6 +106,7 @@ class ViewerSession {
   Exports exports_{document_, dialogs_};
   ObjectEditor editor_{document_, playback_, dialogs_};
   std::string written_environment_;  // the file this session last wrote the objects to
+  std::vector<std::string> warnings_;
   int selected_ = -1;
   long prepared_revision_ = -1;
   long prepared_objects_ = -1;

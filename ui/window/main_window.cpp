@@ -47,6 +47,7 @@ enum Action : long {
   kFrameCharacter,
   kFrameHead,
   kResetCamera,
+  kWarnings,
   kPlayPause,
   kStepBack,
   kStepForward,
@@ -99,7 +100,8 @@ const MenuEntry kMenu[] = {
     {"&View/Fo&llow character", 'l', kFollow, FL_MENU_TOGGLE},
     {"&View/Frame &character", 'f', kFrameCharacter, 0},
     {"&View/Frame &head and eyes", 'h', kFrameHead, 0},
-    {"&View/Reset &camera", 'r', kResetCamera, 0},
+    {"&View/Reset &camera", 'r', kResetCamera, FL_MENU_DIVIDER},
+    {"&View/&Warnings...", 0, kWarnings, 0},
     {"&Playback/&Play or Pause", ' ', kPlayPause, FL_MENU_DIVIDER},
     {"&Playback/Step &back", FL_Left, kStepBack, 0},
     {"&Playback/Step &forward", FL_Right, kStepForward, 0},
@@ -183,7 +185,10 @@ MainWindow::MainWindow(int w, int h, ViewerSession& model)
   refresh();
 }
 
-MainWindow::~MainWindow() { Fl::remove_timeout(tick, this); }
+MainWindow::~MainWindow() {
+  Fl::remove_timeout(tick, this);
+  if (warnings_) warnings_->hide();
+}
 
 // Shortcuts of the export entries, by output format (the others have none). Ctrl+S saves the
 // environment, the document the viewer edits.
@@ -331,6 +336,10 @@ void MainWindow::menu_cb(Fl_Widget* w, void* data) {
       break;
     case kResetCamera:
       m.view_state().reset_camera(m.frames(), win->viewport_->aspect());
+      break;
+    case kWarnings:
+      if (!win->warnings_) win->warnings_ = std::make_unique<WarningsWindow>();
+      win->warnings_->show_warnings(m.warnings());
       break;
     case kPlayPause:
       m.playback().toggle_playing();

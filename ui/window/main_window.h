@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <FL/Fl_Box.H>
@@ -17,6 +18,7 @@
 #include "ui/window/param_panel.h"
 #include "ui/window/timeline.h"
 #include "ui/window/viewport.h"
+#include "ui/window/warnings_window.h"
 
 namespace glance::ui {
 
@@ -34,6 +36,8 @@ class MainWindow : public Fl_Double_Window {
   Viewport* viewport() { return viewport_; }
   ParamPanel* panel() { return panel_; }
   ObjectPanel* object_panel() { return objects_; }
+  // The warnings log (null until View > Warnings first opened it).
+  WarningsWindow* warnings_window() { return warnings_.get(); }
   Timeline* timeline() { return timeline_; }
   const char* status_text() const { return status_->label(); }
 
@@ -63,6 +67,7 @@ class MainWindow : public Fl_Double_Window {
   Viewport* viewport_ = nullptr;
   ParamPanel* panel_ = nullptr;
   ObjectPanel* objects_ = nullptr;
+  std::unique_ptr<WarningsWindow> warnings_;
   Timeline* timeline_ = nullptr;
   Fl_Box* status_ = nullptr;
   std::string title_, status_cache_;

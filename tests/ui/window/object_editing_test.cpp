@@ -355,3 +355,42 @@ TEST(EventRecording, ReadsWhatItWritesAndNamesBadLines) {
 
 }  // namespace
 }  // namespace glance::ui
+
+namespace glance::ui {
+namespace {
+
+TEST(WarningsLog, TheStatusBarCountsThemAndTheLogListsThemWithFileAndLine) {
+  theme::apply();
+  const std::string dir = test::temp_dir("warnings_log");
+  std::string amc = test::slurp(test::demo("still.amc"));
+  const std::size_t last = amc.rfind("\n720\n");
+  ASSERT_NE(last, std::string::npos);
+  amc.resize(amc.find('\n', amc.find("root", last)) + 1);  // frame 720: the root only
+  std::ofstream(dir + "/cut.amc") << amc;
+  test::RecordingDialogs rec;
+  ViewerSession model(rec.make());
+  ASSERT_TRUE(model.open_files({test::demo_asf(), dir + "/cut.amc"}));
+  const std::size_t n = model.warnings().size();
+  ASSERT_GT(n, 20u);
+  EXPECT_EQ(model.warnings()[0].rfind(dir + "/cut.amc:", 0), 0u) << model.warnings()[0];
+  MainWindow win(1280 + 300, 720 + 94, model);
+  win.show();
+  for (int i = 0; i < 50; ++i) Fl::wait(0.01);
+  EXPECT_NE(std::string(win.status_text()).find(std::to_string(n) + " warnings (View > Warnings)"),
+            std::string::npos)
+      << win.status_text();
+  ASSERT_TRUE(win.pick("View/Warnings..."));
+  ASSERT_NE(win.warnings_window(), nullptr);
+  ASSERT_EQ(win.warnings_window()->list()->size(), static_cast<int>(n));
+  for (int i = 1; i <= static_cast<int>(n); ++i)
+    EXPECT_EQ(win.warnings_window()->list()->text(i), model.warnings()[i - 1]);
+  EXPECT_TRUE(win.warnings_window()->shown());
+  // A clean file: no badge.
+  ASSERT_TRUE(model.open_files({test::demo_amc()}));
+  win.refresh();
+  EXPECT_EQ(std::string(win.status_text()).find("warning"), std::string::npos);
+  win.hide();
+}
+
+}  // namespace
+}  // namespace glance::ui
