@@ -368,3 +368,60 @@ TEST_F(Editing, UnsavedObjectsAskBeforeQuittingAndOpening) {
 
 }  // namespace
 }  // namespace glance::ui
+
+namespace glance::ui {
+namespace {
+
+TEST(EditingScene, AnObjectCarriedByOneCharacterOfAScene) {
+  test::RecordingDialogs rec;
+  ViewerSession model(rec.make());
+  ASSERT_TRUE(model.open(test::demo("street.scene")));
+  const Scene& scene = model.scene();
+  const int c = scene.find("nw2");
+  ASSERT_GE(c, 0);
+  const int hand = scene.characters[c].skeleton.find("rhand");
+  model.playback().set_frame(100);
+  ASSERT_TRUE(model.editor().add_object({-90.0, 40.0, 60.0}, 2.0));
+  const int o = model.editor().selected();
+  ASSERT_TRUE(model.editor().attach_selected({c, hand}));
+  const EnvironmentObject& carried = model.document().state().environment.objects[o];
+  ASSERT_TRUE(carried.attached());
+  EXPECT_EQ(carried.attachment->bone, "nw2/rhand");  // the scene's form
+  // Where it was, on the frame it was attached; placed into the world by nw2's placement.
+  const glm::dvec3 at100 = model.scene().objects.frame(100).position[o];
+  EXPECT_NEAR(glm::length(at100 - glm::dvec3(-90.0, 40.0, 60.0)), 0.0, 1e-9);
+  // Saved and opened again through a .scene that names the saved environment.
+  const std::string dir = test::temp_dir("scene_attach");
+  const std::string env = dir + "/street-edited.environment";
+  ASSERT_TRUE(model.save_environment_to(env));
+  std::string text = test::slurp(test::demo("street.scene"));
+  const std::string demo_dir = std::string(GLANCE_SOURCE_DIR) + "/assets/demo/";
+  std::string scene_text;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(at, end - at);
+    at = end + 1;
+    if (line.rfind("character ", 0) == 0) {
+      // character <name> <asf> <amc> ...: make the file paths absolute.
+      std::size_t a = line.find(' ', 10), b = line.find(' ', a + 1), d = line.find(' ', b + 1);
+      line = line.substr(0, a + 1) + demo_dir + line.substr(a + 1, b - a - 1) + " " + demo_dir +
+             line.substr(b + 1, d - b - 1) + line.substr(d);
+    } else if (line.rfind("environment ", 0) == 0) {
+      line = "environment " + env;
+    }
+    scene_text += line + "\n";
+  }
+  std::ofstream(dir + "/edited.scene") << scene_text;
+  test::RecordingDialogs rec2;
+  ViewerSession again(rec2.make());
+  ASSERT_TRUE(again.open(dir + "/edited.scene")) << (rec2.alerts.empty() ? "" : rec2.alerts[0]);
+  ASSERT_EQ(again.scene().objects.object_count, model.scene().objects.object_count);
+  for (int f : {0, 100, 500})
+    EXPECT_NEAR(glm::length(again.scene().objects.frame(f).position[o] -
+                            model.scene().objects.frame(f).position[o]),
+                0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace glance::ui
