@@ -18,6 +18,8 @@ option(GLANCE_BUILD_BENCH "Build glance-bench (Google Benchmark)" ON)
 option(GLANCE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(GLANCE_NATIVE "Tune for the building machine's CPU (-march=native): the per-frame and
   batch kinematics use its SIMD width" ON)
+option(GLANCE_FUZZ "Build only the fuzz targets (fuzz/) and the part of glance_core they need,
+  instrumented for libFuzzer with ASan and UBSan; needs clang" OFF)
 
 find_package(glm REQUIRED)
 
@@ -37,6 +39,17 @@ target_compile_options(glance_warnings INTERFACE -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(glance_warnings INTERFACE -Wno-restrict)
 endif()
+if(GLANCE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GLANCE_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure a build folder of its own with -DCMAKE_C_COMPILER=clang "
+                        "-DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every finding stops the run (UBSan too); asserts and libstdc++'s bounds checks are on.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -UNDEBUG -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GLANCE_SANITIZE)
   target_compile_options(glance_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(glance_warnings INTERFACE -fsanitize=address,undefined)
@@ -46,6 +59,11 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(header_check)
 
+if(GLANCE_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(core)
 if(GLANCE_BUILD_UI)
   add_subdirectory(ui)
@@ -56,4 +74,5 @@ add_subdirectory(assets)
 if(GLANCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()
