@@ -264,7 +264,10 @@ class AsfParser {
     if (key == "end") {
       finish_bone(ln);
     } else if (key == "id") {
-      double v = number(next_token(rest), ln, "bone id");
+      const std::string_view tok = next_token(rest);
+      const double v = number(tok, ln, "bone id");
+      // Within int, with room for the ids the eye-bone export adds after the largest.
+      if (!(std::abs(v) <= 1e9)) fail(ln, "bone id " + quoted(tok) + " out of range [-1e9, 1e9]");
       bone_.id = static_cast<int>(v);
     } else if (key == "name") {
       std::string_view n = next_token(rest);

@@ -102,6 +102,14 @@ TEST(BadAsf, NonNumericNanAndInfValues) {
   }
 }
 
+TEST(BadAsf, BoneIdOutOfIntRange) {
+  std::string t = shared_text("07-walk.asf");
+  int ln = line_of(t, "id 2 ");
+  for (const char* v : {"1e79", "-3000000000", "1000000001"})
+    expect_error(asf(replace_once(t, "id 2 ", std::string("id ") + v + " ")), ln, "bone id");
+  EXPECT_TRUE(asf(replace_once(t, "id 2 ", "id 1000000000 ")));
+}
+
 TEST(BadAsf, TruncatedAtManyOffsets) {
   std::string t = shared_text("07-walk.asf");
   for (size_t cut = 0; cut + 1 < t.size(); cut += 13) {
