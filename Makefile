@@ -1,19 +1,23 @@
 # Glance: one-word entry points for a fresh Debian 12 machine (run as root).
 #   make demo   install what is missing, build, open the viewer on the bundled demo
-#   make test   install what is missing, build, run every test (Xvfb started if no display)
+#   make test   install what is missing, build, run every test (Xvfb started if no display),
+#               then build the fuzz targets with clang and run each for 30 s (FUZZ_SECONDS)
+#   make fuzz   only the last part: the fuzz targets, in $(FUZZ_BUILD)
 #   make bench  build and run glance-bench
 
 BUILD ?= build
+FUZZ_BUILD ?= build-fuzz
 JOBS ?= $(shell nproc)
 PACKAGES = build-essential cmake pkg-config libglm-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libfltk1.3-dev fluid libosmesa6-dev libgl-dev libpng-dev python3-glad \
   xvfb xauth xdotool x11-utils
-# What only the tests need: Blender (it must open our exports) and the Khronos glTF
-# validator, from npm (Debian has none), installed into the build folder.
-TEST_PACKAGES = blender python3-numpy
+# What only the tests need: Blender (it must open our exports), clang and its libFuzzer
+# runtime (only recommended by clang, so named here) for the fuzz targets, and the Khronos
+# glTF validator, from npm (Debian has none), installed into the build folder.
+TEST_PACKAGES = blender python3-numpy clang libclang-rt-dev
 GLTF_VALIDATOR = gltf-validator@2.0.0-dev.3.10
 
-.PHONY: deps test-deps build demo test bench clean
+.PHONY: deps test-deps build fuzz-build demo test fuzz bench clean
 
 deps:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -40,11 +44,21 @@ build: deps
 demo: build
 	./tests/with_display.sh --demo $(BUILD)/bin/glance
 
-test: test-deps build
+# The fuzz targets' own build: glance_core alone, with clang, instrumented (fuzz/CMakeLists.txt).
+fuzz-build: deps test-deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_CXX_COMPILER=clang++ -DGLANCE_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target glance_fuzz
+
+test: test-deps build fuzz-build
 	./tests/with_display.sh ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+	ctest --test-dir $(FUZZ_BUILD) -L fuzz --output-on-failure -j$(JOBS)
+
+fuzz: fuzz-build
+	ctest --test-dir $(FUZZ_BUILD) -L fuzz --output-on-failure -j$(JOBS)
 
 bench: build
 	$(BUILD)/bin/glance-bench
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD)
