@@ -67,11 +67,21 @@ struct KeyLine {
   int line = 0;
 };
 
+// A name or bone as written; refused when it holds a control byte (binary_data_line() samples
+// only the first 4 KiB, and writing the environment back may move a later name into them).
+std::string_view plain_word(std::string_view w, const char* what, int line) {
+  for (const char c : w)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw ParseFailure{line,
+                         std::string(what) + " '" + std::string(w) + "' holds a control byte"};
+  return w;
+}
+
 // `attach <name> <bone> <dx> <dy> <dz> <size> [<first> <last>]`, its word count already known
 // to be 7 or 9.
 EnvironmentAttachment parse_attachment(const std::string_view (&w)[kMaxWords], int n, int line) {
   EnvironmentAttachment a;
-  a.bone = std::string(w[2]);
+  a.bone = std::string(plain_word(w[2], "bone", line));
   a.offset = {parse_number(w[3], "dx", line), parse_number(w[4], "dy", line),
               parse_number(w[5], "dz", line)};
   a.radius = parse_size(w[6], line);
@@ -129,6 +139,7 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
     size_t pos = 0;
     // The object called `name`, added (first named on `line_no`) when new.
     auto object_named = [&](std::string_view name) {
+      plain_word(name, "object name", line_no);
       auto [it, added] = index.emplace(std::string(name), static_cast<int>(env.objects.size()));
       if (added) {
         EnvironmentObject o;

@@ -86,6 +86,8 @@ TEST(EnvironmentReader, BadLinesNameFileLineAndProblem) {
       {"1 ball 0 0 0 inf\n", 1, "for size"},
       {"1 ball 0 0 0 -1\n", 1, "size must be >= 0"},
       {"1 ball 0 0 0 1\n2 bee 0 0 0 1\n\n1 ball 3 0 0 1\n", 4, "listed twice for frame 1"},
+      // Past the binary check's first 4 KiB, but written back they could fall inside them.
+      {"1 ball 0 0 0 1\n2 b\x0fll 0 0 0 1\n", 2, "object name 'b\x0fll' holds a control byte"},
   };
   expect_bad(cases);
 }
@@ -169,6 +171,7 @@ TEST(EnvironmentReader, BadAttachLinesNameFileLineAndProblem) {
       {"attach ball rhand 0 0 0 1 a 9\n", 1, "expected an integer frame number, got 'a'"},
       {"attach ball rhand 0 0 0 1 3 -9\n", 1, "out of range"},
       {"attach ball rhand 0 0 0 1 50 10\n", 1, "first frame 50 is after last frame 10"},
+      {"attach ball rh\x7f 0 0 0 1\n", 1, "bone 'rh\x7f' holds a control byte"},
       {"attach ball rhand 0 0 0 1\n\nattach ball lhand 0 0 0 1\n", 3,
        "object 'ball' attached twice (also on line 1)"},
       {"1 ball 0 0 0 1\n2 ball 0 0 0 1\nattach ball rhand 0 0 0 1\n", 3,
