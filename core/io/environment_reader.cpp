@@ -102,6 +102,9 @@ class HeaderBlock {
   // Takes `line` (without its line ending) while the block lasts; false once a data line ends it.
   bool take(std::string_view line) {
     if (done_) return false;
+    // Kept without the CRs that end it: written back with '\n', a kept one would read as
+    // part of the line ending and be lost.
+    while (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.find_first_not_of(" \t\r\v\f") == std::string_view::npos) {
       if (!header_.empty()) blanks_.append(line).push_back('\n');
       return true;

@@ -153,6 +153,10 @@ TEST(EnvironmentReader, KeepsTheLeadingCommentBlockAsHeader) {
   ASSERT_TRUE(only);
   EXPECT_EQ(only->header, "# a\n\n# b\n");
   EXPECT_TRUE(only->objects.empty());
+  // Every CR that ends a line goes: written back, a kept one would end the line instead.
+  auto crs = parse_environment("# a\r\r\n\r\r\n# b\r\r\r\n1 ball 0 0 0 1\n", "c.environment");
+  ASSERT_TRUE(crs);
+  EXPECT_EQ(crs->header, "# a\n\n# b\n");
 }
 
 TEST(EnvironmentReader, BadAttachLinesNameFileLineAndProblem) {
