@@ -27,7 +27,9 @@ ScenePlacement make_placement(const glm::dvec3& offset, double heading_deg) {
     s = sines[q];
     c = sines[(q + 1) % 4];
   } else {
-    const double a = heading_deg * M_PI / 180.0;
+    // Whole turns off first (fmod is exact): a huge heading in radians would overflow to inf.
+    const double turn = std::abs(heading_deg) < 360.0 ? heading_deg : std::fmod(heading_deg, 360.0);
+    const double a = turn * M_PI / 180.0;
     s = std::sin(a);
     c = std::cos(a);
   }

@@ -30,6 +30,18 @@ TEST(ScenePlacement, QuarterTurnMapsForwardToPlusXExactly) {
   EXPECT_EQ(p.offset, glm::dvec3(10.0, 2.0, -5.0));
 }
 
+TEST(ScenePlacement, HugeHeadingsTurnByWhatIsLeftOfWholeTurns) {
+  for (const double h : {1e308, -1.7976931348623157e308, 3.3e300}) {
+    const ScenePlacement p = make_placement(glm::dvec3(0.0), h);
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) EXPECT_TRUE(std::isfinite(p.rotation[c][r])) << h;
+  }
+  const ScenePlacement p = make_placement(glm::dvec3(0.0), 370.5);
+  const ScenePlacement q = make_placement(glm::dvec3(0.0), 10.5);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(p.rotation[c][r], q.rotation[c][r], 1e-15);
+}
+
 TEST(ScenePlacement, OtherHeadingsByHand) {
   EXPECT_EQ(make_placement({}, 0.0).to_world({1.0, 2.0, 3.0}), glm::dvec3(1.0, 2.0, 3.0));
   EXPECT_EQ(make_placement({}, 180.0).to_world({1.0, 2.0, 3.0}), glm::dvec3(-1.0, 2.0, -3.0));
