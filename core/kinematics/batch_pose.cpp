@@ -38,7 +38,6 @@ inline void right_rotate(Mat& __restrict x, int axis, const double* __restrict s
 }
 
 typedef double Pair __attribute__((vector_size(16)));
-typedef long long PairIndex __attribute__((vector_size(16)));
 
 // Elements 0..n-1 of lanes l and l + 1 of `rows` (rows[e][lane]) into a[0..n-1] and
 // b[0..n-1]: exact copies, just reordered.
@@ -48,8 +47,8 @@ inline void transpose_pair(const double (*rows)[L], int n, int l, double* a, dou
     Pair x, y;
     std::memcpy(&x, &rows[e][l], sizeof x);
     std::memcpy(&y, &rows[e + 1][l], sizeof y);
-    const Pair lo = __builtin_shuffle(x, y, PairIndex{0, 2});
-    const Pair hi = __builtin_shuffle(x, y, PairIndex{1, 3});
+    const Pair lo = __builtin_shufflevector(x, y, 0, 2);
+    const Pair hi = __builtin_shufflevector(x, y, 1, 3);
     std::memcpy(a + e, &lo, sizeof lo);
     std::memcpy(b + e, &hi, sizeof hi);
   }
