@@ -2,6 +2,10 @@
 // Runs `task(i)` for every i in [0, count) on up to the machine's cores (the calling thread
 // takes part), returning when all are done. For independent, coarse pieces of work such as the
 // files of one export; each i runs exactly once, in no fixed order.
+//
+// A thread that is itself one of several workers (augment --batch runs a clip per thread) caps
+// the threads its own parallel_for() calls use with a ParallelForCap, so that N clips at once
+// use N cores, not N times all of them.
 
 #include <algorithm>
 #include <atomic>
@@ -11,10 +15,33 @@
 
 namespace glance {
 
+// The most threads a parallel_for() called on this thread uses; 0: the machine's cores.
+inline std::size_t& parallel_for_cap() {
+  thread_local std::size_t cap = 0;
+  return cap;
+}
+
+// Sets this thread's parallel_for_cap() for the object's lifetime, then restores it.
+class ParallelForCap {
+ public:
+  explicit ParallelForCap(std::size_t threads) : saved_(parallel_for_cap()) {
+    parallel_for_cap() = threads;
+  }
+  ~ParallelForCap() { parallel_for_cap() = saved_; }
+  ParallelForCap(const ParallelForCap&) = delete;
+  ParallelForCap& operator=(const ParallelForCap&) = delete;
+
+ private:
+  std::size_t saved_;
+};
+
+// `max_threads` > 0 replaces the machine's core count (this thread's cap still applies).
 template <class Task>
-void parallel_for(std::size_t count, Task&& task) {
-  const std::size_t workers =
-      std::min<std::size_t>(count, std::max(1u, std::thread::hardware_concurrency()));
+void parallel_for(std::size_t count, Task&& task, std::size_t max_threads = 0) {
+  std::size_t threads =
+      max_threads > 0 ? max_threads : std::max(1u, std::thread::hardware_concurrency());
+  if (parallel_for_cap() > 0) threads = std::min(threads, parallel_for_cap());
+  const std::size_t workers = std::min(count, threads);
   if (workers <= 1) {
     for (std::size_t i = 0; i < count; ++i) task(i);
     return;
@@ -23,11 +50,11 @@ void parallel_for(std::size_t count, Task&& task) {
   auto work = [&] {
     for (std::size_t i = next++; i < count; i = next++) task(i);
   };
-  std::vector<std::thread> threads;
-  threads.reserve(workers - 1);
-  for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+  std::vector<std::thread> pool;
+  pool.reserve(workers - 1);
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
   work();
-  for (std::thread& t : threads) t.join();
+  for (std::thread& t : pool) t.join();
 }
 
 }  // namespace glance
