@@ -206,13 +206,7 @@ int run_augment(int argc, char** argv) {
       return 1;
     }
   }
-  std::vector<const Motion*> motions;
-  std::vector<const CharacterGaze*> gaze;
-  for (std::size_t c = 0; c < scene->characters.size(); ++c) {
-    motions.push_back(&scene->characters[c].motion);
-    gaze.push_back(&(*results)[c]);
-  }
-  if (auto written = write_outputs(*scene, motions, gaze, outputs, metres_per_unit); !written) {
+  if (auto written = write_outputs(*scene, *results, outputs, metres_per_unit); !written) {
     report(written.error().str());
     return 1;
   }

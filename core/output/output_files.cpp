@@ -1,11 +1,19 @@
 #include "core/output/output_files.h"
 
 #include <filesystem>
+#include <string_view>
 
 #include "core/io/file_io.h"
 #include "core/util/parallel_for.h"
 
 namespace glance {
+
+std::string folder_file_path(const std::string& dir, const std::string& character,
+                             const OutputFormat& format) {
+  const std::string name =
+      format.scope == OutputScope::scene ? format.suffix : character + format.suffix;
+  return (std::filesystem::path(dir) / name).string();
+}
 
 std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string& dir) {
   std::vector<OutputFile> files;
@@ -13,11 +21,25 @@ std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string
     for (const OutputFormat& f : output_formats())
       if (f.in_folder && f.scope == OutputScope::character)
         files.push_back(
-            {(std::filesystem::path(dir) / (scene.characters[c].name + f.suffix)).string(), &f,
-             static_cast<int>(c)});
+            {folder_file_path(dir, scene.characters[c].name, f), &f, static_cast<int>(c)});
   for (const OutputFormat& f : output_formats())
     if (f.in_folder && f.scope == OutputScope::scene)
-      files.push_back({(std::filesystem::path(dir) / f.suffix).string(), &f, -1});
+      files.push_back({folder_file_path(dir, "", f), &f, -1});
+  return files;
+}
+
+std::vector<OutputFile> clip_folder_files(const std::string& dir, const std::string& character,
+                                          std::span<const OutputFormat* const> formats) {
+  auto chosen = [&](const OutputFormat& row) {
+    for (const OutputFormat* f : formats)
+      if (f == &row || (f->folder_companion && row.name == std::string_view(f->folder_companion)))
+        return true;
+    return false;
+  };
+  std::vector<OutputFile> files;
+  for (const OutputFormat& f : output_formats())
+    if (f.scope == OutputScope::character && chosen(f))
+      files.push_back({folder_file_path(dir, character, f), &f, 0});
   return files;
 }
 
@@ -67,6 +89,17 @@ Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*
     files[i] = {out.path, out.format->write(context)};
   });
   return write_files_atomic(files);
+}
+
+Expected<void> write_outputs(const Scene& scene, const std::vector<CharacterGaze>& gaze,
+                             const std::vector<OutputFile>& outputs, double metres_per_unit) {
+  std::vector<const Motion*> motions;
+  std::vector<const CharacterGaze*> tracks;
+  for (std::size_t c = 0; c < scene.characters.size() && c < gaze.size(); ++c) {
+    motions.push_back(&scene.characters[c].motion);
+    tracks.push_back(&gaze[c]);
+  }
+  return write_outputs(scene, motions, tracks, outputs, metres_per_unit);
 }
 
 }  // namespace glance

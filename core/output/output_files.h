@@ -3,6 +3,7 @@
 // never one file twice, ask before replacing), and one atomic write of them all.
 
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,18 @@ struct OutputFile {
 // order, then <dir>/<suffix> of each whole-scene format.
 std::vector<OutputFile> scene_output_files(const Scene& scene, const std::string& dir);
 
+// The name a format's file has in an output folder: <dir>/<character><suffix> for a
+// per-character format, <dir>/<suffix> for a whole-scene one.
+std::string folder_file_path(const std::string& dir, const std::string& character,
+                             const OutputFormat& format);
+
+// The files of a lone clip's output folder (augment --batch) for `formats`, chosen from the
+// per-character rows: <dir>/<character><suffix> of each, and of each one's
+// OutputFormat::folder_companion, once each in list order; character 0. Whole-scene rows are
+// left out (a clip has no scene file).
+std::vector<OutputFile> clip_folder_files(const std::string& dir, const std::string& character,
+                                          std::span<const OutputFormat* const> formats);
+
 // Asks a yes/no question; true means go ahead.
 using ConfirmReplace = std::function<bool(const std::string& question)>;
 
@@ -44,6 +57,11 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
 // renamed together (file_io.h). Fails as write_files_atomic() does.
 Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
                              const std::vector<const CharacterGaze*>& gaze,
+                             const std::vector<OutputFile>& outputs, double metres_per_unit = 0.0);
+
+// The same after augment_scene_in_place(): character c's motion is scene.characters[c]'s own
+// (gazed in place) and its track `gaze[c]`.
+Expected<void> write_outputs(const Scene& scene, const std::vector<CharacterGaze>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit = 0.0);
 
 }  // namespace glance

@@ -42,7 +42,7 @@ const OutputFormat kFormats[] = {
     {"asf", "out-asf", "-eyebones.asf",
      "the skeleton with eye bones (ASF); needs --out-amc, whose AMC then moves them",
      "Export Skeleton with Eye Bones (ASF)...", "Acclaim skeleton\t*.asf", S::character, true,
-     write_asf_with_eyes, "amc"},
+     write_asf_with_eyes, "amc", "amc-eyebones"},
     // The AMC of that skeleton under a name of its own, so that an output folder holds the
     // pair (<character>-eyebones.asf and .amc) beside the plain <character>.amc.
     {"amc-eyebones", nullptr, "-eyebones.amc", "the AMC of the skeleton with eye bones",

@@ -59,6 +59,9 @@ struct OutputFormat {
   // that one's (the ASF with eye bones needs the AMC that moves them). glance-cli refuses the
   // flag without the other's; the viewer writes both, the other beside the chosen file.
   const char* needs = nullptr;
+  // In an output folder, the row written beside this one in place of `needs`, or nullptr: a
+  // folder keeps <character>.amc plain and gives the eye-bone skeleton its own AMC.
+  const char* folder_companion = nullptr;
 };
 
 // Every output format, in --help and menu order.

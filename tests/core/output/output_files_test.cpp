@@ -80,6 +80,41 @@ TEST(OutputFiles, ASceneWritesCharacterAndSuffixInTheFolder) {
   EXPECT_EQ(files.back().character, -1);
 }
 
+TEST(OutputFiles, AClipFolderWritesTheChosenFormatsAndTheirCompanions) {
+  const OutputFormat* amc = find_output_format("amc");
+  const OutputFormat* eyes = find_output_format("eyes");
+  const OutputFormat* bvh = find_output_format("bvh");
+  const OutputFormat* asf = find_output_format("asf");
+  auto paths = [](const std::vector<OutputFile>& files) {
+    std::vector<std::string> out;
+    for (const OutputFile& f : files) {
+      EXPECT_EQ(f.character, 0);
+      out.push_back(f.path + "|" + f.format->name);
+    }
+    return out;
+  };
+  using V = std::vector<std::string>;
+  const OutputFormat* pair[] = {eyes, amc};
+  // List order, whatever the order asked in.
+  EXPECT_EQ(paths(clip_folder_files("d/sub", "07_05-walk", pair)),
+            (V{"d/sub/07_05-walk.amc|amc", "d/sub/07_05-walk-eyes.csv|eyes"}));
+  // The eye-bone skeleton brings its own AMC, beside a plain AMC or none.
+  const OutputFormat* bones[] = {asf, bvh};
+  EXPECT_EQ(paths(clip_folder_files("d", "w", bones)),
+            (V{"d/w.bvh|bvh", "d/w-eyebones.asf|asf", "d/w-eyebones.amc|amc-eyebones"}));
+  const OutputFormat* with_amc[] = {amc, asf};
+  EXPECT_EQ(paths(clip_folder_files("d", "w", with_amc)),
+            (V{"d/w.amc|amc", "d/w-eyebones.asf|asf", "d/w-eyebones.amc|amc-eyebones"}));
+  // Whole-scene rows are no clip's.
+  const OutputFormat* scene[] = {find_output_format("scene-gltf"), amc};
+  EXPECT_EQ(paths(clip_folder_files("d", "w", scene)), (V{"d/w.amc|amc"}));
+  // The names are those of a scene's output folder.
+  for (const OutputFormat& f : output_formats())
+    EXPECT_EQ(folder_file_path("d", "w", f), f.scope == OutputScope::scene
+                                                 ? "d/" + std::string(f.suffix)
+                                                 : "d/w" + std::string(f.suffix));
+}
+
 TEST(OutputGuard, RefusesInputsAndTwiceTheSameFileAndAsksBeforeReplacing) {
   const fs::path d = fresh_dir("guard");
   const std::string in = (d / "walk.amc").string(), old = (d / "old.csv").string();
