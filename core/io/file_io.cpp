@@ -172,7 +172,9 @@ Expected<void> write_file_atomic(const std::string& path,
 bool same_file(const std::string& a, const std::string& b) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  const bool a_exists = fs::exists(a, ec), b_exists = fs::exists(b, ec);
+  if (a_exists && b_exists) return fs::equivalent(a, b, ec);
+  if (a_exists != b_exists) return false;  // one is there and the other not: two paths
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
 }
 

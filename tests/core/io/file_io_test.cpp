@@ -61,5 +61,26 @@ TEST(WriteAmcFile, SameBytesAsFormatAmcWithChangesAndAddedLines) {
   fs::remove_all(d);
 }
 
+TEST(SameFile, OneFileByAnyPathAndTwoPathsWhenOnlyOneExists) {
+  const fs::path d = temp_dir() / "same_file";
+  fs::remove_all(d);
+  fs::create_directories(d / "sub");
+  const std::string a = (d / "a.amc").string();
+  ASSERT_TRUE(write_file_atomic(a, "x\n"));
+  fs::create_hard_link(a, d / "hard.amc");
+  fs::create_symlink(a, d / "soft.amc");
+  EXPECT_TRUE(same_file(a, a));
+  EXPECT_TRUE(same_file(a, (d / "sub/../a.amc").string()));
+  EXPECT_TRUE(same_file(a, (d / "hard.amc").string()));
+  EXPECT_TRUE(same_file((d / "soft.amc").string(), a));
+  // One there, one not: two files, whichever order.
+  EXPECT_FALSE(same_file(a, (d / "new.amc").string()));
+  EXPECT_FALSE(same_file((d / "new.amc").string(), a));
+  // Neither there: the same path, however written, or not.
+  EXPECT_TRUE(same_file((d / "new.amc").string(), (d / "sub/../new.amc").string()));
+  EXPECT_FALSE(same_file((d / "new.amc").string(), (d / "other.amc").string()));
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace glance
