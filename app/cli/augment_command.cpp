@@ -1,15 +1,18 @@
-// glance-cli augment: adds head and eye gaze to a clip or to every character of a scene, and
-// writes the outputs of the core's output list.
+// glance-cli augment: adds head and eye gaze to a clip, to every character of a scene or to
+// every clip of a folder (augment_batch.h), and writes the outputs of the core's output list.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 #include "args.h"
+#include "augment_batch.h"
 #include "clip_loader.h"
 #include "commands.h"
 #include "core/evaluate/augment.h"
@@ -28,6 +31,8 @@ const char* kUsage =
     "usage: glance-cli augment --asf A.asf --amc M.amc [--env E.environment]\n"
     "                          (--out-amc O.amc | --out-eyes O.csv | other --out-* ...) [options]\n"
     "       glance-cli augment --scene S.scene --out-dir D [options]\n"
+    "       glance-cli augment --batch DIR --out-dir D [--jobs N] [--env-dir E] [--dry-run]\n"
+    "                          [--out-amc --out-eyes ...] [options]\n"
     "\n"
     "Adds head and eye gaze toward the objects of an environment file to a clip: the output\n"
     "AMC differs from the input only on the head bone's lines (natural model: the neck\n"
@@ -54,6 +59,27 @@ const char* kScenes =
     "  coordinates); D is created if missing. Other characters' heads are attention\n"
     "  targets, named after them in the target column.\n"
     "  --no-character-targets   only the environment's objects are targets\n";
+
+const char* kBatch =
+    "\n"
+    "Folders of clips: glance-cli augment --batch DIR --out-dir D [options]\n"
+    "  every *.amc under DIR (sub-folders included) is a clip, run with the options above and\n"
+    "  written as D/<its folder below DIR>/<base><suffix>: by default <base>.amc and\n"
+    "  <base>-eyes.csv. Here the --out-* flags take no value: each chooses its format, and\n"
+    "  then only the formats chosen are written (--out-bvh <base>.bvh, --out-gltf <base>.glb,\n"
+    "  --out-asf the pair <base>-eyebones.asf and <base>-eyebones.amc). Each file has the bytes\n"
+    "  of a single run with the same flags and environment.\n"
+    "  Skeleton: <base>.asf beside the clip; else, for a CMU name <subject>_<take>.amc,\n"
+    "  <subject>.asf (for <subject>_<take>-<what>.amc first <subject>-<what>.asf); else the\n"
+    "  folder's only .asf. Environment: <base>.environment beside the clip, else\n"
+    "  E/<folder>/<base>.environment, else E/<base>.environment (--env-dir E), else none.\n"
+    "  --jobs N           clips at once, each on one core (default: the number of cores)\n"
+    "  --env-dir E        the folder of environments for clips without one beside them\n"
+    "  --dry-run          list each clip, its skeleton, environment and outputs; write nothing\n"
+    "  A clip that fails prints one 'file:line: message' line and the others go on; a summary\n"
+    "  line ends the run, and on a terminal a progress bar shows clips done, MB/s and the time\n"
+    "  left. Files already in D are replaced; an input is never. Exit status 2 when a clip\n"
+    "  failed (or DIR has none), else 0.\n";
 
 const char* kExit =
     "\n"
@@ -86,6 +112,23 @@ int usage_error(const std::string& message) {
   report("augment: " + message);
   std::fputs("(glance-cli augment --help for usage)\n", stderr);
   return 2;
+}
+
+// Whether argv asks for a folder of clips: its --out-* flags then take no value.
+bool wants_batch(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string_view a = argv[i]; a == "--batch" || a.starts_with("--batch=")) return true;
+  return false;
+}
+
+// The formats a batch writes: those whose --out-* flag is given, else the AMC and the eye file.
+std::vector<const OutputFormat*> batch_formats(const Args& args) {
+  std::vector<const OutputFormat*> formats;
+  for (const OutputFormat& f : output_formats())
+    if (f.flag && args.has(f.flag)) formats.push_back(&f);
+  if (formats.empty())
+    for (const char* name : {"amc", "eyes"}) formats.push_back(find_output_format(name));
+  return formats;
 }
 
 // A lone clip's outputs: the --out-* flags given.
@@ -126,12 +169,14 @@ std::string missing_companion(const std::vector<OutputFile>& outputs) {
 }  // namespace
 
 int run_augment(int argc, char** argv) {
-  std::set<std::string> options = {"out-dir", "metres-per-unit"};
+  const bool batch = wants_batch(argc, argv);
+  std::set<std::string> options = {"out-dir", "metres-per-unit", "batch", "jobs", "env-dir"};
+  std::set<std::string> switches = {"help", "no-character-targets", "dry-run"};
   add_scene_options(options);
   for (const OutputFormat& f : output_formats())
-    if (f.flag) options.insert(f.flag);
+    if (f.flag) (batch ? switches : options).insert(f.flag);
   add_gaze_options(options);
-  Args args(options, {"help", "no-character-targets"});
+  Args args(options, switches);
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
     std::fputs(kUsage, stdout);
@@ -139,16 +184,28 @@ int run_augment(int argc, char** argv) {
     std::fputs(kGazeOptions, stdout);
     std::fputs(outputs_help().c_str(), stdout);
     std::fputs(kScenes, stdout);
+    std::fputs(kBatch, stdout);
     std::fputs(kExit, stdout);
     std::fputs(natural_params_help().c_str(), stdout);
     return 0;
   }
   if (!args.positional().empty())
     return usage_error("unexpected argument '" + args.positional().front() + "'");
+  if (batch) {
+    for (const char* flag : {"asf", "amc", "env", "scene", "no-character-targets"})
+      if (args.has(flag))
+        return usage_error(std::string("--") + flag +
+                           " cannot be used with --batch (every clip of the folder is one run)");
+    if (!args.get("out-dir")) return usage_error("--batch needs --out-dir");
+  } else if (args.has("jobs") || args.has("env-dir") || args.has("dry-run")) {
+    return usage_error("--jobs, --env-dir and --dry-run need --batch");
+  }
   const bool multi = args.has("scene");
-  if (!multi && (args.get("out-dir") || args.has("no-character-targets")))
-    return usage_error("--out-dir and --no-character-targets need --scene");
-  if (!multi) {
+  if (!batch && !multi && args.get("out-dir"))
+    return usage_error("--out-dir needs --scene or --batch");
+  if (!multi && args.has("no-character-targets"))
+    return usage_error("--no-character-targets needs --scene");
+  if (!multi && !batch) {
     for (const char* required : {"asf", "amc"})
       if (!args.get(required)) return usage_error(std::string("needs --") + required);
     if (clip_outputs(args).empty())
@@ -163,6 +220,16 @@ int run_augment(int argc, char** argv) {
   if (!args.number("metres-per-unit", 0.0, metres_per_unit)) return usage_error(args.error());
   if (args.get("metres-per-unit") && !(metres_per_unit > 0.0))
     return usage_error("--metres-per-unit must be > 0");
+  if (batch) {
+    long jobs = 0;
+    if (!args.integer("jobs", std::max(1u, std::thread::hardware_concurrency()), jobs))
+      return usage_error(args.error());
+    if (jobs < 1 || jobs > 1024) return usage_error("--jobs must be from 1 to 1024");
+    return run_augment_batch({*args.get("batch"), *args.get("out-dir"), args.get_or("env-dir", ""),
+                              batch_formats(args), p, metres_per_unit,
+                              static_cast<std::size_t>(jobs), args.has("dry-run"),
+                              stderr_is_terminal()});
+  }
   std::vector<OutputFile> outputs;
   if (multi) {
     std::vector<std::string> single = {"asf", "amc", "env"};

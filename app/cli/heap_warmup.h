@@ -8,10 +8,20 @@
 
 namespace glance::cli {
 
-// Serves large allocations from the heap (no fresh mmap per block) and pre-maps `bytes` of
-// it. Best effort: on failure the process simply takes its page faults.
-void warm_heap(std::size_t bytes);
-// A budget for a command: a multiple of the sizes of the existing files named in argv.
-std::size_t heap_budget(int argc, char** argv);
+// What to do with the heap before a command runs.
+struct HeapPlan {
+  std::size_t bytes = 0;  // pre-map this much of the heap (0: leave the heap alone)
+  bool one_arena = true;  // threads allocate from the one pre-mapped heap too
+};
+
+// Serves large allocations from the heap (no fresh mmap per block), keeps freed memory for
+// the next allocations and pre-maps `plan.bytes` of it. Best effort: on failure the process
+// simply takes its page faults.
+void warm_heap(const HeapPlan& plan);
+// The plan for a command: a multiple of the sizes of the existing files named in argv. A
+// folder of clips (augment --batch) runs clips on several threads at once, each reusing the
+// memory of its previous clip: there every thread gets its own arena, so that they never wait
+// for each other's allocations.
+HeapPlan heap_plan(int argc, char** argv);
 
 }  // namespace glance::cli

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   }
   for (const Command& c : kCommands)
     if (cmd == c.name) {
-      glance::cli::warm_heap(glance::cli::heap_budget(argc, argv));
+      glance::cli::warm_heap(glance::cli::heap_plan(argc, argv));
       return c.run(argc, argv);
     }
   std::fprintf(stderr, "glance-cli: unknown command '%s'\n", cmd.c_str());

@@ -140,7 +140,7 @@ TEST_F(SceneCli, MisuseAndBadInputExitTwoWithoutWriting) {
   EXPECT_EQ(run("--scene " + scene), 2);
   EXPECT_NE(err_.find("--scene needs --out-dir"), std::string::npos) << err_;
   EXPECT_EQ(run("--out-dir " + path("o") + " --asf a.asf --amc a.amc"), 2);
-  EXPECT_NE(err_.find("need --scene"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("--out-dir needs --scene or --batch"), std::string::npos) << err_;
   EXPECT_EQ(run("--asf a.asf --amc a.amc --out-amc x.amc --out-eyes x.csv --no-character-targets"),
             2);
   EXPECT_EQ(
