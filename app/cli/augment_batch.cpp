@@ -19,6 +19,7 @@
 #include "core/scene/clip_folder.h"
 #include "core/scene/scene_loader.h"
 #include "core/util/parallel_for.h"
+#include "heap_warmup.h"
 #include "progress_bar.h"
 
 namespace glance::cli {
@@ -146,6 +147,15 @@ int run_augment_batch(const BatchOptions& o) {
       bar.print(c.clip.amc + ": " + c.clip.problem);
     }
   } else {
+    // Each thread makes ready the memory of the largest clip once: every clip then reuses it.
+    std::size_t heap_per_clip = 0;
+    for (const BatchClip& c : clips) {
+      std::error_code ec;
+      const std::uintmax_t env =
+          c.clip.environment.empty() ? 0 : fs::file_size(c.clip.environment, ec);
+      heap_per_clip =
+          std::max(heap_per_clip, heap_budget(c.clip.bytes + (ec ? 0 : env), c.outputs.size()));
+    }
     // Largest clips first, so that the last to finish are short and the jobs end together.
     std::vector<std::size_t> order(clips.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -157,6 +167,10 @@ int run_augment_batch(const BatchOptions& o) {
         [&](std::size_t i) {
           const BatchClip& c = clips[order[i]];
           const ParallelForCap one_thread(1);  // a clip's files are written on its own thread
+          if (thread_local bool warmed = false; !warmed) {
+            warm_thread_heap(heap_per_clip);
+            warmed = true;
+          }
           if (std::string failure = run_clip(c, o, bar); !failure.empty()) {
             ++failed;
             bar.print(failure);

@@ -1,11 +1,13 @@
 #include "heap_warmup.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include <cstdlib>
 
 #include <malloc.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,11 +33,33 @@ void warm_heap(const HeapPlan& plan) {
   mallopt(M_TOP_PAD, 128 * 1024);  // later growth as usual
 }
 
+void warm_thread_heap(std::size_t bytes) {
+  // One block of that size, freed at once: the arena keeps it (warm_heap() raised the trim
+  // threshold) and serves the clips to come from it. Its whole 2 MiB pages are offered to the
+  // kernel as huge pages: one page fault where there would be 512, each of them costing
+  // microseconds on a VM.
+  char* block = static_cast<char*>(std::malloc(bytes));
+  if (block == nullptr) return;
+  const std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  prefault(block, bytes);
+  std::free(block);
+}
+
+std::size_t heap_budget(std::size_t input_bytes, std::size_t outputs) {
+  // Parsed clips and tracks come to about four times the inputs, each output text to about
+  // the inputs' size again (the classic pair: six times).
+  const std::size_t budget = input_bytes * (4 + std::max<std::size_t>(outputs, 2)) + (2u << 20);
+  return std::min(budget, std::size_t{512} << 20);
+}
+
 HeapPlan heap_plan(int argc, char** argv) {
-  HeapPlan plan;
+  // A batch's threads warm their own arenas for the clips they get (warm_thread_heap()).
   for (int i = 2; i < argc; ++i)
     if (std::strcmp(argv[i], "--batch") == 0 || std::strncmp(argv[i], "--batch=", 8) == 0)
-      plan.one_arena = false;
+      return {heap_budget(0, 0), false};
   std::size_t total = 0, outputs = 0;
   for (int i = 2; i < argc; ++i) {
     // An output file's old size says nothing about the run; each output costs its text.
@@ -48,12 +72,7 @@ HeapPlan heap_plan(int argc, char** argv) {
     if (stat(argv[i], &st) == 0 && S_ISREG(st.st_mode))
       total += static_cast<std::size_t>(st.st_size);
   }
-  // Parsed clips and tracks come to about four times the inputs, each output text to about
-  // the inputs' size again (the classic pair: six times).
-  std::size_t budget = total * (4 + std::max<std::size_t>(outputs, 2)) + (2u << 20);
-  const std::size_t cap = std::size_t{512} << 20;
-  plan.bytes = budget < cap ? budget : cap;
-  return plan;
+  return {heap_budget(total, outputs), true};
 }
 
 }  // namespace glance::cli

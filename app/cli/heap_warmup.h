@@ -18,10 +18,17 @@ struct HeapPlan {
 // the next allocations and pre-maps `plan.bytes` of it. Best effort: on failure the process
 // simply takes its page faults.
 void warm_heap(const HeapPlan& plan);
-// The plan for a command: a multiple of the sizes of the existing files named in argv. A
-// folder of clips (augment --batch) runs clips on several threads at once, each reusing the
-// memory of its previous clip: there every thread gets its own arena, so that they never wait
-// for each other's allocations.
+// The plan for a command: heap_budget() of the existing files named in argv and of its
+// outputs. A folder of clips (augment --batch) runs clips on several threads at once, each
+// reusing the memory of its previous clip: there every thread gets its own arena, so that they
+// never wait for each other's allocations, and warms it with warm_thread_heap().
 HeapPlan heap_plan(int argc, char** argv);
+// About the heap a run uses on `input_bytes` of input files, writing `outputs` files (at most
+// 512 MiB).
+std::size_t heap_budget(std::size_t input_bytes, std::size_t outputs);
+// Makes `bytes` of the calling thread's own arena ready for use, backed by huge pages where
+// the kernel has them (after warm_heap(), which keeps freed memory for the next allocations):
+// for a thread about to work through clips that each need up to that much.
+void warm_thread_heap(std::size_t bytes);
 
 }  // namespace glance::cli
