@@ -1,11 +1,13 @@
 #include "heap_warmup.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 #include <cstdlib>
 
 #include <malloc.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,11 +15,13 @@
 
 namespace glance::cli {
 
-void warm_heap(std::size_t bytes) {
+void warm_heap(const HeapPlan& plan) {
+  const std::size_t bytes = plan.bytes;
   if (bytes == 0) return;
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  // Threads (the export's writers) allocate from this pre-mapped heap too, not fresh arenas.
-  mallopt(M_ARENA_MAX, 1);
+  // Threads (the export's writers) allocate from this pre-mapped heap too, not fresh arenas;
+  // a batch's clip threads, which would wait for each other there, keep arenas of their own.
+  if (plan.one_arena) mallopt(M_ARENA_MAX, 1);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, static_cast<int>(bytes));
   void* first = std::malloc(64);  // makes malloc grow the heap by the pad now
@@ -29,7 +33,33 @@ void warm_heap(std::size_t bytes) {
   mallopt(M_TOP_PAD, 128 * 1024);  // later growth as usual
 }
 
-std::size_t heap_budget(int argc, char** argv) {
+void warm_thread_heap(std::size_t bytes) {
+  // One block of that size, freed at once: the arena keeps it (warm_heap() raised the trim
+  // threshold) and serves the clips to come from it. Its whole 2 MiB pages are offered to the
+  // kernel as huge pages: one page fault where there would be 512, each of them costing
+  // microseconds on a VM.
+  char* block = static_cast<char*>(std::malloc(bytes));
+  if (block == nullptr) return;
+  const std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  prefault(block, bytes);
+  std::free(block);
+}
+
+std::size_t heap_budget(std::size_t input_bytes, std::size_t outputs) {
+  // Parsed clips and tracks come to about four times the inputs, each output text to about
+  // the inputs' size again (the classic pair: six times).
+  const std::size_t budget = input_bytes * (4 + std::max<std::size_t>(outputs, 2)) + (2u << 20);
+  return std::min(budget, std::size_t{512} << 20);
+}
+
+HeapPlan heap_plan(int argc, char** argv) {
+  // A batch's threads warm their own arenas for the clips they get (warm_thread_heap()).
+  for (int i = 2; i < argc; ++i)
+    if (std::strcmp(argv[i], "--batch") == 0 || std::strncmp(argv[i], "--batch=", 8) == 0)
+      return {heap_budget(0, 0), false};
   std::size_t total = 0, outputs = 0;
   for (int i = 2; i < argc; ++i) {
     // An output file's old size says nothing about the run; each output costs its text.
@@ -42,11 +72,7 @@ std::size_t heap_budget(int argc, char** argv) {
     if (stat(argv[i], &st) == 0 && S_ISREG(st.st_mode))
       total += static_cast<std::size_t>(st.st_size);
   }
-  // Parsed clips and tracks come to about four times the inputs, each output text to about
-  // the inputs' size again (the classic pair: six times).
-  std::size_t budget = total * (4 + std::max<std::size_t>(outputs, 2)) + (2u << 20);
-  const std::size_t cap = std::size_t{512} << 20;
-  return budget < cap ? budget : cap;
+  return {heap_budget(total, outputs), true};
 }
 
 }  // namespace glance::cli
