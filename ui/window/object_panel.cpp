@@ -1,5 +1,6 @@
 #include "ui/window/object_panel.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <FL/Fl.H>
@@ -124,6 +125,7 @@ void ObjectPanel::sync_from_model() {
     kind_->label("none selected: click one, or A to add one");
     keys_->clear();
     shown_keys_.clear();
+    texts_for_[0] = -2;
     return;
   }
   for (Fl_Widget* f : fields) f->activate();
@@ -131,13 +133,21 @@ void ObjectPanel::sync_from_model() {
   const ObjectPlace place = ed.selected_place();
   for (int a = 0; a < 3; ++a) show_value(position_[a], place.position[a]);
   show_value(size_, place.radius);
+  if (object->attached()) {
+    set_key_->deactivate();
+    delete_key_->deactivate();
+  }
+  // The texts below change only with an edit, another selection or the object's presence:
+  // playback, which refreshes the panel every frame, rebuilds none of them.
+  const long key[4] = {ed.selected(), model_.document().revision(),
+                       model_.document().objects_revision(), place.present ? 1 : 0};
+  if (std::equal(key, key + 4, texts_for_)) return;
+  std::copy(key, key + 4, texts_for_);
   std::string kind;
   if (object->attached()) {
     const EnvironmentAttachment& at = *object->attachment;
     kind = "on " + at.bone;
     if (at.ranged) kind += ", frames " + std::to_string(at.first) + "-" + std::to_string(at.last);
-    set_key_->deactivate();
-    delete_key_->deactivate();
   } else if (object->keys.size() == 1) {
     kind = "static (one key, every frame)";
   } else {

@@ -61,6 +61,8 @@ class ObjectPanel : public Fl_Group {
   std::vector<SceneBone> bones_;  // what bone_ lists after "(keyed)"
   long listed_revision_ = -1;
   std::string shown_keys_;  // what keys_ shows, to refill only on change
+  // What the kind, bone and key texts were made for: selection, revisions, presence.
+  long texts_for_[4] = {-2, -1, -1, -1};
 };
 
 }  // namespace glance::ui
