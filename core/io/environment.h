@@ -44,8 +44,8 @@ struct EnvironmentObject {
 
 struct Environment {
   std::string file;  // where it was read from, for messages
-  // The file's leading comment block, each line as written (with its '#') and '\n'-terminated;
-  // saving writes it back first.
+  // The file's leading comment block, each line as written (with its '#'; a control byte
+  // kept as '?') and '\n'-terminated; saving writes it back first.
   std::string header;
   std::vector<EnvironmentObject> objects;  // in order of first appearance in the file
 };

@@ -115,7 +115,15 @@ class HeaderBlock {
     }
     header_ += blanks_;
     blanks_.clear();
-    header_.append(line).push_back('\n');
+    // A control byte in a comment is kept as '?': written back, the file could otherwise read
+    // as binary data (binary_data_line) once the writer has made it shorter.
+    for (char c : line) {
+      const unsigned char u = static_cast<unsigned char>(c);
+      const bool control =
+          (u < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') || u == 0x7f;
+      header_.push_back(control ? '?' : c);
+    }
+    header_.push_back('\n');
     return true;
   }
   std::string& text() { return header_; }

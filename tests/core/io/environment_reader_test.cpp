@@ -339,3 +339,15 @@ TEST(EnvironmentReader, RandomTextParsesOrFailsCleanly) {
 
 }  // namespace
 }  // namespace glance
+
+namespace glance {
+namespace {
+
+TEST(EnvironmentReader, AControlByteInTheHeaderIsKeptAsAQuestionMark) {
+  auto env = parse_environment("# made by\x05 hand\x7f\t ok\n1 a 0 0 0 1\n", "e");
+  ASSERT_TRUE(env) << env.error().str();
+  EXPECT_EQ(env->header, "# made by? hand?\t ok\n");
+}
+
+}  // namespace
+}  // namespace glance
