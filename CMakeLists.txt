@@ -27,6 +27,9 @@ find_package(glm REQUIRED)
 # Never fuse a multiply and an add (GCC fuses by default wherever the target has FMA): the
 # results must not depend on the CPU or on which SIMD level a kernel runs at.
 add_compile_options(-ffp-contract=off)
+# Nothing reads errno after a maths call: sqrt then compiles to the instruction alone, without
+# a branch to libm for negative arguments (the same correctly rounded result).
+add_compile_options(-fno-math-errno)
 
 if(GLANCE_NATIVE)
   include(CheckCXXCompilerFlag)

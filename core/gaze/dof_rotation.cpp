@@ -13,7 +13,12 @@ inline double at(const glm::dmat3& m, int row, int col) { return m[col][row]; }
 
 double unwrap_near(double angle, double reference) {
   const double two_pi = 2.0 * M_PI;
-  return angle + two_pi * std::round((reference - angle) / two_pi);
+  // The usual case, within 0.49 turns, without the division and the libm call (baseline x86-64
+  // has no rounding instruction): round() would give a zero of the sign of the difference,
+  // and adding it keeps the same bits.
+  const double diff = reference - angle;
+  if (std::abs(diff) < 0.49 * two_pi) return angle + std::copysign(0.0, diff);
+  return angle + two_pi * std::round(diff / two_pi);
 }
 
 glm::dmat3 compose(const int* axis, const double* x, int n) {

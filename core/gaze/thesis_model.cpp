@@ -51,15 +51,25 @@ void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h
   if (el != 0.0) theta_h = wrap_pi(theta_h - pmath::atan2(el, fp));
 }
 
-glm::dmat3 head_turn(const HeadFrame& h, double yaw, double pitch) {
+namespace {
+
+// Rot(up, yaw) * Rot(left, -pitch) in (left, up, forward) coordinates, columns.
+glm::dmat3 turn_in_head_axes(double yaw, double pitch) {
   double sy, cy, sp, cp;
-  fast_sincos(yaw, sy, cy);
-  fast_sincos(pitch, sp, cp);
-  // Rot(up, yaw) * Rot(left, -pitch) in (left, up, forward) coordinates, columns.
-  const glm::dmat3 q(glm::dvec3(cy, 0.0, -sy), glm::dvec3(-sy * sp, cp, -cy * sp),
-                     glm::dvec3(sy * cp, sp, cy * cp));
+  fast_sincos2(yaw, pitch, sy, cy, sp, cp);
+  return glm::dmat3(glm::dvec3(cy, 0.0, -sy), glm::dvec3(-sy * sp, cp, -cy * sp),
+                    glm::dvec3(sy * cp, sp, cy * cp));
+}
+
+}  // namespace
+
+glm::dmat3 head_turn(const HeadFrame& h, double yaw, double pitch) {
   const glm::dmat3 basis(h.left, h.up, h.forward);  // columns
-  return basis * q * glm::transpose(basis);
+  return basis * turn_in_head_axes(yaw, pitch) * glm::transpose(basis);
+}
+
+glm::dmat3 head_turn_in(const glm::dmat3& frame, double yaw, double pitch) {
+  return frame * turn_in_head_axes(yaw, pitch) * glm::transpose(frame);
 }
 
 ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
@@ -73,7 +83,7 @@ ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
   const BoneChannels& bc = skeleton.channels(head.bone);
   exact_dofs_ = bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
                 bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
-  pose_.resize(skeleton.bone_count());
+  pose_.resize(skeleton);
 }
 
 void ThesisSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {

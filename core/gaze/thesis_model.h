@@ -41,6 +41,11 @@ void thesis_head_angles(const HeadFrame& head, const glm::dvec3& target_local, d
 // pitch upward about the turned left axis.
 glm::dmat3 head_turn(const HeadFrame& head, double yaw, double pitch);
 
+// The same turn seen through `frame` = F * basis (F any rotation, basis the head's (left, up,
+// forward) columns): F * head_turn(head, yaw, pitch) * F^T, in two matrix products instead of
+// four (frame is computed once when many turns share F).
+glm::dmat3 head_turn_in(const glm::dmat3& frame, double yaw, double pitch);
+
 class ThesisSolver final : public GazeSolver {
  public:
   // Keeps a reference to `skeleton` (it must outlive the solver), copies `head`, and sizes its

@@ -21,6 +21,20 @@ inline void fast_sincos(double x, double& s, double& c) {
   fast_sincos_small(x, s, c);
 }
 
+// sin and cos of two angles in one vectorised pass (even on baseline SSE2), with the bits of
+// two fast_sincos calls: the yaw and pitch of a turn or a direction.
+inline void fast_sincos2(double a, double b, double& sa, double& ca, double& sb, double& cb) {
+  if (!(std::fabs(a) < 1e5) || !(std::fabs(b) < 1e5)) {
+    fast_sincos(a, sa, ca);
+    fast_sincos(b, sb, cb);
+    return;
+  }
+  const double x[2] = {a, b};
+  double s[2], c[2];
+  for (int i = 0; i < 2; ++i) fast_sincos_small(x[i], s[i], c[i]);
+  sa = s[0], ca = c[0], sb = s[1], cb = c[1];
+}
+
 // sin and cos of `scale * x[i]` for n values; values outside the fast range are recomputed
 // afterwards (pmath::sincos).
 inline void fast_sincos_batch(const double* x, double scale, int n, double* s, double* c) {

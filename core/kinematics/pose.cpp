@@ -1,5 +1,7 @@
 #include "core/kinematics/pose.h"
 
+#include <algorithm>
+
 #include "core/kinematics/fast_sincos.h"
 
 namespace glance {
@@ -9,6 +11,12 @@ void Pose::resize(int bone_count) {
   frame.assign(bone_count, glm::dmat3(1.0));
   start.assign(bone_count, glm::dvec3(0.0));
   end.assign(bone_count, glm::dvec3(0.0));
+}
+
+void Pose::resize(const Skeleton& skeleton) {
+  resize(skeleton.bone_count());
+  sines.assign(skeleton.channel_count(), 0.0);
+  cosines.assign(skeleton.channel_count(), 1.0);
 }
 
 namespace {
@@ -135,7 +143,27 @@ void compute_pose(const Skeleton& skeleton, const double* channels, double angle
 
 void compute_chain_pose(const Skeleton& skeleton, const std::vector<int>& chain,
                         const double* channels, double angle_scale, Pose& pose) {
-  const DirectTrig trig{channels, angle_scale};
+  // The chain's channels usually lie together (a root-to-head chain is declared in order):
+  // their sines and cosines then go in one vectorised pass, as in compute_pose (the same bits
+  // as one at a time). Scattered channels, or tables not sized yet, take them one by one.
+  int lo = skeleton.channel_count(), hi = 0, used = 0;
+  for (int b : chain) {
+    const BoneChannels& ch = skeleton.channels(b);
+    if (ch.count == 0) continue;
+    lo = std::min(lo, ch.first);
+    hi = std::max(hi, ch.first + ch.count);
+    used += ch.count;
+  }
+  const bool together = used > 0 && hi - lo <= 2 * used &&
+                        static_cast<int>(pose.sines.size()) >= skeleton.channel_count();
+  if (!together) {
+    const DirectTrig trig{channels, angle_scale};
+    for (int b : chain) bone_pose(skeleton, b, channels, trig, pose);
+    return;
+  }
+  fast_sincos_batch(channels + lo, angle_scale, hi - lo, pose.sines.data() + lo,
+                    pose.cosines.data() + lo);
+  const TableTrig trig{pose.sines.data(), pose.cosines.data()};
   for (int b : chain) bone_pose(skeleton, b, channels, trig, pose);
 }
 

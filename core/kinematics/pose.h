@@ -21,6 +21,8 @@ struct Pose {
   std::vector<double> sines, cosines;
 
   void resize(int bone_count);
+  // Sized for `skeleton`, the sine and cosine tables too (compute_chain_pose uses them then).
+  void resize(const Skeleton& skeleton);
 };
 
 // Computes the pose of every bone from one frame of channel values. `angle_scale` turns a

@@ -9,6 +9,7 @@
 #include "core/gaze/natural/head_motion.h"
 #include "core/gaze/natural/idle_saccade.h"
 #include "core/gaze/thesis_model.h"
+#include "core/kinematics/fast_sincos.h"
 #include "core/util/portable_math.h"
 
 namespace glance {
@@ -37,9 +38,9 @@ void yaw_pitch(const HeadFrame& h, const glm::dvec3& d, double& yaw, double& pit
 
 // The local unit direction of (yaw, pitch).
 glm::dvec3 direction(const HeadFrame& h, double yaw, double pitch) {
-  const double cp = pmath::cos(pitch);
-  return cp * pmath::sin(yaw) * h.left + pmath::sin(pitch) * h.up +
-         cp * pmath::cos(yaw) * h.forward;
+  double sy, cy, sp, cp;  // the bits of pmath::sin() and cos(), both angles in one pass
+  fast_sincos2(yaw, pitch, sy, cy, sp, cp);
+  return cp * sy * h.left + sp * h.up + cp * cy * h.forward;
 }
 
 double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
@@ -114,7 +115,7 @@ NaturalSolver::NaturalSolver(const Skeleton& skeleton, const HeadFrame& head,
   // The body: the captured parent of the neck chain's first joint (thorax on CMU skeletons).
   const int first = chain_.count > 0 ? chain_.bone[0] : head.bone;
   body_bone_ = skeleton.parent(first);
-  pose_.resize(skeleton.bone_count());
+  pose_.resize(skeleton);
   reset();
 }
 

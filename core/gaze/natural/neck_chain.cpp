@@ -69,14 +69,19 @@ double eased_change(double d, double room, double margin) {
 // some of the turn.
 bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* room,
                 double angle_scale, const std::vector<int>& single, double* channels, Pose& pose) {
-  const glm::dmat3 target = t * pose.rotation[b];
-  // R' = R_parent' C M' C^-1, so M' = C^-1 R_parent'^T R' C (the parent already re-posed).
-  const glm::dmat3& parent = pose.rotation[s.parent(b)];
+  // R' = R_parent' C M' C^-1, so M' = C^-1 R_parent'^T R' C = (R_parent' C)^T (t R C), with
+  // R C the bone's axis frame W and R_parent' C = W_parent' (C_parent^-1 C) (the parent
+  // already re-posed): two or three products instead of five.
+  const glm::dmat3 turned_frame = t * pose.frame[b];
+  const int p = s.parent(b);
+  const glm::dmat3 parent_frame = p < 0 ? s.axis(b)  // R_parent = I
+                                  : s.parent_to_axis_is_identity(b)
+                                      ? pose.frame[p]
+                                      : pose.frame[p] * s.parent_to_axis(b);
   const BoneChannels& bc = s.channels(b);
   double old[3] = {0, 0, 0};
   for (int r = 0; r < bc.rot_count; ++r) old[r] = channels[bc.rot_channel[r]];
-  write_bone_rotation(s, b, s.axis_inverse(b) * glm::transpose(parent) * target * s.axis(b),
-                      angle_scale, channels);
+  write_bone_rotation(s, b, glm::transpose(parent_frame) * turned_frame, angle_scale, channels);
   bool clamped = false;
   if (room) {
     const double margin = kSoftLimitMargin * (M_PI / 180.0) / angle_scale;
@@ -89,13 +94,14 @@ bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* 
       v = old[r] + e;
     }
   }
-  if (clamped || s.channels(b).moves || s.parent(b) < 0) {
+  if (clamped || bc.moves || p < 0) {
     compute_chain_pose(s, single, channels, angle_scale, pose);
   } else {
     // The channels give the target rotation (to rounding): pose it without re-evaluating them.
+    const glm::dmat3 target = t * pose.rotation[b];
     pose.rotation[b] = target;
-    pose.frame[b] = target * s.axis(b);
-    pose.start[b] = pose.end[s.parent(b)];
+    pose.frame[b] = turned_frame;
+    pose.start[b] = pose.end[p];  // p >= 0 here
     pose.end[b] = pose.start[b] + target * s.bone_vector(b);
   }
   return clamped;
@@ -230,14 +236,14 @@ bool apply_body_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& 
     if (!limits) return nullptr;
     return joint_room(s, b, lo, hi, channels, room, j, room ? room->gain : 1.0, scratch);
   };
-  const glm::dmat3 a = pose.rotation[head.bone];
-  const glm::dmat3 at = glm::transpose(a);
+  // The turns are about the captured head's axes: a * head_turn * a^T, through a * basis.
+  const glm::dmat3 frame = pose.rotation[head.bone] * glm::dmat3(head.left, head.up, head.forward);
   bool clamped = false;
   const bool torso = c.torso_count > 0 && (torso_yaw != 0.0 || torso_pitch != 0.0);
   if (torso) {
     for (int j = 0; j < c.torso_count; ++j) {
       const double sh = c.torso_share[j];
-      const glm::dmat3 t = a * head_turn(head, sh * torso_yaw, sh * torso_pitch) * at;
+      const glm::dmat3 t = head_turn_in(frame, sh * torso_yaw, sh * torso_pitch);
       const JointRoom* jr = room_of(c.torso_bone[j], c.torso_lo[j], c.torso_hi[j], j);
       clamped |=
           turn_joint(s, c.torso_bone[j], t, jr, angle_scale, c.torso_single[j], channels, pose);
@@ -250,7 +256,7 @@ bool apply_body_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& 
     const double sh = c.share[j];
     // Joint j's world rotation: the whole turn down to it, applied to its captured rotation
     // (the parents' turns reach it through the pose, so the same world target is kept).
-    const glm::dmat3 t = a * head_turn(head, torso_yaw + sh * ny, torso_pitch + sh * np) * at;
+    const glm::dmat3 t = head_turn_in(frame, torso_yaw + sh * ny, torso_pitch + sh * np);
     const JointRoom* jr = room_of(c.bone[j], c.lo[j], c.hi[j], 2 + j);
     clamped |= turn_joint(s, c.bone[j], t, jr, angle_scale, c.single[j], channels, pose);
   }
