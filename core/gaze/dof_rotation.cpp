@@ -128,17 +128,26 @@ bool write_bone_rotation(const Skeleton& skeleton, int bone, const glm::dmat3& m
     const double sb = -s * at(m, k, i);
     if (std::abs(sb) < 1.0 - 1e-12) {
       const double b = pmath::asin(sb);
-      const double a = pmath::atan2(s * at(m, k, j), at(m, k, k));
-      const double c = pmath::atan2(s * at(m, j, i), at(m, i, i));
+      double a, c;  // independent: both in one paired pass
+      pmath::atan2_pair(s * at(m, k, j), at(m, k, k), s * at(m, j, i), at(m, i, i), a, c);
       double s1[3] = {unwrap_near(a, old[0]), unwrap_near(b, old[1]), unwrap_near(c, old[2])};
-      double s2[3] = {unwrap_near(a + M_PI, old[0]), unwrap_near(M_PI - b, old[1]),
-                      unwrap_near(c + M_PI, old[2])};
-      double d1 = 0, d2 = 0;
-      for (int q = 0; q < 3; ++q) {
-        d1 += (s1[q] - old[q]) * (s1[q] - old[q]);
-        d2 += (s2[q] - old[q]) * (s2[q] - old[q]);
+      double d1 = 0;
+      for (int q = 0; q < 3; ++q) d1 += (s1[q] - old[q]) * (s1[q] - old[q]);
+      // The other solution's first and last angles lie half a turn from these, so it is at
+      // least (pi - e0)^2 + (pi - e2)^2 away (e the first solution's distances): when the first
+      // is clearly nearer than that, the second need not be worked out (with a margin far
+      // above rounding, so the choice is the one the full comparison makes).
+      const double g0 = M_PI - std::abs(s1[0] - old[0]), g2 = M_PI - std::abs(s1[2] - old[2]);
+      const double* best = s1;
+      double s2[3];
+      if (!(g0 >= 0.0 && g2 >= 0.0 && d1 < 0.99 * (g0 * g0 + g2 * g2) - 1e-9)) {
+        s2[0] = unwrap_near(a + M_PI, old[0]);
+        s2[1] = unwrap_near(M_PI - b, old[1]);
+        s2[2] = unwrap_near(c + M_PI, old[2]);
+        double d2 = 0;
+        for (int q = 0; q < 3; ++q) d2 += (s2[q] - old[q]) * (s2[q] - old[q]);
+        if (!(d1 <= d2)) best = s2;
       }
-      const double* best = d1 <= d2 ? s1 : s2;
       for (int q = 0; q < 3; ++q) x[q] = best[q];
       solved = true;
     }

@@ -23,8 +23,7 @@ double wrap_pi(double a) {
 // Yaw and pitch of a local direction: azimuth about up (toward left positive), elevation.
 void yaw_pitch(const HeadFrame& h, const glm::dvec3& d, double& yaw, double& pitch) {
   const double l = glm::dot(d, h.left), u = glm::dot(d, h.up), f = glm::dot(d, h.forward);
-  yaw = pmath::atan2(l, f);
-  pitch = pmath::atan2(u, std::sqrt(l * l + f * f));
+  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
 }
 
 }  // namespace
@@ -44,11 +43,18 @@ void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h
   }
   const double sp = std::sqrt(sp2);
   const double r = std::sqrt(r2);
-  const double phi = pmath::atan2(eu, sp);
-  theta_v = pmath::asin(std::clamp(tu / r, -1.0, 1.0)) - phi;
+  double phi;  // the independent angles in paired passes
+  pmath::atan2_pair(eu, sp, tl, tf, phi, theta_h);
   const double fp = std::sqrt(std::max(r2 - tu * tu, 0.0));
-  theta_h = pmath::atan2(tl, tf);
-  if (el != 0.0) theta_h = wrap_pi(theta_h - pmath::atan2(el, fp));
+  const double sv = std::clamp(tu / r, -1.0, 1.0);
+  if (el != 0.0) {
+    double v, e;
+    pmath::atan2_pair(sv, std::sqrt((1.0 - sv) * (1.0 + sv)), el, fp, v, e);  // asin(sv)
+    theta_v = v - phi;
+    theta_h = wrap_pi(theta_h - e);
+  } else {
+    theta_v = pmath::asin(sv) - phi;
+  }
 }
 
 namespace {

@@ -157,6 +157,52 @@ inline double atan2(double y, double x) {
   return std::copysign(t, y);
 }
 
+// atan2 of two pairs at once, with the bits of two atan2() calls: every lane goes through the
+// same operations in the same order (GCC vector extensions: one SSE2 instruction for both
+// lanes, even on baseline x86-64), so independent angles (a yaw and a pitch, two Euler angles)
+// cost about one. Special inputs (a NaN, an infinity, a zero) take the scalar path. atan_unit's
+// k == 0 case needs no select: (a - 0) / (1 + a * 0) is a exactly.
+inline void atan2_pair(double y0, double x0, double y1, double x1, double& r0, double& r1) {
+  using namespace detail;
+  using V = double __attribute__((vector_size(16)));
+  using M = long long __attribute__((vector_size(16)));
+  const auto ordinary = [](double y, double x) {
+    return std::isfinite(x) && std::isfinite(y) && x != 0.0 && y != 0.0;
+  };
+  if (!ordinary(y0, x0) || !ordinary(y1, x1)) {
+    r0 = atan2(y0, x0);
+    r1 = atan2(y1, x1);
+    return;
+  }
+  const V y = {y0, y1}, x = {x0, x1};
+  const V ay = {std::fabs(y0), std::fabs(y1)}, ax = {std::fabs(x0), std::fabs(x1)};
+  const V a = ay / ax;
+  const M big = a > 1.0;  // atan(a) = pi/2 - atan(1/a)
+  const V one = {1.0, 1.0};
+  const V u = big ? one / a : a;
+  const V k8 = u * 8.0 + 0.5;
+  const int k[2] = {static_cast<int>(k8[0]), static_cast<int>(k8[1])};
+  const V c = {k[0] * 0.125, k[1] * 0.125};
+  const V t = (u - c) / (1.0 + u * c);
+  const V t2 = t * t;
+  V p = {1.0 / 17.0, 1.0 / 17.0};
+  p = 1.0 / 15.0 - t2 * p;
+  p = 1.0 / 13.0 - t2 * p;
+  p = 1.0 / 11.0 - t2 * p;
+  p = 1.0 / 9.0 - t2 * p;
+  p = 1.0 / 7.0 - t2 * p;
+  p = 1.0 / 5.0 - t2 * p;
+  p = 1.0 / 3.0 - t2 * p;
+  const V hi = {kAtanEighth[k[0]][0], kAtanEighth[k[1]][0]};
+  const V lo = {kAtanEighth[k[0]][1], kAtanEighth[k[1]][1]};
+  V r = hi + (lo + (t - t * t2 * p));
+  r = big ? (kPio2Hi - r) + kPio2Lo : r;
+  r = x < 0.0 ? (kPiHi - r) + kPiLo : r;
+  r = y < 0.0 ? -r : r;  // copysign: r >= 0 here
+  r0 = r[0];
+  r1 = r[1];
+}
+
 inline double asin(double x) {
   if (!(std::fabs(x) <= 1.0)) return std::numeric_limits<double>::quiet_NaN();
   return atan2(x, std::sqrt((1.0 - x) * (1.0 + x)));

@@ -32,8 +32,7 @@ double unwrap_near(double a, double ref) {
 // Yaw (about up, toward left positive) and pitch (up positive) of a local direction.
 void yaw_pitch(const HeadFrame& h, const glm::dvec3& d, double& yaw, double& pitch) {
   const double l = glm::dot(d, h.left), u = glm::dot(d, h.up), f = glm::dot(d, h.forward);
-  yaw = pmath::atan2(l, f);
-  pitch = pmath::atan2(u, std::sqrt(l * l + f * f));
+  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
 }
 
 // The local unit direction of (yaw, pitch).

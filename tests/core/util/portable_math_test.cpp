@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/util/portable_math.h"
 
@@ -94,6 +95,34 @@ TEST(PortableMath, Atan2InEveryQuadrantAndAtTheAxes) {
       EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ")";
     }
   EXPECT_TRUE(std::isnan(pmath::atan2(std::nan(""), 1.0)));
+}
+
+// The paired atan2 is a speed-up only: it must give atan2()'s bits in both lanes, for every
+// magnitude (ratios below and above 1, at the eighths where atan_unit switches, tiny and
+// huge), every sign, and the special inputs that take the scalar path.
+TEST(PortableMath, Atan2PairHasTheBitsOfTwoAtan2Calls) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0), exponent(-30.0, 30.0);
+  auto draw = [&] { return mantissa(rng) * std::exp2(std::floor(exponent(rng))); };
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  std::vector<double> specials = {0.0, -0.0, 1.0, -1.0, inf, -inf, nan, 0.0625, 0.1875, 1e-310};
+  for (int k = 0; k <= 8; ++k) specials.push_back((k - 0.5) / 8.0);  // atan_unit's switch points
+  auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
+           (std::isnan(a) && std::isnan(b));
+  };
+  int checked = 0;
+  for (int i = 0; i < 400000; ++i) {
+    double v[4];
+    for (double& x : v) x = (i % 16 == 0) ? specials[rng() % specials.size()] : draw();
+    if (i % 3 == 0) v[2] = v[0] * (1.0 + 1e-15), v[3] = v[1];  // neighbours
+    double r0, r1;
+    pmath::atan2_pair(v[0], v[1], v[2], v[3], r0, r1);
+    ASSERT_TRUE(same(r0, pmath::atan2(v[0], v[1]))) << "atan2(" << v[0] << ", " << v[1] << ")";
+    ASSERT_TRUE(same(r1, pmath::atan2(v[2], v[3]))) << "atan2(" << v[2] << ", " << v[3] << ")";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 400000);
 }
 
 TEST(PortableMath, SpecialValues) {
