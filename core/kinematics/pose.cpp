@@ -1,7 +1,5 @@
 #include "core/kinematics/pose.h"
 
-#include <algorithm>
-
 #include "core/kinematics/fast_sincos.h"
 
 namespace glance {
@@ -143,27 +141,9 @@ void compute_pose(const Skeleton& skeleton, const double* channels, double angle
 
 void compute_chain_pose(const Skeleton& skeleton, const std::vector<int>& chain,
                         const double* channels, double angle_scale, Pose& pose) {
-  // The chain's channels usually lie together (a root-to-head chain is declared in order):
-  // their sines and cosines then go in one vectorised pass, as in compute_pose (the same bits
-  // as one at a time). Scattered channels, or tables not sized yet, take them one by one.
-  int lo = skeleton.channel_count(), hi = 0, used = 0;
-  for (int b : chain) {
-    const BoneChannels& ch = skeleton.channels(b);
-    if (ch.count == 0) continue;
-    lo = std::min(lo, ch.first);
-    hi = std::max(hi, ch.first + ch.count);
-    used += ch.count;
-  }
-  const bool together = used > 0 && hi - lo <= 2 * used &&
-                        static_cast<int>(pose.sines.size()) >= skeleton.channel_count();
-  if (!together) {
-    const DirectTrig trig{channels, angle_scale};
-    for (int b : chain) bone_pose(skeleton, b, channels, trig, pose);
-    return;
-  }
-  fast_sincos_batch(channels + lo, angle_scale, hi - lo, pose.sines.data() + lo,
-                    pose.cosines.data() + lo);
-  const TableTrig trig{pose.sines.data(), pose.cosines.data()};
+  // Sines and cosines on the spot: measured faster here than one vectorised pass first
+  // (BM_HeadChainPose 304 against 390 ns), as each overlaps the pose maths of the bone before.
+  const DirectTrig trig{channels, angle_scale};
   for (int b : chain) bone_pose(skeleton, b, channels, trig, pose);
 }
 

@@ -21,7 +21,8 @@ struct Pose {
   std::vector<double> sines, cosines;
 
   void resize(int bone_count);
-  // Sized for `skeleton`, the sine and cosine tables too (compute_chain_pose uses them then).
+  // Sized for `skeleton`, the sine and cosine tables too (so that compute_pose() never sizes
+  // them on its first call).
   void resize(const Skeleton& skeleton);
 };
 

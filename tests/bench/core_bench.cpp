@@ -76,6 +76,25 @@ void BM_ForwardKinematicsAllBones(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematicsAllBones);
 
+// The root-to-head chain alone (7 bones of 135's skeleton), as both gaze models pose the
+// captured head every frame.
+void BM_HeadChainPose(benchmark::State& state) {
+  const Clip& c = clip();
+  Pose pose;
+  pose.resize(c.skeleton);
+  const std::vector<int> chain = c.skeleton.chain_to(c.skeleton.find("head"));
+  const double scale = c.motion.angle_scale();
+  int f = 0;
+  for (auto _ : state) {
+    compute_chain_pose(c.skeleton, chain, c.motion.frame(f), scale, pose);
+    benchmark::DoNotOptimize(pose.end.data());
+    if (++f == c.motion.frame_count()) f = 0;
+  }
+  state.SetItemsProcessed(state.iterations());  // items = frames
+  state.counters["bones"] = static_cast<double>(chain.size());
+}
+BENCHMARK(BM_HeadChainPose);
+
 }  // namespace
 }  // namespace glance
 
