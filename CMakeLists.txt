@@ -30,6 +30,9 @@ add_compile_options(-ffp-contract=off)
 # Nothing reads errno after a maths call: sqrt then compiles to the instruction alone, without
 # a branch to libm for negative arguments (the same correctly rounded result).
 add_compile_options(-fno-math-errno)
+# One GLM configuration for every translation unit (GLM's default: no GLM_FORCE_* macro in one
+# target only), so that a type such as glm::vec3 is the same type everywhere, as the One
+# Definition Rule requires; a link-time-optimised build reports any mismatch.
 
 if(GLANCE_NATIVE)
   include(CheckCXXCompilerFlag)
