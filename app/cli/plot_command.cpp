@@ -8,9 +8,11 @@
 #include "args.h"
 #include "clip_loader.h"
 #include "commands.h"
+#include "core/gaze/infer/scene_inference.h"
 #include "core/gaze/thesis_params.h"
 #include "core/io/file_io.h"
 #include "gaze_flags.h"
+#include "inference_flags.h"
 #include "scene_args.h"
 #include "ui/curves/curve_layout.h"
 #include "ui/curves/curve_panel_draw.h"
@@ -24,20 +26,27 @@ namespace {
 const char* kHelpHead =
     "usage: glance-cli plot (--asf A.asf --amc M.amc [--env E.environment] | --scene S.scene)\n"
     "                       --out curves.png [--width 1600 --height 600] [--frames A:B]\n"
-    "                       [--character NAME] [gaze options]\n"
+    "                       [--character NAME] [--infer-gaze [--adjust-head]] [gaze options]\n"
     "\n"
     "Draws the viewer's curves panel for the whole clip into a PNG through OSMesa (no display\n"
     "needed): the head turn the gaze adds (yaw, pitch), the head's heading and pitch in the\n"
     "world before and after it, each eye's yaw and pitch relative to the head with the range\n"
     "beyond the eye limit shaded, the blink (natural model), and one row per target, in the\n"
     "viewport's colour of the object, with a bar where it is fixated and look / ignore\n"
-    "directives hatched. Axes in degrees and seconds.\n"
+    "directives hatched. Axes in degrees and seconds. Where the gaze was inferred from the\n"
+    "motion (--infer-gaze, or an environment holding inferred targets gaze1, gaze2, ...), each\n"
+    "shift the inference detects is a violet band from its onset to where the head settled,\n"
+    "labelled with its target, over a lane of the head's speed on the torso with the onset\n"
+    "threshold (--infer-onset-velocity) drawn.\n"
     "\n"
     "  --out F            the PNG (written atomically; an input path is refused)\n"
     "  --width 1600 --height 600   image size in pixels\n"
     "  --frames A:B       only AMC frames A to B (a scene's frames count from 1)\n"
     "  --character NAME   in a scene, whose gaze (default: the first character)\n"
-    "  --no-character-targets   in a scene, only the environment's objects are targets\n";
+    "  --no-character-targets   in a scene, only the environment's objects are targets\n"
+    "  --infer-gaze       plot the gaze glance-cli augment --infer-gaze makes: targets inferred\n"
+    "                     from the captured motion, the natural model, the head as captured\n"
+    "  --adjust-head      with --infer-gaze: the natural model's head turn applies on top\n";
 
 const char* kHelpTail =
     "  --model --head-forward --head-up and the natural model's flags: as in glance-cli\n"
@@ -59,7 +68,7 @@ int run_plot(int argc, char** argv) {
   std::set<std::string> options = {"out", "width", "height", "frames", "character"};
   add_scene_options(options);
   add_gaze_options(options);
-  Args args(options, {"help", "no-character-targets"});
+  Args args(options, {"help", "no-character-targets", "infer-gaze", "adjust-head"});
   if (!args.parse(argc, argv, 2)) return usage_error(args.error());
   if (args.has("help")) {
     std::fputs(kHelpHead, stdout);
@@ -86,6 +95,8 @@ int run_plot(int argc, char** argv) {
     return usage_error("--width must lie in [200, 16384] and --height in [120, 16384]");
   GazeParams params;
   if (std::string error; !read_gaze_params(args, params, error)) return usage_error(error);
+  if (std::string bad = apply_inference_flags(args, false, params); !bad.empty())
+    return usage_error(bad);
 
   auto scene = load_scene_or_report(scene_files(args), params, FileAccess::copy);
   if (!scene) return 2;
@@ -97,6 +108,12 @@ int run_plot(int argc, char** argv) {
   if (const auto name = args.get("character")) {
     character = scene->find(*name);
     if (character < 0) return usage_error("no character '" + *name + "' in " + scene->file);
+  }
+  if (args.has("infer-gaze")) {
+    if (auto inferred = add_inferred_gaze(*scene); !inferred) {
+      report(inferred.error().str());
+      return 2;
+    }
   }
   curves::TimeSpan span{-0.5, scene->frame_count() - 0.5};
   if (const auto frames = args.get("frames")) {

@@ -81,6 +81,12 @@ int CurveLayout::lane_of_target(int t) const {
   return -1;
 }
 
+int CurveLayout::lane_of(LaneKind kind) const {
+  for (std::size_t i = 0; i < lanes.size(); ++i)
+    if (lanes[i].kind == kind) return static_cast<int>(i);
+  return -1;
+}
+
 bool CurveLayout::in_plot(float x, float y) const {
   return x >= plot_left && x < plot_right && y >= 0 && y < height;
 }
@@ -118,6 +124,12 @@ void layout_curves(const CurveTrack& track, const TimeSpan& span, int width, int
   add(LaneKind::left_eye, "left eye", -eye, eye, -1);
   add(LaneKind::right_eye, "right eye", -eye, eye, -1);
   if (track.model == GazeModel::natural) add(LaneKind::blink, "blink", -0.05, 1.05, -1);
+  if (track.inferred) {
+    // From zero to the fastest frame, with the onset threshold well inside.
+    CurveTrack::range(track.shift_speed, 0, n - 1, lo, hi);
+    add(LaneKind::head_speed, "head speed on torso", 0.0,
+        std::max({hi, 2.0 * track.onset_velocity, 10.0}) * 1.08, -1);
+  }
   const std::size_t curve_lanes = out.lanes.size();
   for (std::size_t t = 0; t < track.targets.size(); ++t)
     add(LaneKind::target, "", 0, 1, static_cast<int>(t));

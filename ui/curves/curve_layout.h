@@ -1,9 +1,10 @@
 #pragma once
 // Where everything of the curves panel sits for a given size and visible time span: the
 // lanes top to bottom (head turn added, the head's world heading and pitch, each eye, the
-// blink, one row per target), the label column, the time axis, and the mappings between
-// pixels and frames or values. Shared by the drawing (curve_panel_draw.h), the mouse handling
-// (curve_panel_control.h) and the tests, so that a click lands where the drawing put things.
+// blink, the head's speed on the torso where the gaze was inferred, one row per target), the label
+// column, the time axis, and the mappings between pixels and frames or values. Shared by the
+// drawing (curve_panel_draw.h), the mouse handling (curve_panel_control.h) and the tests, so that a
+// click lands where the drawing put things.
 
 #include <string>
 #include <vector>
@@ -12,7 +13,16 @@
 
 namespace glance::curves {
 
-enum class LaneKind { head_added, world_yaw, world_pitch, left_eye, right_eye, blink, target };
+enum class LaneKind {
+  head_added,
+  world_yaw,
+  world_pitch,
+  left_eye,
+  right_eye,
+  blink,
+  head_speed,  // the inference's shift signal (CurveTrack::shift_speed), deg/s
+  target
+};
 
 struct Lane {
   LaneKind kind = LaneKind::head_added;
@@ -48,6 +58,8 @@ struct CurveLayout {
   int lane_at(float y) const;
   // The lane showing target row t, -1 when none.
   int lane_of_target(int t) const;
+  // The first lane of `kind`, -1 when none.
+  int lane_of(LaneKind kind) const;
   bool in_plot(float x, float y) const;
 };
 

@@ -231,6 +231,46 @@ void target_row(PanelLayer& out, const CurveLayout& layout, const Lane& lane, co
       rect(out, x0, lane.top + inset, x1, lane.bottom - inset, row.color);
 }
 
+// The inferred shifts as bands over every curve lane (drawn under the curves).
+void shift_bands(PanelLayer& out, const CurveLayout& layout, const CurveTrack& t) {
+  float top = 0, bottom = -1;
+  for (const Lane& lane : layout.lanes) {
+    if (lane.kind == LaneKind::target) continue;
+    if (bottom < top) top = lane.top;
+    bottom = lane.bottom;
+  }
+  if (bottom < top) return;
+  float x0 = 0, x1 = 0;
+  for (const ShiftBand& b : t.shifts)
+    if (span_x(layout, b.frames, x0, x1)) rect(out, x0, top, x1, bottom, colors::shift_band);
+}
+
+// The speed lane: the detector's signal, its onset threshold, and each band's label (its target,
+// or its number when it leads to none) where it has room.
+void speed_lane(PanelLayer& out, const CurveLayout& layout, const Lane& lane, const CurveTrack& t) {
+  value_axis(out, layout, lane, false);
+  lane_title(out, lane, {"\xc2\xb0/s", "onset"}, {colors::shift_speed, colors::onset_threshold});
+  const float y = std::round(layout.y_of_value(lane, t.onset_velocity)) + 0.5f;
+  line(out, layout.plot_left, y, layout.plot_right, y, colors::onset_threshold);
+  curve(out, layout, lane, t.shift_speed, colors::shift_speed);
+  // Labels on the first free of two lines (one when the lane is low), else left out.
+  const int lines = lane.bottom - lane.top >= 3 * kTextH ? 2 : 1;
+  float free_x[2] = {layout.plot_left, layout.plot_left}, x0 = 0, x1 = 0;
+  for (std::size_t k = 0; k < t.shifts.size(); ++k) {
+    const ShiftBand& b = t.shifts[k];
+    if (!span_x(layout, b.frames, x0, x1)) continue;
+    const std::string label = b.target.empty() ? "#" + std::to_string(k + 1) : b.target;
+    const float w = static_cast<float>(PanelFont::width(label));
+    if (x0 + 2 + w > layout.plot_right) continue;
+    for (int r = 0; r < lines; ++r) {
+      if (x0 < free_x[r]) continue;
+      text(out, x0 + 2, lane.top + 1 + r * kTextH, label, colors::shift_label);
+      free_x[r] = x0 + 2 + w + PanelFont::kCellWidth;
+      break;
+    }
+  }
+}
+
 // Which value of lane `kind` a hover reads, as text.
 std::string lane_values(const CurveTrack& t, const Lane& lane, int f) {
   switch (lane.kind) {
@@ -259,6 +299,9 @@ std::string lane_values(const CurveTrack& t, const Lane& lane, int f) {
     }
     case LaneKind::blink:
       return fmt("blink %.2f", t.blink[f]);
+    case LaneKind::head_speed:
+      return fmt("head speed on torso %.0f\xc2\xb0/s", t.shift_speed[f]) +
+             fmt("  (onset above %.0f\xc2\xb0/s)", t.onset_velocity);
     case LaneKind::target: {
       const TargetRow& row = t.targets[static_cast<std::size_t>(lane.target)];
       std::string s = row.name + (t.target[f] == lane.target ? ": fixated" : ": not fixated");
@@ -285,6 +328,14 @@ std::string format_degrees(double v) {
 
 std::string format_seconds(double s) { return fmt("%g s", std::round(s * 1000.0) / 1000.0); }
 
+int shift_at(const CurveTrack& t, int f) {
+  const auto after = std::upper_bound(t.shifts.begin(), t.shifts.end(), f,
+                                      [](int g, const ShiftBand& b) { return g < b.frames.first; });
+  if (after == t.shifts.begin()) return -1;
+  const auto k = after - t.shifts.begin() - 1;
+  return f <= t.shifts[static_cast<std::size_t>(k)].frames.last ? static_cast<int>(k) : -1;
+}
+
 void draw_curve_base(const CurveTrack& t, const CurveLayout& layout, PanelLayer& out) {
   out.clear();
   if (t.empty()) return;
@@ -292,6 +343,7 @@ void draw_curve_base(const CurveTrack& t, const CurveLayout& layout, PanelLayer&
     if (lane.kind == LaneKind::target) continue;
     rect(out, layout.plot_left, lane.top, layout.plot_right, lane.bottom, colors::lane);
   }
+  shift_bands(out, layout, t);
   time_axis(out, layout, t);
   for (const Lane& lane : layout.lanes) {
     switch (lane.kind) {
@@ -324,6 +376,9 @@ void draw_curve_base(const CurveTrack& t, const CurveLayout& layout, PanelLayer&
         lane_title(out, lane, {}, {});
         curve(out, layout, lane, t.blink, colors::blink);
         break;
+      case LaneKind::head_speed:
+        speed_lane(out, layout, lane, t);
+        break;
       case LaneKind::target:
         target_row(out, layout, lane, t.targets[static_cast<std::size_t>(lane.target)],
                    lane.target);
@@ -337,9 +392,21 @@ std::vector<std::string> hover_lines(const CurveTrack& t, const CurveLayout& lay
   const int l = layout.lane_at(y);
   if (t.empty() || l < 0 || !layout.in_plot(x, y)) return {};
   const int f = layout.frame_index_at(x, t.frame_count);
-  const int number = f < static_cast<int>(t.frame_numbers.size()) ? t.frame_numbers[f] : f + 1;
-  return {"frame " + std::to_string(number) + " (" + format_seconds(f / t.fps) + ")",
-          lane_values(t, layout.lanes[static_cast<std::size_t>(l)], f)};
+  const auto number = [&t](int g) {
+    return g < static_cast<int>(t.frame_numbers.size()) ? t.frame_numbers[g] : g + 1;
+  };
+  const auto when = [&](int g) {
+    return std::to_string(number(g)) + " (" + format_seconds(g / t.fps) + ")";
+  };
+  std::vector<std::string> lines = {"frame " + when(f),
+                                    lane_values(t, layout.lanes[static_cast<std::size_t>(l)], f)};
+  if (const int k = shift_at(t, f); k >= 0) {
+    const ShiftBand& b = t.shifts[static_cast<std::size_t>(k)];
+    lines.push_back("shift " + std::to_string(k + 1) + (b.target.empty() ? "" : " to " + b.target) +
+                    ": onset " + when(b.frames.first) + ", end " + when(b.frames.last) + ", " +
+                    fmt("%.1f\xc2\xb0", b.amplitude));
+  }
+  return lines;
 }
 
 void draw_curve_overlay(const CurveTrack& t, const CurveLayout& layout,

@@ -1,9 +1,9 @@
 #pragma once
 // Draws the curves panel into a render::PanelDrawList: the same list the viewer's panel and
 // glance-cli plot hand to PanelRenderer. The base layer (lanes, axes in degrees and seconds,
-// curves, target bars, hatched look/ignore spans) changes only with the track, the size or
-// the visible span; the overlay (current-frame line, hover read-out, selection, progress)
-// changes every frame and is cheap.
+// curves, target bars, hatched look/ignore spans, the inferred gaze shifts as bands) changes only
+// with the track, the size or the visible span; the overlay (current-frame line, hover read-out,
+// selection, progress) changes every frame and is cheap.
 
 #include <string>
 
@@ -38,6 +38,12 @@ inline constexpr glm::vec4 hover{1.0f, 1.0f, 1.0f, 0.35f};
 inline constexpr glm::vec4 selection{1.0f, 1.0f, 1.0f, 0.22f};
 inline constexpr glm::vec4 tooltip{0.02f, 0.02f, 0.03f, 0.85f};
 inline constexpr glm::vec4 progress{0.36f, 0.70f, 1.00f, 1.0f};
+// The inferred gaze: each detected shift shaded across the curve lanes (violet, as the
+// viewport draws inferred targets), its label, the detector's speed and its onset threshold.
+inline constexpr glm::vec4 shift_band{0.66f, 0.38f, 0.95f, 0.25f};
+inline constexpr glm::vec4 shift_label{0.84f, 0.70f, 1.00f, 1.0f};
+inline constexpr glm::vec4 shift_speed{0.92f, 0.92f, 0.95f, 1.0f};
+inline constexpr glm::vec4 onset_threshold{0.95f, 0.35f, 0.35f, 0.85f};
 }  // namespace colors
 
 // Line widths in pixels.
@@ -65,7 +71,8 @@ void draw_curve_panel(const CurveTrack& track, const CurveLayout& layout,
                       const CurvePanelState& state, render::PanelDrawList& out);
 
 // What hovering at (x, y) reads out: "frame 123 (1.02 s)" then the lane's values at that
-// frame, one line each; empty outside the lanes.
+// frame, then, within an inferred shift, its onset, end and amplitude; one line each; empty
+// outside the lanes.
 std::vector<std::string> hover_lines(const CurveTrack& track, const CurveLayout& layout, float x,
                                      float y);
 
@@ -73,5 +80,8 @@ std::vector<std::string> hover_lines(const CurveTrack& track, const CurveLayout&
 std::string format_degrees(double v);
 // "1.5 s".
 std::string format_seconds(double s);
+
+// The inferred shift whose band covers frame f, -1 when none.
+int shift_at(const CurveTrack& track, int f);
 
 }  // namespace glance::curves

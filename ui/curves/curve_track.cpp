@@ -6,7 +6,9 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/evaluate/gaze_evaluator.h"
+#include "core/gaze/infer/head_signal.h"
 #include "core/gaze/infer/scene_inference.h"
+#include "core/gaze/infer/shift_detector.h"
 #include "core/kinematics/pose.h"
 #include "ui/scene/scene_draw.h"
 
@@ -32,6 +34,62 @@ void size_track(CurveTrack& t, int n) {
                   &t.blink})
     v->assign(frames, 0.0);
   t.target.assign(frames, -1);
+}
+
+// The inferred target whose frames start at scene frame `first` (the fixation a shift leads to
+// begins head_latency before the head's onset), -1 when none does (deleted, or never made).
+int inferred_target_from(const Scene& scene, const CurveTrack& t, int first) {
+  const EnvironmentTrack& objects = scene.objects;
+  if (first < 0 || first >= objects.frame_count) return -1;
+  const auto present = [&](int f, int o) {
+    return objects.present[static_cast<std::size_t>(f) * objects.object_count + o] != 0;
+  };
+  for (int o = 0; o < objects.object_count && o < static_cast<int>(t.targets.size()); ++o)
+    if (is_inferred_target_name(t.targets[o].name) && present(first, o) &&
+        (first == 0 || !present(first - 1, o)))
+      return o;
+  return -1;
+}
+
+// What the gaze inference sees in the character's captured head, when the environment holds
+// inferred targets: the detector's speed signal and its shifts, rerun (a signal pass) with the
+// character's current parameters.
+void add_inferred_shifts(const Scene& scene, const GazeEvaluator& gaze, int character,
+                         CurveTrack& out) {
+  out.inferred = false;
+  out.shift_speed.clear();
+  out.shifts.clear();
+  const SceneCharacter& ch = scene.characters[static_cast<std::size_t>(character)];
+  const bool has_inferred = std::any_of(out.targets.begin(), out.targets.end(), [](const auto& r) {
+    return !r.character && is_inferred_target_name(r.name);
+  });
+  if (!has_inferred || !ch.has_motion || ch.motion.frame_count() == 0) return;
+  const GazeParams& params = gaze.params(character);
+  HeadSignal signal;
+  HeadSignalPass pass(ch.skeleton, gaze.head(character), params.natural, params.fps,
+                      ch.motion.angle_scale());
+  pass.run(ch.motion, signal);
+  std::vector<GazeShift> shifts;
+  detect_shifts(signal, params.natural, shifts);
+
+  out.inferred = true;
+  out.onset_velocity = params.natural.infer_onset_velocity;
+  const int n = out.frame_count;
+  out.shift_speed.resize(static_cast<std::size_t>(n));
+  for (int f = 0; f < n; ++f)
+    out.shift_speed[f] = glm::degrees(signal.speed[gaze.clip_frame(character, f)]);
+  // Clip frame i is scene frame i (as the inferred targets' keys have it).
+  const int latency = static_cast<int>(std::lround(params.natural.head_latency * params.fps));
+  for (const GazeShift& s : shifts) {
+    if (s.onset >= n) break;
+    ShiftBand band;
+    band.frames = {s.onset, std::min(s.end, n - 1)};
+    band.peak = std::min(s.peak, n - 1);
+    band.amplitude = glm::degrees(s.amplitude);
+    const int t = inferred_target_from(scene, out, std::max(s.onset - latency, 0));
+    if (t >= 0) band.target = out.targets[static_cast<std::size_t>(t)].name;
+    out.shifts.push_back(std::move(band));
+  }
 }
 
 }  // namespace
@@ -163,6 +221,7 @@ Expected<void> compute_curve_track(const Scene& scene, int character, CurveTrack
   }
   for (std::size_t t = 0; t < out.targets.size(); ++t)
     out.targets[t].fixated = spans_of(out.target, static_cast<int>(t));
+  add_inferred_shifts(scene, gaze, character, out);
   if (progress) progress->frames_done.store(n, std::memory_order_relaxed);
   return {};
 }

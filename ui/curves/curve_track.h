@@ -35,6 +35,15 @@ struct TargetRow {
   std::vector<FrameSpan> look, ignore;
 };
 
+// One gaze shift the inference's detector (core/gaze/infer/shift_detector.h) finds in the
+// captured head, in scene frames.
+struct ShiftBand {
+  FrameSpan frames;        // its onset to where the head has settled
+  int peak = 0;            // the frame its speed peaks
+  double amplitude = 0.0;  // degrees: the head's direction change on the torso
+  std::string target;      // the inferred target it leads to (gaze3), empty when there is none
+};
+
 struct CurveTrack {
   int character = -1;   // which character of the scene
   std::string name;     // its name
@@ -59,6 +68,14 @@ struct CurveTrack {
   std::vector<double> blink;                     // 0 open .. 1 closed (thesis: all 0)
   std::vector<int> target;                       // the fixated target per frame, -1 idle
   std::vector<TargetRow> targets;                // indexed like `target`
+  // Where the gaze was inferred from the motion (the environment holds targets named gaze1,
+  // gaze2, ...): what the inference saw, recomputed from the captured head with the current
+  // parameters. The head's speed on the torso its detector thresholds (deg/s, per frame; empty
+  // otherwise), that onset threshold (deg/s), and the shifts it finds, in time order.
+  bool inferred = false;
+  std::vector<double> shift_speed;
+  double onset_velocity = 0.0;
+  std::vector<ShiftBand> shifts;
 
   // Whether it holds frames.
   bool empty() const { return frame_count <= 0; }

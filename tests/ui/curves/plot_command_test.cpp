@@ -1,6 +1,7 @@
 // glance-cli plot end to end: the PNG has the requested size, each curve's pixels sit where
 // its values map (the layout computed here from the same track), each target's bar has its
-// object's viewport colour, --frames zooms, and bad input exits 2 with a message.
+// object's viewport colour, --frames zooms, --infer-gaze shades each detected shift in its
+// columns (and nothing without it), and bad input exits 2 with a message.
 
 #include <gtest/gtest.h>
 
@@ -9,8 +10,10 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/gaze/infer/scene_inference.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/support/cli_fixture.h"
+#include "tests/core/support/shared_data.h"
 #include "ui/curves/curve_layout.h"
 #include "ui/curves/curve_panel_draw.h"
 #include "ui/curves/curve_track.h"
@@ -259,6 +262,105 @@ TEST_F(Plot, SceneCharactersByName) {
       run_command("plot", "--scene " + scene + " --out " + path("s.png") + " --character nobody"),
       2);
   EXPECT_NE(err_.find("no character 'nobody'"), std::string::npos) << err_;
+}
+
+// `src` blended over opaque `dst`, as the panel renderer blends.
+glm::vec4 over(const glm::vec4& dst, const glm::vec4& src) {
+  return glm::vec4(glm::vec3(dst) * (1.0f - src.w) + glm::vec3(src) * src.w, 1.0f);
+}
+
+// Whether column x or one of its neighbours has colour `c` at row y (a vertical time grid
+// line may cross one column).
+bool colour_in_columns(const Image& img, float x, int y, const glm::vec4& c) {
+  const int cx = static_cast<int>(std::floor(x));
+  for (int px : {cx - 1, cx, cx + 1})
+    if (px >= 0 && px < img.width && close(img.at(px, y), bytes(c), 3)) return true;
+  return false;
+}
+
+TEST_F(Plot, InferredShiftsAreBandsInTheirColumns) {
+  const std::string clip = "--asf " + test::shared_path("mocap/135-martialArts.asf") + " --amc " +
+                           test::shared_path("mocap/135_06-martialArts.amc");
+  Image inferred, plain;
+  ASSERT_EQ(run_command("plot", clip + " --infer-gaze --out " + path("i.png")), 0) << err_;
+  ASSERT_TRUE(read_png(path("i.png"), inferred));
+  ASSERT_EQ(run_command("plot", clip + " --model natural --keep-head 1 --out " + path("p.png")), 0)
+      << err_;
+  ASSERT_TRUE(read_png(path("p.png"), plain));
+  // The track plot draws, computed here: the clip as --infer-gaze loads it, inferred.
+  GazeParams p;
+  p.model = GazeModel::natural;
+  p.natural.keep_head = 1.0;
+  auto scene = load_scene({test::shared_path("mocap/135-martialArts.asf"),
+                           test::shared_path("mocap/135_06-martialArts.amc"), ""},
+                          SceneLoadOptions{p});
+  ASSERT_TRUE(scene.ok());
+  CurveTrack before;  // what the plain plot draws
+  ASSERT_TRUE(compute_curve_track(*scene, 0, before).ok());
+  ASSERT_TRUE(add_inferred_gaze(*scene).ok());
+  CurveTrack track;
+  ASSERT_TRUE(compute_curve_track(*scene, 0, track).ok());
+  ASSERT_TRUE(track.inferred);
+  ASSERT_GE(track.shifts.size(), 10u);
+  CurveLayout layout, plain_layout;
+  layout_curves(track, {-0.5, track.frame_count - 0.5}, 1600, 600, layout);
+  layout_curves(before, {-0.5, before.frame_count - 0.5}, 1600, 600, plain_layout);
+  // The gap under the first lane: the band over the background, or the background alone.
+  const int gap = static_cast<int>(layout.lanes[0].bottom) + 1;
+  const int plain_gap = static_cast<int>(plain_layout.lanes[0].bottom) + 1;
+  const glm::vec4 band = over(colors::background, colors::shift_band);
+  int inside = 0, outside = 0;
+  for (std::size_t k = 0; k < track.shifts.size(); ++k) {
+    const FrameSpan& s = track.shifts[k].frames;
+    const float x0 = layout.x_of_frame(s.first - 0.5), x1 = layout.x_of_frame(s.last + 0.5);
+    if (x1 - x0 >= 4) {
+      EXPECT_TRUE(colour_in_columns(inferred, 0.5f * (x0 + x1), gap, band)) << "shift " << k;
+      EXPECT_TRUE(colour_in_columns(plain, 0.5f * (x0 + x1), plain_gap, colors::background))
+          << "no band without the inference, shift " << k;
+      ++inside;
+    }
+    // Halfway to the next shift there is none.
+    if (k + 1 < track.shifts.size()) {
+      const float next = layout.x_of_frame(track.shifts[k + 1].frames.first - 0.5);
+      if (next - x1 >= 4) {
+        EXPECT_TRUE(colour_in_columns(inferred, 0.5f * (x1 + next), gap, colors::background))
+            << "after shift " << k;
+        ++outside;
+      }
+    }
+  }
+  EXPECT_GE(inside, 10);
+  EXPECT_GE(outside, 5);
+  // The speed lane: the detector's speed where its values map, the onset threshold across.
+  const Lane& lane = layout.lanes[static_cast<std::size_t>(layout.lane_of(LaneKind::head_speed))];
+  int checked = 0, missing = 0;
+  for (int f = 10; f < track.frame_count - 10; f += 17, ++checked)
+    missing += !colour_near(inferred, layout.x_of_frame(f),
+                            layout.y_of_value(lane, track.shift_speed[f]), colors::shift_speed, 2);
+  EXPECT_GT(checked, 100);
+  EXPECT_LE(missing, checked / 20) << missing << " of " << checked;
+  const float threshold = std::round(layout.y_of_value(lane, track.onset_velocity)) + 0.5f;
+  int on_line = 0, columns = 0;
+  for (int f = 10; f < track.frame_count - 10; f += 17) {
+    if (std::abs(layout.y_of_value(lane, track.shift_speed[f]) - threshold) < 6) continue;
+    const glm::vec4 under =
+        shift_at(track, f) >= 0 ? over(colors::lane, colors::shift_band) : colors::lane;
+    ++columns;
+    on_line += colour_in_columns(inferred, layout.x_of_frame(f), static_cast<int>(threshold),
+                                 over(under, colors::onset_threshold));
+  }
+  EXPECT_GT(columns, 50);
+  EXPECT_GE(on_line, columns * 9 / 10) << on_line << " of " << columns;
+}
+
+TEST_F(Plot, InferGazeFlagsAreChecked) {
+  Image img;
+  EXPECT_EQ(plot("--adjust-head", img), 2);
+  EXPECT_NE(err_.find("--adjust-head needs --infer-gaze"), std::string::npos) << err_;
+  EXPECT_EQ(plot("--infer-gaze --model thesis", img), 2);
+  EXPECT_NE(err_.find("--infer-gaze gazes with the natural model"), std::string::npos) << err_;
+  EXPECT_EQ(run_command("plot", "--help"), 0);
+  EXPECT_NE(out_.find("--infer-gaze"), std::string::npos);
 }
 
 }  // namespace

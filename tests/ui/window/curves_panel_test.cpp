@@ -1,5 +1,6 @@
 // The curves panel in the main window (under Xvfb): it shows under the viewport and toggles
-// from View; a click seeks; its marker follows playback; its bars are the gaze track's.
+// from View; a click seeks; its marker follows playback; its bars are the gaze track's; after
+// Gaze > Infer From Motion it shades the detected shifts.
 
 #include <FL/Fl.H>
 #include <gtest/gtest.h>
@@ -146,6 +147,36 @@ TEST_F(CurvesWindow, BarsAreTheGazeTracksFixations) {
     bars += static_cast<int>(expected.size());
   }
   EXPECT_GE(bars, 2);
+}
+
+TEST_F(CurvesWindow, InferFromMotionShadesTheDetectedShifts) {
+  const std::string mocap = std::string(GLANCE_SHARED_DIR) + "/mocap/";
+  ASSERT_TRUE(model.open_files({mocap + "07-walk.asf", mocap + "07_05-walk.amc"}));
+  win->refresh();
+  const auto wait_for = [&](auto done) {
+    for (int i = 0; i < 500 && !done(); ++i) Fl::wait(0.01);
+  };
+  const auto bands = [&] {
+    int n = 0;
+    for (const render::PanelRect& r : drawn().base.rects)
+      n += r.color == curves::colors::shift_band;
+    return n;
+  };
+  // The walk's track, then with its gaze inferred, then undone.
+  wait_for([&] { return model.curves().track().frame_count == model.scene().frame_count(); });
+  EXPECT_FALSE(model.curves().track().inferred);
+  EXPECT_EQ(bands(), 0);
+  ASSERT_TRUE(win->pick("Gaze/Infer From Motion"));
+  wait_for([&] { return model.curves().track().inferred; });
+  const curves::CurveTrack& track = model.curves().track();
+  ASSERT_TRUE(track.inferred);
+  ASSERT_FALSE(track.shifts.empty());
+  EXPECT_EQ(bands(), static_cast<int>(track.shifts.size()));
+  EXPECT_GE(panel->layout().lane_of(curves::LaneKind::head_speed), 0);
+  ASSERT_TRUE(win->pick("Edit/Undo"));
+  wait_for([&] { return !model.curves().track().inferred; });
+  EXPECT_FALSE(model.curves().track().inferred);
+  EXPECT_EQ(bands(), 0);
 }
 
 TEST_F(CurvesWindow, ASpanOnARowBecomesALookThatUndoes) {
