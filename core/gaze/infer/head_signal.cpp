@@ -33,6 +33,19 @@ void smooth(const std::vector<double>& in, const std::vector<double>& kernel, in
   }
 }
 
+// Angular speed of the direction (yaw, pitch) by central differences (one-sided at the ends);
+// yaw steps shrink with cos(pitch).
+void angular_speed(const std::vector<double>& yaw, const std::vector<double>& pitch, double fps,
+                   int n, std::vector<double>& out) {
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(i - 1, 0), b = std::min(i + 1, n - 1);
+    const double scale = b > a ? fps / (b - a) : 0.0;
+    const double dy = (yaw[b] - yaw[a]) * pmath::cos(pitch[i]);
+    const double dp = pitch[b] - pitch[a];
+    out[i] = std::sqrt(dy * dy + dp * dp) * scale;
+  }
+}
+
 }  // namespace
 
 int find_torso_bone(const Skeleton& skeleton, const HeadFrame& head) {
@@ -66,8 +79,9 @@ HeadSignalPass::HeadSignalPass(const Skeleton& skeleton, const HeadFrame& head,
 void HeadSignalPass::run(const Motion& motion, HeadSignal& out) {
   const int n = motion.frame_count();
   out.fps = fps_;
-  for (std::vector<double>* v :
-       {&out.yaw, &out.pitch, &out.speed, &out.accel, &out.raw_yaw, &out.raw_pitch})
+  for (std::vector<double>* v : {&out.yaw, &out.pitch, &out.speed, &out.accel, &out.carried_yaw,
+                                 &out.carried_pitch, &out.carried_speed, &out.raw_yaw,
+                                 &out.raw_pitch, &out.raw_carried_yaw, &out.raw_carried_pitch})
     v->resize(n);
   const glm::dvec3 f = head_.forward, u = head_.up, l = head_.left;
   double prev_rel = 0.0, prev_heading = 0.0;
@@ -79,28 +93,32 @@ void HeadSignalPass::run(const Motion& motion, HeadSignal& out) {
     double rel_yaw = pmath::atan2(glm::dot(rel, l), glm::dot(rel, f));
     if (i > 0) rel_yaw = unwrap_near(rel_yaw, prev_rel);
     prev_rel = rel_yaw;
-    out.raw_yaw[i] = rel_yaw;
-    out.raw_pitch[i] = pmath::asin(std::clamp(glm::dot(rel, u), -1.0, 1.0));
+    out.raw_yaw[i] = out.raw_carried_yaw[i] = rel_yaw;
+    out.raw_pitch[i] = out.raw_carried_pitch[i] =
+        pmath::asin(std::clamp(glm::dot(rel, u), -1.0, 1.0));
     if (torso_weight_ != 0.0) {  // the torso's own heading and elevation (skipped at 0)
       const glm::dvec3 tf = rt * f;
       double heading = pmath::atan2(glm::dot(tf, l), glm::dot(tf, f));
       if (i > 0) heading = unwrap_near(heading, prev_heading);
       prev_heading = heading;
-      out.raw_yaw[i] += torso_weight_ * heading;
-      out.raw_pitch[i] += torso_weight_ * pmath::asin(std::clamp(glm::dot(tf, u), -1.0, 1.0));
+      out.raw_carried_yaw[i] += torso_weight_ * heading;
+      out.raw_carried_pitch[i] +=
+          torso_weight_ * pmath::asin(std::clamp(glm::dot(tf, u), -1.0, 1.0));
     }
   }
   smooth(out.raw_yaw, kernel_, n, out.yaw);
   smooth(out.raw_pitch, kernel_, n, out.pitch);
-  // Central differences (one-sided at the ends); yaw steps shrink with cos(pitch).
-  const double h = 0.5 * fps_;
-  for (int i = 0; i < n; ++i) {
-    const int a = std::max(i - 1, 0), b = std::min(i + 1, n - 1);
-    const double scale = b > a ? fps_ / (b - a) : 0.0;
-    const double dy = (out.yaw[b] - out.yaw[a]) * pmath::cos(out.pitch[i]);
-    const double dp = out.pitch[b] - out.pitch[a];
-    out.speed[i] = std::sqrt(dy * dy + dp * dp) * scale;
+  angular_speed(out.yaw, out.pitch, fps_, n, out.speed);
+  if (torso_weight_ != 0.0) {
+    smooth(out.raw_carried_yaw, kernel_, n, out.carried_yaw);
+    smooth(out.raw_carried_pitch, kernel_, n, out.carried_pitch);
+    angular_speed(out.carried_yaw, out.carried_pitch, fps_, n, out.carried_speed);
+  } else {
+    out.carried_yaw = out.yaw;
+    out.carried_pitch = out.pitch;
+    out.carried_speed = out.speed;
   }
+  const double h = 0.5 * fps_;
   for (int i = 0; i < n; ++i) {
     const int a = std::max(i - 1, 0), b = std::min(i + 1, n - 1);
     out.accel[i] = b > a ? (out.speed[b] - out.speed[a]) * (b - a == 2 ? h : fps_) : 0.0;

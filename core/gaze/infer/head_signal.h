@@ -1,9 +1,11 @@
 #pragma once
 // The signal in which the actor's gaze shifts show (after Pejsa, Rakita, Mutlu & Gleicher 2016):
 // per frame, the captured head's forward direction on the torso (the head's world rotation
-// relative to the torso's) as yaw and pitch, plus a share of the torso's own heading about the
-// skeleton's up axis (a body turning toward something turns the gaze too), smoothed by a
-// Gaussian, and its angular speed and acceleration. Only the root-to-head chain is posed.
+// relative to the torso's) as yaw and pitch, smoothed by a Gaussian, and its angular speed and
+// acceleration; and the same direction with a share of the torso's own heading and elevation
+// added (the gaze the body carries: a torso turning with the head extends the shift, one
+// turning against a head that holds its target cancels it). Only the root-to-head chain is
+// posed.
 
 #include <vector>
 
@@ -18,10 +20,15 @@ namespace glance {
 // One clip's signal; index = clip frame.
 struct HeadSignal {
   double fps = 120.0;
-  std::vector<double> yaw, pitch;          // radians: the smoothed signal direction (yaw unwrapped)
-  std::vector<double> speed;               // rad/s, its angular speed
-  std::vector<double> accel;               // rad/s^2, the change of that speed
+  std::vector<double> yaw, pitch;  // radians: the smoothed signal direction (yaw unwrapped)
+  std::vector<double> speed;       // rad/s, its angular speed
+  std::vector<double> accel;       // rad/s^2, the change of that speed
+  // Radians: the direction on the torso plus infer_torso_weight times the torso's own heading
+  // and elevation, smoothed (equal to yaw, pitch at weight 0), and its angular speed.
+  std::vector<double> carried_yaw, carried_pitch;
+  std::vector<double> carried_speed;
   std::vector<double> raw_yaw, raw_pitch;  // before smoothing (scratch kept for reuse)
+  std::vector<double> raw_carried_yaw, raw_carried_pitch;
 
   int frame_count() const { return static_cast<int>(speed.size()); }
 };

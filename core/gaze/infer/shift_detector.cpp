@@ -9,17 +9,23 @@ namespace {
 
 constexpr double kRad = M_PI / 180.0;
 
+// The angle between directions (yaw[a], pitch[a]) and (yaw[b], pitch[b]) on the unit sphere, by
+// atan2 (exact when small).
+double direction_angle(const std::vector<double>& yaw, const std::vector<double>& pitch, int a,
+                       int b) {
+  const double ca = pmath::cos(pitch[a]), cb = pmath::cos(pitch[b]);
+  const double ax = ca * pmath::sin(yaw[a]), ay = pmath::sin(pitch[a]),
+               az = ca * pmath::cos(yaw[a]);
+  const double bx = cb * pmath::sin(yaw[b]), by = pmath::sin(pitch[b]),
+               bz = cb * pmath::cos(yaw[b]);
+  const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  return pmath::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+}
+
 }  // namespace
 
 double signal_angle(const HeadSignal& s, int a, int b) {
-  // Directions from (yaw, pitch) on the unit sphere; the angle by atan2 (exact when small).
-  const double ca = pmath::cos(s.pitch[a]), cb = pmath::cos(s.pitch[b]);
-  const double ax = ca * pmath::sin(s.yaw[a]), ay = pmath::sin(s.pitch[a]),
-               az = ca * pmath::cos(s.yaw[a]);
-  const double bx = cb * pmath::sin(s.yaw[b]), by = pmath::sin(s.pitch[b]),
-               bz = cb * pmath::cos(s.yaw[b]);
-  const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-  return pmath::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+  return direction_angle(s.carried_yaw, s.carried_pitch, a, b);
 }
 
 void detect_shifts(const HeadSignal& s, const NaturalParams& p, std::vector<GazeShift>& out) {
@@ -30,14 +36,19 @@ void detect_shifts(const HeadSignal& s, const NaturalParams& p, std::vector<Gaze
   const int min_pause = static_cast<int>(std::lround(p.infer_min_fixation * s.fps));
   const double min_amplitude = p.infer_min_amplitude * kRad;
   const int min_frames = static_cast<int>(std::lround(p.infer_min_duration * s.fps));
+  const bool torso = p.infer_torso_weight != 0.0;
   auto settled = [&](int i) { return s.speed[i] <= v_settle; };
+  auto starts = [&](int i) { return s.speed[i] >= v_on && s.accel[i] >= a_on; };
+  // The head must turn on the torso by the minimum amplitude (the head starts a shift), and the
+  // gaze it carries with the torso too (not held on its target while the body turns).
   auto big_enough = [&](GazeShift& g) {
     g.amplitude = signal_angle(s, g.onset, g.end);
-    return g.amplitude >= min_amplitude && g.end - g.onset >= min_frames;
+    return g.amplitude >= min_amplitude && g.end - g.onset >= min_frames &&
+           (!torso || direction_angle(s.yaw, s.pitch, g.onset, g.end) >= min_amplitude);
   };
   int i = 0;
   while (i < n) {
-    if (!(s.speed[i] >= v_on && s.accel[i] >= a_on)) {
+    if (!starts(i)) {
       ++i;
       continue;
     }
@@ -52,6 +63,16 @@ void detect_shifts(const HeadSignal& s, const NaturalParams& p, std::vector<Gaze
            !(s.speed[end] < v_on && s.speed[end + 1] >= s.speed[end])) {
       ++end;
       if (s.speed[end] > s.speed[peak]) peak = end;
+    }
+    // The torso carrying the gaze on after the head has settled on it.
+    if (torso) {
+      double reach = signal_angle(s, onset, end);
+      while (end + 1 < n && s.carried_speed[end + 1] > v_settle && s.speed[end + 1] < v_on) {
+        const double further = signal_angle(s, onset, end + 1);
+        if (!(further > reach)) break;
+        reach = further;
+        ++end;
+      }
     }
     i = end + 1;
     GazeShift shift{onset, peak, end, 0.0};

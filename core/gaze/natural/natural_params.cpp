@@ -99,8 +99,8 @@ const NaturalParamInfo kTable[] = {
                false),
     GLANCE_ROW(infer_min_fixation, "infer-min-fixation", "Shortest inferred fixation", "s", 0.0,
                5.0, false),
-    GLANCE_ROW(infer_torso_weight, "infer-torso-weight", "Torso heading in the signal", "", 0.0,
-               1.0, false),
+    GLANCE_ROW(infer_torso_weight, "infer-torso-weight", "Torso's share of a shift", "", 0.0, 1.0,
+               false),
     GLANCE_ROW(keep_head, "keep-head", "Head as captured (eyes only)", "on/off", 0.0, 1.0, true),
     GLANCE_ROW(seed, "seed", "Random seed", "", 0.0, 4294967295.0, true),
 };

@@ -97,8 +97,10 @@ struct NaturalParams {
   double drift_speed = 0.5;             // deg/s, slow drift between microsaccades
 
   // Gaze inferred from the captured motion (core/gaze/infer; Pejsa et al. 2016): the head's
-  // direction on the torso, plus a share of the torso's heading, smoothed, is the signal whose
-  // angular velocity and acceleration mark the actor's gaze shifts. Defaults measured (README).
+  // direction on the torso, smoothed, is the signal whose angular velocity and acceleration mark
+  // the actor's gaze shifts; a share of the torso's own heading and elevation counts into each
+  // shift the head starts (extending it, or cancelling a head that holds its target while the
+  // body turns). Defaults measured (README).
   double infer_snap = 10.0;                 // deg, a target snaps to an object this near the ray
   double infer_smoothing = 0.05;            // s, Gaussian sigma over the head signal
   double infer_onset_velocity = 20.0;       // deg/s, a shift starts above this speed ...
@@ -107,7 +109,7 @@ struct NaturalParams {
   double infer_min_amplitude = 5.0;         // deg, smaller head movements are no shift
   double infer_min_duration = 0.1;          // s, shorter head movements are no shift
   double infer_min_fixation = 0.2;          // s, a pause shorter than this joins two shifts
-  double infer_torso_weight = 0.0;          // share of the torso's own rotation in the signal
+  double infer_torso_weight = 1.0;          // share of the torso's own rotation in a shift
   // 1: the head stays as captured and the eyes alone gaze (what --infer-gaze synthesises).
   double keep_head = 0.0;
 
