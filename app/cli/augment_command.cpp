@@ -50,7 +50,9 @@ const char* kUsage =
     "                     environment <character>/<bone>); directives 'look <first> <last>\n"
     "                     <name>' (fixate it on those AMC frames), 'ignore <first> <last> <name>'\n"
     "                     (never choose it), 'priority <name> <factor>' (scale its attention\n"
-    "                     weight; 0 removes it), the later line winning; '#' comments\n";
+    "                     weight; 0 removes it), the later line winning; in a scene's\n"
+    "                     environment a look or ignore line may end with a character's name:\n"
+    "                     it then directs that character's gaze alone; '#' comments\n";
 
 const char* kGazeOptions =
     "  --model thesis     gaze model: thesis, or natural (its options are listed below)\n"

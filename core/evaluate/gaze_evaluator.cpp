@@ -68,15 +68,18 @@ std::vector<glm::dvec3> path_steps(const std::vector<glm::dvec3>& path) {
   return steps;
 }
 
-// Resolves the environment's directives to the targets `names` over the scene's frames
-// (`numbers`: the AMC frame number of each), in file order so that the later line wins where
-// two disagree on a frame. A name with no target (an object deleted in the editor) is skipped.
-void resolve_directives(const std::vector<GazeDirective>& directives,
+// Resolves the environment's directives to the targets `names` of character `who` over the
+// scene's frames (`numbers`: the AMC frame number of each), in file order so that the later
+// line wins where two disagree on a frame. A name with no target (an object deleted in the
+// editor) is skipped, and so is a line for another character's gaze.
+void resolve_directives(const std::vector<GazeDirective>& directives, const std::string& who,
                         const std::vector<std::string>& names, const std::vector<int>& numbers,
                         std::vector<double>& priority, std::vector<int>& look,
                         std::vector<std::uint8_t>& ignored) {
+  const auto applies = [&who](const GazeDirective& d) { return d.who.empty() || d.who == who; };
   bool ranged = false;
-  for (const GazeDirective& d : directives) ranged = ranged || d.kind != DirectiveKind::priority;
+  for (const GazeDirective& d : directives)
+    ranged = ranged || (d.kind != DirectiveKind::priority && applies(d));
   const std::size_t n = names.size(), frames = numbers.size();
   priority.assign(n, 1.0);
   if (ranged) {
@@ -85,7 +88,7 @@ void resolve_directives(const std::vector<GazeDirective>& directives,
   }
   for (const GazeDirective& d : directives) {
     const auto it = std::find(names.begin(), names.end(), d.name);
-    if (it == names.end()) continue;
+    if (it == names.end() || !applies(d)) continue;
     const int t = static_cast<int>(it - names.begin());
     if (d.kind == DirectiveKind::priority) {
       priority[t] = d.factor;
@@ -183,8 +186,8 @@ Expected<GazeEvaluator> GazeEvaluator::create(const Scene& scene) {
     ch.targets = {static_cast<int>(n), ch.position.data(), ch.radius.data(), ch.velocity.data(),
                   ch.present.data()};
     if (!scene.environment.directives.empty()) {
-      resolve_directives(scene.environment.directives, ch.names, numbers, ch.priority, ch.look,
-                         ch.ignored);
+      resolve_directives(scene.environment.directives, sc.name, ch.names, numbers, ch.priority,
+                         ch.look, ch.ignored);
       ch.targets.priority = ch.priority.data();
     }
     auto solver = make_gaze_solver(sc.skeleton, ch.head, ch.params, sc.motion.angle_scale());

@@ -43,11 +43,13 @@ struct EnvironmentObject {
 };
 
 // A line that directs attention rather than placing an object:
-//   look <first> <last> <name>      fixate <name> on AMC frames first..last (inclusive)
-//   ignore <first> <last> <name>    never choose <name> on those frames
-//   priority <name> <factor>        multiply <name>'s attention weight (eq. 2.1) by factor >= 0
-// <name> is an object of the file or, in a .scene, a character. Lines apply in file order, so
-// where two disagree on a frame the later one wins.
+//   look <first> <last> <name> [<who>]     fixate <name> on AMC frames first..last (inclusive)
+//   ignore <first> <last> <name> [<who>]   never choose <name> on those frames
+//   priority <name> <factor>               multiply <name>'s attention weight (eq. 2.1) by
+//                                          factor >= 0
+// <name> is an object of the file or, in a .scene, a character. In a .scene, <who> names the
+// one character whose gaze a look or ignore directs (without it, every character's). Lines
+// apply in file order, so where two disagree on a frame the later one wins.
 enum class DirectiveKind { look, ignore, priority };
 
 struct GazeDirective {
@@ -56,6 +58,7 @@ struct GazeDirective {
   std::string name;
   double factor = 1.0;  // priority
   int line = 0;         // the file line (0 when made in the editor)
+  std::string who;      // look, ignore in a .scene: only this character's gaze (empty: all)
 };
 
 struct Environment {

@@ -83,7 +83,8 @@ void check_range(int first, int last, int line) {
                                  std::to_string(last)};
 }
 
-// `look|ignore <first> <last> <name>` or `priority <name> <factor>`; w[0] is the keyword.
+// `look|ignore <first> <last> <name> [<who>]` or `priority <name> <factor>`; w[0] is the
+// keyword.
 GazeDirective parse_directive(const std::string_view (&w)[kMaxWords], int n, int line) {
   GazeDirective d;
   d.line = line;
@@ -99,13 +100,14 @@ GazeDirective parse_directive(const std::string_view (&w)[kMaxWords], int n, int
     return d;
   }
   d.kind = w[0] == "look" ? DirectiveKind::look : DirectiveKind::ignore;
-  if (n != 4)
-    throw ParseFailure{line, "expected 4 fields '" + std::string(w[0]) +
-                                 " <first> <last> <name>', got " + std::to_string(n)};
+  if (n != 4 && n != 5)
+    throw ParseFailure{line, "expected 4 or 5 fields '" + std::string(w[0]) +
+                                 " <first> <last> <name> [<character>]', got " + std::to_string(n)};
   d.first = parse_frame(w[1], line);
   d.last = parse_frame(w[2], line);
   check_range(d.first, d.last, line);
   d.name = std::string(plain_word(w[3], "name", line));
+  if (n == 5) d.who = std::string(plain_word(w[4], "character", line));
   return d;
 }
 

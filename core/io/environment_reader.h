@@ -9,9 +9,10 @@
 //     R·C; with first and last (AMC frame numbers) only on those frames. In a .scene's
 //     environment the bone is written <character>/<bone>. The bone is checked against the
 //     skeletons when the scene loads (core/scene/scene_environment.h), not here.
-//   look <first> <last> <name> | ignore <first> <last> <name> | priority <name> <factor>
+//   look <first> <last> <name> [<who>] | ignore <first> <last> <name> [<who>] |
+//   priority <name> <factor>
 //     directives (environment.h); their names are checked when the scene loads, since a
-//     .scene's characters may be named too.
+//     .scene's characters may be named too (and <who>, a .scene's character, only there).
 // The leading comment block is kept in Environment::header.
 
 #include <string>

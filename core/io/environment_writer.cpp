@@ -85,6 +85,10 @@ void put_directive(std::string& out, const GazeDirective& d) {
   put_int(out, d.last);
   out.push_back(' ');
   out += d.name;
+  if (!d.who.empty()) {
+    out.push_back(' ');
+    out += d.who;
+  }
   out.push_back('\n');
 }
 

@@ -149,6 +149,13 @@ Expected<void> check_attachments(const Scene& scene) {
 Expected<void> check_directives(const Scene& scene) {
   const Environment& env = scene.environment;
   for (const GazeDirective& d : env.directives) {
+    if (!d.who.empty() && !(scene.is_multi() && scene.find(d.who) >= 0))
+      return Error{env.file, d.line,
+                   scene.is_multi() ? "unknown character '" + d.who + "' (the scene has " +
+                                          character_list(scene) + ")"
+                                    : "'" + d.who +
+                                          "' after the name: only a .scene's environment names "
+                                          "whose gaze a line directs"};
     bool known = false;
     for (const EnvironmentObject& o : env.objects) known = known || o.name == d.name;
     if (known || (scene.is_multi() && scene.find(d.name) >= 0)) continue;

@@ -27,7 +27,7 @@ bool same_directives(const Environment& a, const Environment& b) {
     const GazeDirective& x = a.directives[i];
     const GazeDirective& y = b.directives[i];
     if (x.kind != y.kind || x.name != y.name || x.first != y.first || x.last != y.last ||
-        x.factor != y.factor)
+        x.factor != y.factor || x.who != y.who)
       return false;
   }
   return true;

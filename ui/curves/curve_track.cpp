@@ -168,10 +168,10 @@ Expected<void> compute_curve_track(const Scene& scene, int character, CurveTrack
                     : scene::object_color(static_cast<int>(t), is_inferred_target_name(row.name));
   }
 
-  // The look and ignore lines, as spans of scene frames on their target's row (a line naming
-  // this character itself has no row).
+  // The look and ignore lines directing this character's gaze, as spans of scene frames on
+  // their target's row (a line naming this character itself has no row).
   for (const GazeDirective& d : scene.environment.directives) {
-    if (d.kind == DirectiveKind::priority) continue;
+    if (d.kind == DirectiveKind::priority || !(d.who.empty() || d.who == ch.name)) continue;
     const auto t = std::find(names.begin(), names.end(), d.name) - names.begin();
     if (t >= static_cast<long>(names.size())) continue;
     const auto first =

@@ -78,7 +78,7 @@ Expected<InferredGaze> infer_character_gaze(const Scene& scene, int c) {
 }
 
 Expected<void> add_inferred_targets(Environment& env, const InferredGaze& gaze,
-                                    const std::vector<int>& frame_numbers, bool look) {
+                                    const std::vector<int>& frame_numbers, const std::string& who) {
   for (const InferredFixation& f : gaze.fixations)
     for (const EnvironmentObject& o : env.objects)
       if (o.name == f.name)
@@ -92,9 +92,8 @@ Expected<void> add_inferred_targets(Environment& env, const InferredGaze& gaze,
     for (int frame : {f.first, f.last})
       o.keys.push_back({frame_numbers[frame], f.target.position, f.radius});
     env.objects.push_back(std::move(o));
-    if (look)
-      env.directives.push_back(
-          {DirectiveKind::look, frame_numbers[f.first], frame_numbers[f.last], f.name, 1.0, 0});
+    env.directives.push_back(
+        {DirectiveKind::look, frame_numbers[f.first], frame_numbers[f.last], f.name, 1.0, 0, who});
   }
   return {};
 }

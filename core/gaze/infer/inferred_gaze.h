@@ -53,11 +53,12 @@ Expected<InferredGaze> infer_character_gaze(const Scene& scene, int c);
 
 // Adds each fixation of `gaze` to `env` as an object: two keys at the AMC frame numbers of its
 // first and last frames (`frame_numbers`, index = clip frame), same position, radius as
-// inferred; with `look`, also a `look <first> <last> <name>` directive over the same frames, so
-// that the gaze goes to it on its first frame whatever the model's dwell or blinks. Fails,
-// changing nothing, when `env` already has an object of one of those names (message with the
-// object's line).
+// inferred; and a `look <first> <last> <name> [<who>]` directive over the same frames, so that
+// the gaze goes to it on its first frame whatever the model's dwell or blinks (`who`: in a
+// .scene, the character whose gaze it is, so that the line directs no one else's; empty for a
+// lone clip). Fails, changing nothing, when `env` already has an object of one of those names
+// (message with the object's line).
 Expected<void> add_inferred_targets(Environment& env, const InferredGaze& gaze,
-                                    const std::vector<int>& frame_numbers, bool look);
+                                    const std::vector<int>& frame_numbers, const std::string& who);
 
 }  // namespace glance

@@ -30,10 +30,11 @@ Expected<std::vector<InferredGaze>> add_inferred_gaze(Scene& scene) {
   // Keys carry the scene's AMC frame numbers (scene frame s is clip frame s of everyone).
   const std::vector<int> numbers = scene.frame_numbers();
   Environment env = scene.environment;
-  // A `look` line applies to every character of a scene, so only a lone clip gets them.
-  const bool look = scene.characters.size() == 1;
-  for (const InferredGaze& g : out)
-    if (auto added = add_inferred_targets(env, g, numbers, look); !added) return added.error();
+  // In a .scene each look line names whose gaze it directs (one without would direct all).
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    const std::string who = scene.is_multi() ? scene.characters[c].name : "";
+    if (auto added = add_inferred_targets(env, out[c], numbers, who); !added) return added.error();
+  }
   scene.environment = std::move(env);
   sample_scene_environment(scene);
   return out;

@@ -1,11 +1,10 @@
 #pragma once
 // Inferred gaze put into the document: every character's inferred targets become objects of
 // the scene's environment (gaze1, gaze2, ... numbered over all characters in time order), with
-// a `look` directive over each one's frames for a lone clip (in a .scene a look line would
-// apply to every character, so there the targets are objects alone and the natural model's
-// attention takes each as it appears), sampled, so that the evaluator, the exports and the
-// editor see them like any object. What glance-cli augment --infer-gaze and the viewer's
-// Gaze > Infer From Motion both run.
+// a `look` directive over each one's frames (in a .scene naming the character whose target it
+// is, so that it directs that character's gaze alone), sampled, so that the evaluator, the
+// exports and the editor see them like any object. What glance-cli augment --infer-gaze and the
+// viewer's Gaze > Infer From Motion both run.
 
 #include <vector>
 

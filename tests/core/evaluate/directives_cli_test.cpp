@@ -139,8 +139,8 @@ class DirectiveFilesCli : public test::CliFixture {};
 
 TEST_F(DirectiveFilesCli, HelpShowsTheDirectiveLines) {
   ASSERT_EQ(run("--help"), 0);
-  for (const char* line : {"'look <first> <last>", "'ignore <first> <last> <name>'",
-                           "'priority <name> <factor>'"})
+  for (const char* line :
+       {"'look <first> <last>", "'ignore <first> <last> <name>'", "'priority <name> <factor>'"})
     EXPECT_NE(out_.find(line), std::string::npos) << line << "\n" << out_;
 }
 
@@ -156,8 +156,12 @@ TEST_F(DirectiveFilesCli, BadDirectiveLinesExitTwoWithFileLineAndMessage) {
       {"priority lamp -1", ":3: factor must be >= 0, got '-1'"},
       {"priority lamp nan", ":3: expected a finite number for factor, got 'nan'"},
       {"priority lamp", ":3: expected 3 fields 'priority <name> <factor>', got 2"},
-      {"look 10 lamp", ":3: expected 4 fields 'look <first> <last> <name>', got 3"},
-      {"ignore 1 2 lamp x", ":3: expected 4 fields 'ignore <first> <last> <name>', got 5"},
+      {"look 10 lamp",
+       ":3: expected 4 or 5 fields 'look <first> <last> <name> [<character>]', got 3"},
+      {"ignore 1 2 lamp x y",
+       ":3: expected 4 or 5 fields 'ignore <first> <last> <name> [<character>]', got 6"},
+      {"ignore 1 2 lamp x",
+       ":3: 'x' after the name: only a .scene's environment names whose gaze a line directs"},
       {"look 1.5 2 lamp", ":3: expected an integer frame number, got '1.5'"},
   };
   for (const Bad& b : cases) {

@@ -148,12 +148,14 @@ TEST(EnvironmentWriter, DirectivesFollowTheObjectsInTheirOrder) {
       "ignore 5 5 pot\n"
       "priority lamp 0.30000000000000004\n"
       "2 pot 1 2 3 0.5\n"
-      "look 15 18 pot\n";
+      "look 15 18 pot bob\n";
   const Environment env = parse_environment(text, "d.environment").value();
   ASSERT_EQ(env.directives.size(), 4u);
   EXPECT_EQ(env.directives[0].line, 1);
+  EXPECT_EQ(env.directives[0].who, "");
   EXPECT_EQ(env.directives[1].kind, DirectiveKind::ignore);
   EXPECT_EQ(env.directives[2].factor, 0.30000000000000004);
+  EXPECT_EQ(env.directives[3].who, "bob");  // only bob's gaze (a .scene's character)
   // Objects first, directives after them in file order: the later still wins on a frame.
   EXPECT_EQ(format_environment(env),
             "1 lamp 0 60 400 3\n"
@@ -161,7 +163,7 @@ TEST(EnvironmentWriter, DirectivesFollowTheObjectsInTheirOrder) {
             "look 10 20 lamp\n"
             "ignore 5 5 pot\n"
             "priority lamp 0.30000000000000004\n"
-            "look 15 18 pot\n");
+            "look 15 18 pot bob\n");
   expect_round_trip(text, "d.environment");
 }
 

@@ -1,7 +1,8 @@
 // glance-cli augment --infer-gaze end to end on the real 07_05 walk: the AMC comes out as the
 // input's bytes, the written environment holds gaze1, gaze2, ... and gives the same eye file
 // when augment runs on it without --infer-gaze, the same input gives the same bytes, targets
-// snap to --env objects, --adjust-head turns the head, and bad combinations exit 2.
+// snap to --env objects, --adjust-head turns the head, bad combinations exit 2, and in a scene
+// each character's look lines direct its own gaze alone.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "core/io/file_io.h"
 #include "tests/core/support/cli_fixture.h"
 #include "tests/core/support/shared_data.h"
+#include "tests/core/support/text.h"
 
 namespace glance {
 namespace {
@@ -141,6 +143,59 @@ TEST_F(InferCli, BadCombinationsExitTwo) {
             std::string::npos)
       << err_;
   EXPECT_FALSE(read_file(path("x.csv")));
+}
+
+TEST_F(InferCli, InASceneEachLookLineDirectsItsOwnCharactersGazeAlone) {
+  // Two walkers side by side, 60 units apart.
+  const std::string asf = test::shared_path("mocap/07-walk.asf");
+  const auto scene = [&](const std::string& name, const std::string& env) {
+    ASSERT_TRUE(write_file_atomic(path(name), "character a " + asf + " " + amc_ +
+                                                  " 0 0 0 0\ncharacter b " + asf + " " + amc_ +
+                                                  " 60 0 0 0\nenvironment " + env + "\n"));
+  };
+  ASSERT_TRUE(write_file_atomic(path("none.environment"), "# nothing\n"));
+  scene("pair.scene", "none.environment");
+  ASSERT_EQ(run("--scene " + path("pair.scene") + " --infer-gaze --out-dir " + path("inferred") +
+                " --out-env " + path("inferred.environment")),
+            0)
+      << err_;
+  auto env = load_environment(path("inferred.environment"));
+  ASSERT_TRUE(env) << env.error().str();
+  // Every target has its look, naming the character it was inferred for; both have some.
+  ASSERT_EQ(env->directives.size(), env->objects.size());
+  int of_a = 0, of_b = 0;
+  for (const GazeDirective& d : env->directives) {
+    EXPECT_EQ(d.kind, DirectiveKind::look);
+    EXPECT_TRUE(d.who == "a" || d.who == "b") << d.name << " '" << d.who << "'";
+    of_a += d.who == "a";
+    of_b += d.who == "b";
+  }
+  EXPECT_GE(of_a, 2);
+  EXPECT_GE(of_b, 2);
+  // The written file gives the same eyes; without a's look lines, b's eyes stay the same bytes
+  // and a's change.
+  const std::string same = " --model natural --keep-head 1 --out-dir ";
+  scene("again.scene", "inferred.environment");
+  ASSERT_EQ(run("--scene " + path("again.scene") + same + path("again")), 0) << err_;
+  EXPECT_EQ(text("again/a-eyes.csv"), text("inferred/a-eyes.csv"));
+  EXPECT_EQ(text("again/b-eyes.csv"), text("inferred/b-eyes.csv"));
+  std::string without;
+  for (const std::string& line : test::split_lines(text("inferred.environment")))
+    if (!(line.rfind("look ", 0) == 0 && line.size() > 2 && line.substr(line.size() - 2) == " a"))
+      without += line + "\n";
+  ASSERT_NE(without, text("inferred.environment"));
+  ASSERT_TRUE(write_file_atomic(path("without-a.environment"), without));
+  scene("without.scene", "without-a.environment");
+  ASSERT_EQ(run("--scene " + path("without.scene") + same + path("without")), 0) << err_;
+  EXPECT_EQ(text("without/b-eyes.csv"), text("inferred/b-eyes.csv"));
+  EXPECT_NE(text("without/a-eyes.csv"), text("inferred/a-eyes.csv"));
+  // A line for a character the scene does not have: file:line.
+  ASSERT_TRUE(write_file_atomic(path("zed.environment"), "1 ball 0 60 400 3\nlook 1 9 ball zed\n"));
+  scene("zed.scene", "zed.environment");
+  EXPECT_EQ(run("--scene " + path("zed.scene") + " --out-dir " + path("zed")), 2);
+  EXPECT_NE(err_.find("zed.environment:2: unknown character 'zed' (the scene has"),
+            std::string::npos)
+      << err_;
 }
 
 TEST_F(InferCli, HelpListsTheInferenceFlags) {
