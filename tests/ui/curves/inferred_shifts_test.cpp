@@ -12,8 +12,7 @@
 
 #include "core/gaze/infer/inferred_gaze.h"
 #include "core/gaze/infer/scene_inference.h"
-#include "core/scene/scene_loader.h"
-#include "tests/core/support/shared_data.h"
+#include "tests/ui/curves/martial_arts_scene.h"
 #include "ui/curves/curve_layout.h"
 #include "ui/curves/curve_panel_draw.h"
 #include "ui/curves/curve_track.h"
@@ -21,22 +20,10 @@
 namespace glance::curves {
 namespace {
 
-// The martial arts clip as augment --infer-gaze loads it (the natural model, the head kept).
-Scene martial_arts() {
-  GazeParams p;
-  p.model = GazeModel::natural;
-  p.natural.keep_head = 1.0;
-  auto scene = load_scene({test::shared_path("mocap/135-martialArts.asf"),
-                           test::shared_path("mocap/135_06-martialArts.amc"), ""},
-                          SceneLoadOptions{p});
-  EXPECT_TRUE(scene) << scene.error().str();
-  return std::move(*scene);
-}
-
 class InferredCurves : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(martial_arts());
+    scene_ = new Scene(test_clips::martial_arts_for_inference());
     plain_ = new CurveTrack;
     ASSERT_TRUE(compute_curve_track(*scene_, 0, *plain_).ok());
     auto inferred = add_inferred_gaze(*scene_);

@@ -14,6 +14,7 @@
 #include "core/scene/scene_loader.h"
 #include "tests/core/support/cli_fixture.h"
 #include "tests/core/support/shared_data.h"
+#include "tests/ui/curves/martial_arts_scene.h"
 #include "ui/curves/curve_layout.h"
 #include "ui/curves/curve_panel_draw.h"
 #include "ui/curves/curve_track.h"
@@ -288,18 +289,12 @@ TEST_F(Plot, InferredShiftsAreBandsInTheirColumns) {
       << err_;
   ASSERT_TRUE(read_png(path("p.png"), plain));
   // The track plot draws, computed here: the clip as --infer-gaze loads it, inferred.
-  GazeParams p;
-  p.model = GazeModel::natural;
-  p.natural.keep_head = 1.0;
-  auto scene = load_scene({test::shared_path("mocap/135-martialArts.asf"),
-                           test::shared_path("mocap/135_06-martialArts.amc"), ""},
-                          SceneLoadOptions{p});
-  ASSERT_TRUE(scene.ok());
+  Scene scene = test_clips::martial_arts_for_inference();
   CurveTrack before;  // what the plain plot draws
-  ASSERT_TRUE(compute_curve_track(*scene, 0, before).ok());
-  ASSERT_TRUE(add_inferred_gaze(*scene).ok());
+  ASSERT_TRUE(compute_curve_track(scene, 0, before).ok());
+  ASSERT_TRUE(add_inferred_gaze(scene).ok());
   CurveTrack track;
-  ASSERT_TRUE(compute_curve_track(*scene, 0, track).ok());
+  ASSERT_TRUE(compute_curve_track(scene, 0, track).ok());
   ASSERT_TRUE(track.inferred);
   ASSERT_GE(track.shifts.size(), 10u);
   CurveLayout layout, plain_layout;
