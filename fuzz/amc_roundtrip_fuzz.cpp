@@ -18,9 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Expected<Motion> motion = parse_demo_amc(input, "fuzz.amc");
   if (!motion) return 0;
   GLANCE_FUZZ_CHECK(format_amc(*motion, skeleton) == input);
-  const FileContent content = amc_file_content(*motion, skeleton);
+  FileContent content = amc_file_content(*motion, skeleton);
   std::string joined;
-  for (std::string_view piece : content.pieces) joined.append(piece);
+  content.consume([&](std::string_view piece) { joined.append(piece); });
   GLANCE_FUZZ_CHECK(joined == input);
   return 0;
 }

@@ -198,7 +198,11 @@ Expected<void> write_files_atomic(std::span<FileWrite> files) {
       return;
     }
     sweep_stale_temporaries(temps[i].dir);
-    if (!write_pieces(temps[i].fd, files[i].content.pieces)) {
+    FileContent& content = files[i].content;
+    bool written = true;
+    do written = write_pieces(temps[i].fd, content.pieces);
+    while (written && content.more && content.more(content));
+    if (!written) {
       errors[i] = Error{files[i].path, 0, "write failed (disk full?)"};
       failed[i] = 1;
     }

@@ -7,6 +7,7 @@
 // ".<name>.glance-tmp.<pid>.<n>", and those of runs that were killed are removed by the next
 // write into the same folder.
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -22,12 +23,24 @@ Expected<std::string> read_file(const std::string& path);
 // What to write into one file: `pieces`, one after the other (no copy into one buffer).
 // Pieces may point into `storage`, which the content owns (a heap string, so moving the
 // content keeps them valid), or into data that outlives the write (a motion's source text).
+// A long file can be made while it is written, in memory of a bounded size: after `pieces`,
+// `more` (when set) is called for the next ones until it returns false; each call replaces
+// `pieces` and may refill `storage`.
 struct FileContent {
   std::unique_ptr<std::string> storage;
   std::vector<std::string_view> pieces;
+  std::function<bool(FileContent&)> more;
 
   // A content that is just `text`.
   static FileContent of_text(std::string text);
+  // Calls `f` with every piece of the content in order, making it as it goes (a content can
+  // be read so once).
+  template <class F>
+  void consume(F&& f) {
+    do
+      for (std::string_view p : pieces) f(p);
+    while (more && more(*this));
+  }
 };
 
 // One file to write.

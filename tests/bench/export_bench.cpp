@@ -55,7 +55,7 @@ void export_formats(benchmark::State& state, std::vector<std::string> names) {
     for (const OutputFile& out : outputs) {
       const OutputContext context{scene, out.character, motions, gazes, outputs, 0.0};
       FileContent content = out.format->write(context);
-      for (std::string_view p : content.pieces) bytes += p.size();
+      content.consume([&](std::string_view p) { bytes += p.size(); });
       benchmark::DoNotOptimize(content);
     }
   }
