@@ -1,12 +1,23 @@
 #include "core/evaluate/augment.h"
 
+#include <span>
 #include <utility>
 
 #include "core/evaluate/gaze_evaluator.h"
+#include "core/io/amc_source.h"
 
 namespace glance {
 
 namespace {
+
+// Keeps the values as read of the bones character c's model turns, so that writing the gazed
+// clip compares them directly: every gaze model turns bones of the head's chain only (the
+// head, the neck, the torso above it), never the root, which places the character. Any other
+// channel is still written exactly (amc_source.h), only slower.
+void keep_gazed_values(const GazeEvaluator& g, int c, const Skeleton& skeleton, Motion& motion) {
+  const std::vector<int>& chain = g.head(c).chain;  // root first
+  if (chain.size() > 1) keep_values_as_read(motion, skeleton, std::span(chain).subspan(1));
+}
 
 // Steps character c of `g` through every frame of `motion` (its clip, rewritten in place).
 void run_character(GazeEvaluator& g, int c, Motion& motion, GazeTrack& track) {
@@ -30,6 +41,7 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene) {
     r.name = scene.characters[c].name;
     r.motion = scene.characters[c].motion;
     r.target_names = gaze->target_names(c);
+    keep_gazed_values(*gaze, c, scene.characters[c].skeleton, r.motion);
     run_character(*gaze, c, r.motion, r.track);
   }
   return out;
@@ -41,6 +53,7 @@ Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene) {
   std::vector<CharacterGaze> out(scene.characters.size());
   for (int c = 0; c < gaze->character_count(); ++c) {
     out[c].target_names = gaze->target_names(c);
+    keep_gazed_values(*gaze, c, scene.characters[c].skeleton, scene.characters[c].motion);
     run_character(*gaze, c, scene.characters[c].motion, out[c].track);
   }
   return out;

@@ -38,6 +38,7 @@ class AmcParser {
   AmcParser(Motion& m, const Skeleton& s, LoadProgress* progress)
       : m_(m), s_(s), progress_(progress) {
     m_.channel_count = s.channel_count();
+    m_.line_stride = s.bone_count();
     for (int b = 0; b < s.bone_count(); ++b) by_name_.emplace(s.name(b), b);
     predicted_next_.assign(s.bone_count(), -1);
     seen_.assign(s.bone_count(), -1);
@@ -51,7 +52,6 @@ class AmcParser {
     const std::string_view text = m_.source.view();
     check_text(text);
     LineReader reader(text);
-    reserve_lines(text.size());
     std::string_view line;
     bool first_line = true;
     int prev_bone = -1;
@@ -62,7 +62,7 @@ class AmcParser {
         first_line = false;
         keep_line_ending(reader, text);
       }
-      m_.lines.push_back(parse_line(reader, line, prev_bone));
+      parse_line(reader, line, prev_bone);
     }
     finish(reader, text);
   }
@@ -83,11 +83,6 @@ class AmcParser {
     if (int ln = binary_data_line(text); ln > 0) fail(ln, "binary data (expected AMC text)");
   }
 
-  void reserve_lines(std::size_t text_size) {
-    m_.lines.reserve(text_size / 24 + 16);
-    prefault(m_.lines.data(), m_.lines.capacity() * sizeof(AmcLine));
-  }
-
   // The first line's ending, for the lines the writer adds.
   void keep_line_ending(const LineReader& reader, std::string_view text) {
     if (reader.next_begin() > reader.line_end())
@@ -95,42 +90,39 @@ class AmcParser {
           std::string(text.substr(reader.line_end(), reader.next_begin() - reader.line_end()));
   }
 
-  // Reads one line (comment, header keyword, frame number or bone values) and returns its
-  // record; `prev_bone` is the bone of the line before in the same frame (-1: none).
-  AmcLine parse_line(const LineReader& reader, std::string_view line, int& prev_bone) {
+  // Reads one line (comment, header keyword, frame number or bone values) and notes where
+  // frames and bone lines start; `prev_bone` is the bone of the line before in the same frame
+  // (-1: none).
+  void parse_line(const LineReader& reader, std::string_view line, int& prev_bone) {
     int ln = reader.line_number();
-    AmcLine rec{static_cast<std::uint32_t>(reader.line_begin()),
-                static_cast<std::uint32_t>(reader.line_end()),
-                static_cast<std::uint32_t>(reader.next_begin()), -1, -1};
+    const auto begin = static_cast<std::uint32_t>(reader.line_begin());
     std::string_view rest = line;
     std::string_view tok = next_token(rest);
-    if (tok.empty() || tok[0] == '#') return rec;
+    if (tok.empty() || tok[0] == '#') return;
     if (tok[0] == ':') {
       header(tok, ln);
-      return rec;
+      return;
     }
     if (is_int_token(tok)) {
-      frame_number(tok, rest, ln);
-      rec.frame = frame_;
+      frame_number(tok, rest, ln, begin);
       prev_bone = -1;
-      return rec;
+      return;
     }
     int bone = bone_line(tok, rest, ln, prev_bone);
-    rec.frame = frame_;
-    rec.bone = bone;
+    m_.bone_line[static_cast<std::size_t>(frame_) * m_.line_stride + bone] = begin;
     prev_bone = bone;
-    return rec;
   }
 
   // frame_number() and bone_line() run once a line in the parser's hot loop: forced inline
   // (the compiler would call them), run() stays the single loop it was.
-  [[gnu::always_inline]] void frame_number(std::string_view tok, std::string_view rest, int ln) {
+  [[gnu::always_inline]] void frame_number(std::string_view tok, std::string_view rest, int ln,
+                                           std::uint32_t begin) {
     if (!next_token(rest).empty())
       fail(ln, "frame number line has extra values (expected just the frame number)");
     int number;
     if (!parse_int(tok, number)) fail(ln, "frame number " + quoted(tok) + " out of range");
     if (frame_ >= 0) finish_frame();
-    start_frame(number, ln);
+    start_frame(number, ln, begin);
   }
 
   // Reads the values of the bone named `tok`; returns the bone.
@@ -152,7 +144,7 @@ class AmcParser {
   // After the last line: the last frame closed, then what the whole file lacked.
   void finish(const LineReader& reader, std::string_view text) {
     if (frame_ < 0) {
-      if (m_.lines.empty() || text.find_first_not_of(" \t\r\n") == std::string::npos)
+      if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         fail(reader.line_number(), "empty file (expected AMC frames)");
       fail(reader.line_number(), "no frames (expected a frame number after the header)");
     }
@@ -163,9 +155,6 @@ class AmcParser {
       fail(reader.line_number(),
            "file ends in the middle of frame " + std::to_string(number_) + " (truncated?)");
     warn_missing_bones();
-    m_.original_values.reserve(m_.values.size());
-    prefault(m_.original_values.data(), m_.values.size() * sizeof(double));
-    m_.original_values.assign(m_.values.begin(), m_.values.end());
   }
 
   void warn_missing_bones() {
@@ -194,26 +183,36 @@ class AmcParser {
                    " (expected :FULLY-SPECIFIED :DEGREES :RADIANS :FORCE-ALL-JOINTS-BE-3DOF)");
   }
 
-  void start_frame(int number, int ln) {
+  void start_frame(int number, int ln, std::uint32_t begin) {
     ++frame_;
     number_ = number;
     frame_line_ = ln;
+    if (frame_ == 1 && m_.values.capacity() < 4096) reserve_frames(begin - m_.frame_begin[0]);
     m_.frame_numbers.push_back(number);
-    if (frame_ == 1 && m_.values.capacity() < 4096) {
-      // Estimate the frame count from the first frame's size to avoid regrowing.
-      std::size_t used = m_.lines.back().next;
-      std::size_t per_frame = used > first_frame_begin_ ? used - first_frame_begin_ : 1;
-      // Frames vary in length (comments, number widths): a margin avoids a late regrowth.
-      std::size_t guess = m_.source.size() / per_frame + m_.source.size() / per_frame / 8 + 16;
-      m_.values.reserve(guess * static_cast<std::size_t>(m_.channel_count));
-      prefault(m_.values.data(), m_.values.capacity() * sizeof(double));
-      m_.frame_numbers.reserve(guess);
-    }
-    if (frame_ == 0) first_frame_begin_ = m_.lines.empty() ? 0 : m_.lines.back().next;
+    m_.frame_begin.push_back(begin);
     m_.values.resize(m_.values.size() + static_cast<std::size_t>(m_.channel_count), 0.0);
+    m_.bone_line.resize(m_.bone_line.size() + static_cast<std::size_t>(m_.line_stride),
+                        Motion::kNoLine);
   }
 
+  // Reserves the per-frame arrays for the frame count the first frame's size suggests, so
+  // that they do not regrow.
+  void reserve_frames(std::size_t per_frame) {
+    per_frame = per_frame > 0 ? per_frame : 1;
+    // Frames vary in length (comments, number widths): a margin avoids a late regrowth.
+    std::size_t guess = m_.source.size() / per_frame + m_.source.size() / per_frame / 8 + 16;
+    m_.values.reserve(guess * static_cast<std::size_t>(m_.channel_count));
+    prefault(m_.values.data(), m_.values.capacity() * sizeof(double));
+    m_.bone_line.reserve(guess * static_cast<std::size_t>(m_.line_stride));
+    prefault(m_.bone_line.data(), m_.bone_line.capacity() * sizeof(std::uint32_t));
+    m_.frame_numbers.reserve(guess);
+    m_.frame_begin.reserve(guess);
+    m_.value_print.reserve(guess);
+  }
+
+  // Closes the frame: its fingerprint, and the bones it lacks.
   void finish_frame() {
+    m_.value_print.push_back(frame_print(m_.frame(frame_), m_.channel_count));
     for (int b = 0; b < s_.bone_count(); ++b) {
       if (s_.channels(b).count == 0 || seen_[b] == frame_) continue;
       if (missing_[b]++ == 0) {
@@ -292,7 +291,6 @@ class AmcParser {
   std::vector<int> predicted_next_, seen_, missing_, first_missing_, first_missing_line_;
   int first_bone_ = -1;
   int frame_ = -1, number_ = 0, missing_total_ = 0, last_line_ = 0, frame_line_ = 0;
-  std::size_t first_frame_begin_ = 0;
 };
 
 }  // namespace

@@ -1,9 +1,12 @@
 #include "core/io/amc_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <memory>
 #include <vector>
 
+#include "core/io/amc_source.h"
 #include "core/io/file_io.h"
 #include "core/io/text_lines.h"
 #include "core/util/prefault.h"
@@ -79,105 +82,161 @@ void format_fresh(const Motion& m, const Skeleton& s, const AmcFrameLines& extra
   }
 }
 
+// The pieces of a clip read from AMC text, made a stretch of frames at a time (each stretch's
+// text does not depend on how the frames were split). Allocates on construction only, beyond
+// the growth of the caller's `generated`.
+class AmcPieceMaker {
+ public:
+  AmcPieceMaker(const Motion& m, const Skeleton& s, AmcFrameLines extra, int frames_per_stretch)
+      : m_(m),
+        s_(s),
+        extra_(std::move(extra)),
+        src_(m.source.view()),
+        bones_(std::min(s.bone_count(), m.line_stride)),
+        stretch_(frames_per_stretch),
+        as_read_(m, s),
+        was_(static_cast<std::size_t>(m.channel_count)) {
+    changed_.reserve(static_cast<std::size_t>(bones_));
+    // A run of the source and a stretch of generated text a frame, usually.
+    parts_.reserve(2 * static_cast<std::size_t>(std::min(stretch_, m.frame_count())) + 16);
+  }
+
+  bool done() const { return next_frame_ >= m_.frame_count(); }
+
+  // The pieces of the next stretch of frames (the last one ends the text) in place of
+  // `pieces`; `generated` is cleared and refilled.
+  void make(std::string& generated, std::vector<std::string_view>& pieces) {
+    generated.clear();
+    pieces.clear();
+    parts_.clear();
+    const int last = std::min(m_.frame_count(), next_frame_ + stretch_);
+    for (; next_frame_ < last; ++next_frame_) frame(next_frame_, generated);
+    if (done()) take_source(src_.size());
+    pieces.reserve(parts_.size());
+    for (const Piece& p : parts_)
+      pieces.push_back(p.from_source
+                           ? src_.substr(p.begin, p.end - p.begin)
+                           : std::string_view(generated).substr(p.begin, p.end - p.begin));
+  }
+
+ private:
+  // A piece is a run of the source (copied as it is) or a stretch of `generated` (rewritten
+  // and added lines, one stretch for lines that follow each other); offsets first, views at
+  // the end, as `generated` may still grow.
+  struct Piece {
+    bool from_source;
+    std::size_t begin, end;
+  };
+  // A bone of the frame whose line changes.
+  struct Changed {
+    std::uint32_t begin;
+    int bone;
+  };
+
+  void take_source(std::size_t upto) {
+    if (upto > copied_) parts_.push_back({true, copied_, upto});
+    copied_ = upto > copied_ ? upto : copied_;
+  }
+  void take_generated(const std::string& generated, std::size_t from) {
+    if (generated.size() <= from) return;
+    if (!parts_.empty() && !parts_.back().from_source && parts_.back().end == from)
+      parts_.back().end = generated.size();
+    else
+      parts_.push_back({false, from, generated.size()});
+  }
+  // Whether the text so far ends a line. Every stretch starts after a frame's lines (or at the
+  // text's start), so only a part of this stretch can leave a line open.
+  bool ends_with_newline(const std::string& generated) const {
+    if (parts_.empty()) return true;
+    const Piece& last = parts_.back();
+    return (last.from_source ? src_[last.end - 1] : generated[last.end - 1]) == '\n';
+  }
+  bool differs(const double* now, const BoneChannels& ch) const {
+    bool d = false;
+    for (int i = 0; i < ch.count; ++i) d |= !bit_equal(now[ch.first + i], was_[ch.first + i]);
+    return d;
+  }
+
+  void frame(int f, std::string& generated) {
+    const double* now = m_.frame(f);
+    as_read_.frame(f, was_.data());
+    const std::uint32_t* lines = m_.bone_line.data() + static_cast<std::size_t>(f) *
+                                                           static_cast<std::size_t>(m_.line_stride);
+    // The lines whose values changed, rewritten in the order they come in.
+    changed_.clear();
+    for (int b = 0; b < bones_; ++b) {
+      const BoneChannels& ch = s_.channels(b);
+      if (ch.count > 0 && lines[b] != Motion::kNoLine && differs(now, ch))
+        changed_.push_back({lines[b], b});
+    }
+    std::sort(changed_.begin(), changed_.end(),
+              [](const Changed& a, const Changed& b) { return a.begin < b.begin; });
+    for (const Changed& c : changed_) {
+      const AmcLineSpan l = amc_line_at(src_, c.begin);
+      const BoneChannels& ch = s_.channels(c.bone);
+      take_source(l.begin);
+      const std::size_t from = generated.size();
+      rewrite_line(generated, src_.substr(l.begin, l.end - l.begin), now + ch.first,
+                   was_.data() + ch.first, ch.count);
+      generated.append(src_.substr(l.end, l.next - l.end));
+      if (l.next == l.end) generated.append(m_.line_ending);
+      take_generated(generated, from);
+      copied_ = l.next;
+    }
+    // Before the next frame's number line (or the end): a line of its own for each bone that
+    // had none in this frame but whose values now differ from the neutral ones it was read
+    // with, then the caller's lines.
+    const std::size_t at =
+        f + 1 < m_.frame_count() ? m_.frame_begin[static_cast<std::size_t>(f) + 1] : src_.size();
+    for (int b = 0; b < bones_; ++b) {
+      const BoneChannels& ch = s_.channels(b);
+      if (ch.count == 0 || lines[b] != Motion::kNoLine || !differs(now, ch)) continue;
+      take_source(at);
+      const std::size_t from = generated.size();
+      // A source that ended without a line ending needs one before the added line.
+      if (!ends_with_newline(generated)) generated.append(m_.line_ending);
+      generated_line(generated, s_, b, now, m_.force_3dof, m_.line_ending);
+      take_generated(generated, from);
+    }
+    if (extra_) {
+      take_source(at);
+      const std::size_t from = generated.size();
+      if (!ends_with_newline(generated)) generated.append(m_.line_ending);
+      extra_(f, m_.line_ending, generated);
+      take_generated(generated, from);
+    }
+  }
+
+  const Motion& m_;
+  const Skeleton& s_;
+  AmcFrameLines extra_;
+  std::string_view src_;
+  int bones_;
+  int stretch_;
+  AmcValuesAsRead as_read_;
+  std::vector<double> was_;  // the frame's values as read
+  std::vector<Changed> changed_;
+  std::vector<Piece> parts_;
+  std::size_t copied_ = 0;  // how far the source has been taken
+  int next_frame_ = 0;
+};
+
+// Frames per stretch of a written file's pieces: a few MB of text, so that writing a long clip
+// holds little of it in memory at once.
+constexpr int kFramesPerStretch = 4096;
+
 }  // namespace
 
 void format_amc_pieces(const Motion& m, const Skeleton& s, std::string& generated,
                        std::vector<std::string_view>& pieces, const AmcFrameLines& extra) {
   generated.clear();
   pieces.clear();
-  std::string_view src = m.source.view();
-  if (m.lines.empty()) {
+  if (!m.has_source()) {
     format_fresh(m, s, extra, generated);
     pieces.push_back(generated);
     return;
   }
-  const int cc = m.channel_count;
-  std::vector<int> has_line(s.bone_count(), -1);
-  int frame = -1;
-
-  // A piece is a run of the source (copied as it is) or a stretch of `generated` (rewritten
-  // and added lines); offsets first, views at the end, as `generated` may still grow.
-  struct Piece {
-    bool from_source;
-    std::size_t begin, end;
-  };
-  std::vector<Piece> parts;
-  std::size_t copied = 0;  // how far the source has been taken
-  auto take_source = [&](std::size_t upto) {
-    if (upto > copied) parts.push_back({true, copied, upto});
-    copied = upto > copied ? upto : copied;
-  };
-  auto take_generated = [&](std::size_t from) {
-    if (generated.size() > from) parts.push_back({false, from, generated.size()});
-  };
-  auto ends_with_newline = [&] {
-    if (parts.empty()) return true;
-    const Piece& last = parts.back();
-    return (last.from_source ? src[last.end - 1] : generated[last.end - 1]) == '\n';
-  };
-  // Bones that had no line in frame `f` but whose values now differ get a line of their own,
-  // written before source offset `at`.
-  auto add_missing = [&](int f, std::size_t at) {
-    if (f < 0) return;
-    const double* now = m.frame(f);
-    const double* was = m.original_values.data() + static_cast<std::size_t>(f) * cc;
-    for (int b = 0; b < s.bone_count(); ++b) {
-      const BoneChannels& ch = s.channels(b);
-      if (ch.count == 0 || has_line[b] == f) continue;
-      bool changed = false;
-      for (int d = 0; d < ch.count; ++d)
-        changed |= !bit_equal(now[ch.first + d], was[ch.first + d]);
-      if (!changed) continue;
-      take_source(at);
-      const std::size_t from = generated.size();
-      // A source that ended without a line ending needs one before the added line.
-      if (!ends_with_newline()) generated.append(m.line_ending);
-      generated_line(generated, s, b, now, m.force_3dof, m.line_ending);
-      take_generated(from);
-    }
-  };
-  // Frame `f`'s caller lines, before source offset `at`, after any line added above.
-  auto add_extra = [&](int f, std::size_t at) {
-    if (f < 0 || !extra) return;
-    take_source(at);
-    const std::size_t from = generated.size();
-    if (!ends_with_newline()) generated.append(m.line_ending);
-    extra(f, m.line_ending, generated);
-    take_generated(from);
-  };
-  if (extra) parts.reserve(2 * static_cast<std::size_t>(m.frame_count()) + 16);
-
-  for (const AmcLine& l : m.lines) {
-    if (l.bone < 0 && l.frame >= 0 && l.frame != frame) {
-      add_missing(frame, l.begin);
-      add_extra(frame, l.begin);
-      frame = l.frame;
-    }
-    if (l.bone < 0) continue;
-    has_line[l.bone] = l.frame;
-    const BoneChannels& ch = s.channels(l.bone);
-    std::size_t off = static_cast<std::size_t>(l.frame) * cc + ch.first;
-    const double* now = m.values.data() + off;
-    const double* was = m.original_values.data() + off;
-    bool changed = false;
-    for (int d = 0; d < ch.count; ++d) changed |= !bit_equal(now[d], was[d]);
-    if (!changed) continue;
-    take_source(l.begin);
-    const std::size_t from = generated.size();
-    rewrite_line(generated, src.substr(l.begin, l.end - l.begin), now, was, ch.count);
-    generated.append(src.substr(l.end, l.next - l.end));
-    if (l.next == l.end) generated.append(m.line_ending);
-    take_generated(from);
-    copied = l.next;
-  }
-  take_source(src.size());
-  add_missing(frame, src.size());
-  add_extra(frame, src.size());
-
-  pieces.reserve(parts.size());
-  for (const Piece& p : parts)
-    pieces.push_back(p.from_source ? src.substr(p.begin, p.end - p.begin)
-                                   : std::string_view(generated).substr(p.begin, p.end - p.begin));
+  AmcPieceMaker(m, s, extra, std::max(1, m.frame_count())).make(generated, pieces);
 }
 
 std::string format_amc(const Motion& m, const Skeleton& s) {
@@ -194,11 +253,23 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
 }
 
 FileContent amc_file_content(const Motion& m, const Skeleton& s, const AmcFrameLines& extra,
-                             std::size_t reserve) {
+                             std::size_t reserve_per_frame) {
   FileContent c;
   c.storage = std::make_unique<std::string>();
-  c.storage->reserve(reserve);
-  format_amc_pieces(m, s, *c.storage, c.pieces, extra);
+  if (!m.has_source()) {
+    format_amc_pieces(m, s, *c.storage, c.pieces, extra);
+    return c;
+  }
+  c.storage->reserve(reserve_per_frame *
+                     static_cast<std::size_t>(std::min(kFramesPerStretch, m.frame_count())));
+  auto maker = std::make_shared<AmcPieceMaker>(m, s, extra, kFramesPerStretch);
+  maker->make(*c.storage, c.pieces);
+  if (!maker->done())
+    c.more = [maker](FileContent& next) {
+      if (maker->done()) return false;
+      maker->make(*next.storage, next.pieces);
+      return true;
+    };
   return c;
 }
 

@@ -29,10 +29,13 @@ void format_amc_pieces(const Motion& motion, const Skeleton& skeleton, std::stri
                        std::vector<std::string_view>& pieces, const AmcFrameLines& extra = {});
 
 // format_amc()'s text as a file content, straight from the pieces (the unchanged source is
-// never copied in memory); valid while `motion` lives and does not change. `extra` as for
-// format_amc_pieces(); `reserve` bytes of generated text are reserved up front.
+// never copied in memory), made a few thousand frames at a time as it is written (a long
+// clip's rewritten lines are never all in memory); valid while `motion` and `skeleton` live
+// and do not change. `extra` as for format_amc_pieces() (it is called while the content is
+// written, so whatever it refers to must live as long); `reserve_per_frame` bytes of generated
+// text a frame are reserved up front.
 FileContent amc_file_content(const Motion& motion, const Skeleton& skeleton,
-                             const AmcFrameLines& extra = {}, std::size_t reserve = 0);
+                             const AmcFrameLines& extra = {}, std::size_t reserve_per_frame = 0);
 
 // Writes format_amc()'s text to `path` atomically, straight from the pieces. Fails like
 // write_file_atomic().

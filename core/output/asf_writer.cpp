@@ -1,7 +1,9 @@
 #include "core/output/asf_writer.h"
 
 #include <charconv>
+#include <memory>
 #include <string>
+#include <utility>
 
 #include "core/io/amc_writer.h"
 #include "core/io/asf_writer.h"
@@ -36,16 +38,24 @@ FileContent write_amc_with_eyes(const OutputContext& c) {
   const Skeleton& skeleton = c.who().skeleton;
   auto bones = eye_bones_of(c);
   if (!bones) return amc_file_content(motion, skeleton);
+  // The eye lines are made while the file is written: what they need lives with them.
+  struct EyeLines {
+    EyeBones bones;
+    EyeAngles angles;
+    EyeLines(EyeBones b, const Skeleton& s, double scale)
+        : bones(std::move(b)), angles(bones, s, scale) {}
+  };
+  auto eyes = std::make_shared<EyeLines>(std::move(*bones), skeleton, motion.angle_scale());
   const CharacterGaze& gaze = c.gaze();
   const ScenePlacement& placement = c.who().placement;
-  EyeAngles angles(*bones, skeleton, motion.angle_scale());
-  const AmcFrameLines eye_lines = [&](int f, std::string_view eol, std::string& out) {
+  const AmcFrameLines eye_lines = [eyes, &gaze, &placement, &motion](int f, std::string_view eol,
+                                                                     std::string& out) {
     glm::dvec3 dir[2] = {glm::dvec3(0.0, 0.0, 0.0), glm::dvec3(0.0, 0.0, 0.0)};
     if (f < gaze.track.frame_count)
       for (int e = 0; e < 2; ++e)
         dir[e] = placement.dir_to_local(gaze.track.eye_dir[e][static_cast<std::size_t>(f)]);
     double values[2][3];
-    angles.solve(motion.frame(f), dir, values);
+    eyes->angles.solve(motion.frame(f), dir, values);
     for (int e = 0; e < 2; ++e) {
       out.append(kEyeBoneNames[e]);
       for (double v : values[e]) {
@@ -55,9 +65,8 @@ FileContent write_amc_with_eyes(const OutputContext& c) {
       out.append(eol);
     }
   };
-  // Room for the clip's own rewritten lines and two eye lines a frame, reserved once.
-  const std::size_t reserve = static_cast<std::size_t>(motion.frame_count()) * 512;
-  return amc_file_content(motion, skeleton, eye_lines, reserve);
+  // Room for the clip's own rewritten lines and two eye lines a frame.
+  return amc_file_content(motion, skeleton, eye_lines, 512);
 }
 
 }  // namespace glance

@@ -28,7 +28,6 @@ Motion neutral_motion(const Skeleton& skeleton) {
   Motion m;
   m.channel_count = skeleton.channel_count();
   m.values.assign(static_cast<std::size_t>(m.channel_count), 0.0);
-  m.original_values = m.values;
   m.frame_numbers = {1};
   m.angle_unit = skeleton.asf_angle_unit();
   return m;
