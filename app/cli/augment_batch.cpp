@@ -153,8 +153,12 @@ int run_augment_batch(const BatchOptions& o) {
       std::error_code ec;
       const std::uintmax_t env =
           c.clip.environment.empty() ? 0 : fs::file_size(c.clip.environment, ec);
+      std::size_t whole = 0, streamed = 0;
+      for (const OutputFile& out : c.outputs) ++(out.format->streamed ? streamed : whole);
+      // A batch reads each clip's text into the heap.
       heap_per_clip =
-          std::max(heap_per_clip, heap_budget(c.clip.bytes + (ec ? 0 : env), c.outputs.size()));
+          std::max(heap_per_clip,
+                   c.clip.bytes + heap_budget(c.clip.bytes + (ec ? 0 : env), whole, streamed));
     }
     // Largest clips first, so that the last to finish are short and the jobs end together.
     std::vector<std::size_t> order(clips.size());

@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/output/output_formats.h"
 #include "core/util/prefault.h"
 
 namespace glance::cli {
@@ -48,10 +49,14 @@ void warm_thread_heap(std::size_t bytes) {
   std::free(block);
 }
 
-std::size_t heap_budget(std::size_t input_bytes, std::size_t outputs) {
-  // Parsed clips and tracks come to about four times the inputs, each output text to about
-  // the inputs' size again (the classic pair: six times).
-  const std::size_t budget = input_bytes * (4 + std::max<std::size_t>(outputs, 2)) + (2u << 20);
+std::size_t heap_budget(std::size_t input_bytes, std::size_t whole_outputs,
+                        std::size_t streamed_outputs) {
+  // A parsed clip (its values, where its lines are, the gazed channels' values as read) and
+  // its gaze track come to about 1.3 times its text, which stays in the page cache (mapped);
+  // an output made whole costs about the inputs' size, one written a stretch at a time a few
+  // MiB. Pre-mapping more than a run uses would only add to its memory.
+  const std::size_t budget = input_bytes * 13 / 10 + input_bytes * whole_outputs +
+                             streamed_outputs * (4u << 20) + (2u << 20);
   return std::min(budget, std::size_t{512} << 20);
 }
 
@@ -59,12 +64,15 @@ HeapPlan heap_plan(int argc, char** argv) {
   // A batch's threads warm their own arenas for the clips they get (warm_thread_heap()).
   for (int i = 2; i < argc; ++i)
     if (std::strcmp(argv[i], "--batch") == 0 || std::strncmp(argv[i], "--batch=", 8) == 0)
-      return {heap_budget(0, 0), false};
-  std::size_t total = 0, outputs = 0;
+      return {heap_budget(0, 0, 0), false};
+  std::size_t total = 0, whole = 0, streamed = 0;
   for (int i = 2; i < argc; ++i) {
     // An output file's old size says nothing about the run; each output costs its text.
     if (std::strncmp(argv[i], "--out-", 6) == 0 && std::strcmp(argv[i], "--out-dir") != 0) {
-      ++outputs;
+      const OutputFormat* format = nullptr;
+      for (const OutputFormat& f : output_formats())
+        if (f.flag && std::strcmp(argv[i] + 2, f.flag) == 0) format = &f;
+      ++(format && format->streamed ? streamed : whole);
       ++i;
       continue;
     }
@@ -72,7 +80,7 @@ HeapPlan heap_plan(int argc, char** argv) {
     if (stat(argv[i], &st) == 0 && S_ISREG(st.st_mode))
       total += static_cast<std::size_t>(st.st_size);
   }
-  return {heap_budget(total, outputs), true};
+  return {heap_budget(total, whole, streamed), true};
 }
 
 }  // namespace glance::cli

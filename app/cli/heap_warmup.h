@@ -23,9 +23,11 @@ void warm_heap(const HeapPlan& plan);
 // reusing the memory of its previous clip: there every thread gets its own arena, so that they
 // never wait for each other's allocations, and warms it with warm_thread_heap().
 HeapPlan heap_plan(int argc, char** argv);
-// About the heap a run uses on `input_bytes` of input files, writing `outputs` files (at most
-// 512 MiB).
-std::size_t heap_budget(std::size_t input_bytes, std::size_t outputs);
+// About the heap a run uses on `input_bytes` of input files (mapped, not read into the heap),
+// writing `whole_outputs` files made whole and `streamed_outputs` written a stretch at a time
+// (OutputFormat::streamed); at most 512 MiB.
+std::size_t heap_budget(std::size_t input_bytes, std::size_t whole_outputs,
+                        std::size_t streamed_outputs);
 // Makes `bytes` of the calling thread's own arena ready for use, backed by huge pages where
 // the kernel has them (after warm_heap(), which keeps freed memory for the next allocations):
 // for a thread about to work through clips that each need up to that much.

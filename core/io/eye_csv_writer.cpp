@@ -2,8 +2,10 @@
 
 #include "core/util/prefault.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <memory>
 #include <string_view>
 
 namespace glance {
@@ -67,18 +69,18 @@ void put_name(std::string& out, const std::string& name) {
   out.push_back('"');
 }
 
-}  // namespace
-
-std::string format_eye_csv(const GazeTrack& t, const std::vector<int>& frame_numbers,
-                           const std::vector<std::string>& names, bool with_blink) {
-  const double deg = 180.0 / M_PI;
-  std::string out;
-  out.reserve(64 + static_cast<size_t>(t.frame_count) * 330);
-  prefault(out.data(), out.capacity());
+void append_eye_csv_header(std::string& out, bool with_blink) {
   out += kEyeCsvHeader;
   if (with_blink) out += ",blink,lid_l,lid_r";
   out.push_back('\n');
-  for (int f = 0; f < t.frame_count; ++f) {
+}
+
+void append_eye_csv_rows(std::string& out, const GazeTrack& t,
+                         const std::vector<int>& frame_numbers,
+                         const std::vector<std::string>& names, bool with_blink, int first,
+                         int last) {
+  const double deg = 180.0 / M_PI;
+  for (int f = first; f < last; ++f) {
     out += std::to_string(f < static_cast<int>(frame_numbers.size()) ? frame_numbers[f] : f);
     const bool fixated = t.state[f] == GazeState::fixated;
     out += fixated ? ",fixated," : ",idle,";
@@ -105,7 +107,47 @@ std::string format_eye_csv(const GazeTrack& t, const std::vector<int>& frame_num
     }
     out.push_back('\n');
   }
+}
+
+// Room for a row: 27 numbers of up to a dozen characters and a name.
+constexpr std::size_t kRowBytes = 330;
+// Rows per stretch of eye_csv_content(): a few MB of text.
+constexpr int kRowsPerStretch = 8192;
+
+}  // namespace
+
+std::string format_eye_csv(const GazeTrack& t, const std::vector<int>& frame_numbers,
+                           const std::vector<std::string>& names, bool with_blink) {
+  std::string out;
+  out.reserve(64 + static_cast<size_t>(t.frame_count) * kRowBytes);
+  prefault(out.data(), out.capacity());
+  append_eye_csv_header(out, with_blink);
+  append_eye_csv_rows(out, t, frame_numbers, names, with_blink, 0, t.frame_count);
   return out;
+}
+
+FileContent eye_csv_content(const GazeTrack& track, const std::vector<int>& frame_numbers,
+                            const std::vector<std::string>& names, bool with_blink) {
+  FileContent c;
+  c.storage = std::make_unique<std::string>();
+  std::string& out = *c.storage;
+  const int rows = std::min(kRowsPerStretch, track.frame_count);
+  out.reserve(64 + static_cast<size_t>(rows) * kRowBytes);
+  prefault(out.data(), out.capacity());
+  append_eye_csv_header(out, with_blink);
+  append_eye_csv_rows(out, track, frame_numbers, names, with_blink, 0, rows);
+  c.pieces.push_back(out);
+  if (rows < track.frame_count)
+    c.more = [&track, &frame_numbers, &names, with_blink, next = rows](FileContent& c) mutable {
+      if (next >= track.frame_count) return false;
+      const int last = std::min(track.frame_count, next + kRowsPerStretch);
+      c.storage->clear();
+      append_eye_csv_rows(*c.storage, track, frame_numbers, names, with_blink, next, last);
+      next = last;
+      c.pieces.assign(1, *c.storage);
+      return true;
+    };
+  return c;
 }
 
 }  // namespace glance

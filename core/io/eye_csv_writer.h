@@ -12,6 +12,7 @@
 
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/gaze_track.h"
+#include "core/io/file_io.h"
 
 namespace glance {
 
@@ -25,6 +26,11 @@ extern const char* const kEyeCsvHeader;
 // (GazeTrack::lid), 0 open .. 1 closed, 6 decimals like the others.
 std::string format_eye_csv(const GazeTrack& track, const std::vector<int>& frame_numbers,
                            const std::vector<std::string>& names, bool with_blink = false);
+// The same text as a file content made a few thousand rows at a time as it is written (a
+// long clip's eye file is never all in memory); `track`, `frame_numbers` and `names` must
+// outlive it.
+FileContent eye_csv_content(const GazeTrack& track, const std::vector<int>& frame_numbers,
+                            const std::vector<std::string>& names, bool with_blink = false);
 
 // Whether the eye file of `model` carries the blink and lid columns (the natural model's; the
 // thesis' columns stay exactly as they are). The one place the CLI, scenes and viewer exports ask.

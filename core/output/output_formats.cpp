@@ -20,18 +20,17 @@ FileContent write_amc(const OutputContext& c) {
 
 FileContent write_eyes(const OutputContext& c) {
   // The natural model's files carry its blink column.
-  return FileContent::of_text(format_eye_csv(c.gaze().track, c.motion().frame_numbers,
-                                             c.gaze().target_names,
-                                             eye_csv_has_blink(c.who().params.model)));
+  return eye_csv_content(c.gaze().track, c.motion().frame_numbers, c.gaze().target_names,
+                         eye_csv_has_blink(c.who().params.model));
 }
 
 using S = OutputScope;
 
 const OutputFormat kFormats[] = {
     {"amc", "out-amc", ".amc", "the clip with the gaze applied (AMC)", "Export Modified AMC...",
-     "Acclaim motion\t*.amc", S::character, true, write_amc},
+     "Acclaim motion\t*.amc", S::character, true, write_amc, nullptr, nullptr, true},
     {"eyes", "out-eyes", "-eyes.csv", "the eye file: gaze per frame (CSV)", "Export Eye File...",
-     "Eye CSV\t*.csv", S::character, true, write_eyes},
+     "Eye CSV\t*.csv", S::character, true, write_eyes, nullptr, nullptr, true},
     {"bvh", "out-bvh", ".bvh", "the skeleton, its gazed motion and the eyes (Biovision BVH)",
      "Export BVH...", "Biovision BVH\t*.bvh", S::character, true, write_bvh},
     {"gltf", "out-gltf", ".glb", "the character as an animated, skinned figure (glTF binary)",
@@ -47,7 +46,7 @@ const OutputFormat kFormats[] = {
     // pair (<character>-eyebones.asf and .amc) beside the plain <character>.amc.
     {"amc-eyebones", nullptr, "-eyebones.amc", "the AMC of the skeleton with eye bones",
      "Export Motion for the Eye Bones (AMC)...", "Acclaim motion\t*.amc", S::character, true,
-     write_amc_with_eyes},
+     write_amc_with_eyes, nullptr, nullptr, true},
 };
 
 }  // namespace

@@ -53,7 +53,8 @@ struct OutputFormat {
   OutputScope scope;
   // Whether an output folder (augment --scene --out-dir, the viewer's scene export) gets it.
   bool in_folder;
-  // The file's content. May point into the context's motions, which must outlive it.
+  // The file's content. May point into the context's motions and gazes (and be made from
+  // them while it is written), which must outlive it.
   FileContent (*write)(const OutputContext& context);
   // The row (by name) this one is written with, or nullptr: its file only makes sense beside
   // that one's (the ASF with eye bones needs the AMC that moves them). glance-cli refuses the
@@ -62,6 +63,9 @@ struct OutputFormat {
   // In an output folder, the row written beside this one in place of `needs`, or nullptr: a
   // folder keeps <character>.amc plain and gives the eye-bone skeleton its own AMC.
   const char* folder_companion = nullptr;
+  // Whether its content is made a stretch at a time while it is written (FileContent::more),
+  // so that its text is never all in memory.
+  bool streamed = false;
 };
 
 // Every output format, in --help and menu order.
