@@ -56,18 +56,15 @@ if(GLANCE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 # Long clips: a 200,000-frame AMC made from a real one (tests/scale/make_long_clip.py, in a
-# temporary folder) through augment: its MB/s as on the source clip (long_clip_speed). The
-# script's full run (without --speed-only) also checks peak memory at most 3x the file through
-# augment and a background-loaded viewer session; that target is not met yet (augment peaks at
-# about 4.6x, a viewer session at 3.3x: README, Performance), so it is not part of the suite
-# until it is.
+# temporary folder) through augment, at the MB/s of the source clip and in at most 3x the
+# file's size of memory, and a background-loaded viewer session on it in at most 3x too.
 if(TARGET glance_app)
   add_executable(glance_long_session scale/long_session.cpp)
   target_link_libraries(glance_long_session PRIVATE glance_app glance_warnings)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   set(GLANCE_LONG_CLIP_ARGS ${CMAKE_CURRENT_SOURCE_DIR}/scale/long_clip_scale.py
       $<TARGET_FILE:glance-cli> $<TARGET_FILE:glance_long_session> ${GLANCE_SHARED_DIR})
-  add_test(NAME long_clip_speed COMMAND ${Python3_EXECUTABLE} ${GLANCE_LONG_CLIP_ARGS} --speed-only)
-  # Alone: other tests running beside it would disturb its timings.
-  set_tests_properties(long_clip_speed PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS scale)
+  add_test(NAME long_clip_scale COMMAND ${Python3_EXECUTABLE} ${GLANCE_LONG_CLIP_ARGS})
+  # Alone: other tests running beside it would disturb its timings and its memory.
+  set_tests_properties(long_clip_scale PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS scale)
 endif()
