@@ -28,15 +28,16 @@ AmcValuesAsRead::AmcValuesAsRead(const Motion& motion, const Skeleton& skeleton)
 void AmcValuesAsRead::frame(int f, double* was) const {
   const int cc = m_.channel_count;
   const double* now = m_.frame(f);
-  std::memcpy(was, now, static_cast<std::size_t>(cc) * sizeof(double));
   const std::size_t k = m_.kept_channels.size();
   const double* kept = m_.kept_values.data() + static_cast<std::size_t>(f) * k;
-  // The fingerprint of the frame as read if only kept channels changed.
-  std::uint64_t print = frame_print(now, cc);
-  for (std::size_t i = 0; i < k; ++i) {
-    const int c = m_.kept_channels[i];
-    print ^= channel_print(c, now[c]) ^ channel_print(c, kept[i]);
-    was[c] = kept[i];
+  // The frame as read if only kept channels changed, and its fingerprint.
+  std::uint64_t print = 0;
+  for (int c = 0, i = 0; c < cc; ++c) {
+    double v = now[c];
+    if (static_cast<std::size_t>(i) < k && m_.kept_channels[static_cast<std::size_t>(i)] == c)
+      v = kept[i++];
+    was[c] = v;
+    print ^= channel_print(c, v);
   }
   if (print == m_.value_print[static_cast<std::size_t>(f)]) return;
   // Another value changed: every channel not kept as its line has it (each value parses to
