@@ -83,19 +83,26 @@ constexpr double kAtanEighth[9][2] = {
 
 // atan(a) for a in [0, 1]: atan(a) = atan(c) + atan(t), c = k/8 the nearest eighth and
 // t = (a - c) / (1 + a c), |t| <= 1/16, by the series of atan(t) to t^17.
-inline double atan_unit(double a) {
-  const int k = static_cast<int>(a * 8.0 + 0.5);
-  const double c = k * 0.125;
-  const double t = k == 0 ? a : (a - c) / (1.0 + a * c);
-  const double t2 = t * t;
-  double p = 1.0 / 17.0;
+// atan(t) - t = -t^3 p(t^2) for |t| <= 1/16: p by Horner to t^17, for a double or a vector of
+// them (atan2_pair), with the same operations in the same order (T{} + c is c exactly).
+template <class T>
+inline T atan_series(T t2) {
+  T p = T{} + 1.0 / 17.0;
   p = 1.0 / 15.0 - t2 * p;
   p = 1.0 / 13.0 - t2 * p;
   p = 1.0 / 11.0 - t2 * p;
   p = 1.0 / 9.0 - t2 * p;
   p = 1.0 / 7.0 - t2 * p;
   p = 1.0 / 5.0 - t2 * p;
-  p = 1.0 / 3.0 - t2 * p;
+  return 1.0 / 3.0 - t2 * p;
+}
+
+inline double atan_unit(double a) {
+  const int k = static_cast<int>(a * 8.0 + 0.5);
+  const double c = k * 0.125;
+  const double t = k == 0 ? a : (a - c) / (1.0 + a * c);
+  const double t2 = t * t;
+  const double p = atan_series(t2);
   return kAtanEighth[k][0] + (kAtanEighth[k][1] + (t - t * t2 * p));
 }
 
@@ -185,14 +192,7 @@ inline void atan2_pair(double y0, double x0, double y1, double x1, double& r0, d
   const V c = {k[0] * 0.125, k[1] * 0.125};
   const V t = (u - c) / (1.0 + u * c);
   const V t2 = t * t;
-  V p = {1.0 / 17.0, 1.0 / 17.0};
-  p = 1.0 / 15.0 - t2 * p;
-  p = 1.0 / 13.0 - t2 * p;
-  p = 1.0 / 11.0 - t2 * p;
-  p = 1.0 / 9.0 - t2 * p;
-  p = 1.0 / 7.0 - t2 * p;
-  p = 1.0 / 5.0 - t2 * p;
-  p = 1.0 / 3.0 - t2 * p;
+  const V p = atan_series(t2);
   const V hi = {kAtanEighth[k[0]][0], kAtanEighth[k[1]][0]};
   const V lo = {kAtanEighth[k[0]][1], kAtanEighth[k[1]][1]};
   V r = hi + (lo + (t - t * t2 * p));
