@@ -40,7 +40,7 @@ std::vector<glm::dvec3> world_head_path(const SceneCharacter& c, const HeadFrame
                                         int frames) {
   std::vector<glm::dvec3> path(static_cast<std::size_t>(frames));
   Pose pose;
-  pose.resize(c.skeleton);  // with the sine tables: the batched chain pose
+  pose.resize(c.skeleton.bone_count());
   const int n = c.motion.frame_count();
   const double scale = c.motion.angle_scale();
   for (int s = 0; s < frames; ++s) {

@@ -89,7 +89,7 @@ ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
   const BoneChannels& bc = skeleton.channels(head.bone);
   exact_dofs_ = bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
                 bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
-  pose_.resize(skeleton);
+  pose_.resize(skeleton.bone_count());
 }
 
 void ThesisSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {

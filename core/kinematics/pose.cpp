@@ -11,12 +11,6 @@ void Pose::resize(int bone_count) {
   end.assign(bone_count, glm::dvec3(0.0));
 }
 
-void Pose::resize(const Skeleton& skeleton) {
-  resize(skeleton.bone_count());
-  sines.assign(skeleton.channel_count(), 0.0);
-  cosines.assign(skeleton.channel_count(), 1.0);
-}
-
 namespace {
 
 // x = x * R_axis, for a rotation with sine s and cosine c, touching only the two columns

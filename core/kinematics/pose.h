@@ -21,9 +21,6 @@ struct Pose {
   std::vector<double> sines, cosines;
 
   void resize(int bone_count);
-  // Sized for `skeleton`, the sine and cosine tables too (so that compute_pose() never sizes
-  // them on its first call).
-  void resize(const Skeleton& skeleton);
 };
 
 // Computes the pose of every bone from one frame of channel values. `angle_scale` turns a

@@ -134,7 +134,7 @@ Expected<EyeBones> make_eye_bones(const Skeleton& skeleton, const GazeParams& pa
 
 EyeAngles::EyeAngles(const EyeBones& bones, const Skeleton& skeleton, double angle_scale)
     : bones_(bones), skeleton_(skeleton), angle_scale_(angle_scale) {
-  pose_.resize(skeleton);
+  pose_.resize(skeleton.bone_count());
   scratch_.assign(static_cast<std::size_t>(bones.skeleton.channel_count()), 0.0);
 }
 

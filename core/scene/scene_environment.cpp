@@ -24,7 +24,7 @@ void pose_at(const SceneCharacter& c, int s, Pose& pose) {
 // A pose of `c` at scene frame `s`, made for the one call (allocates).
 Pose posed(const SceneCharacter& c, int s) {
   Pose pose;
-  pose.resize(c.skeleton);
+  pose.resize(c.skeleton.bone_count());
   pose_at(c, s, pose);
   return pose;
 }
@@ -78,7 +78,7 @@ void fill_carried(Scene& scene, const std::vector<Carried>& carried,
     for (const Carried& k : carried)
       if (k.bone.character == c) mine.push_back(&k);
     if (mine.empty() || who.motion.frame_count() == 0) continue;
-    pose.resize(who.skeleton);
+    pose.resize(who.skeleton.bone_count());
     for (int s = 0; s < t.frame_count; ++s) {
       bool posed = false;
       for (const Carried* k : mine) {

@@ -81,7 +81,7 @@ BENCHMARK(BM_ForwardKinematicsAllBones);
 void BM_HeadChainPose(benchmark::State& state) {
   const Clip& c = clip();
   Pose pose;
-  pose.resize(c.skeleton);
+  pose.resize(c.skeleton.bone_count());
   const std::vector<int> chain = c.skeleton.chain_to(c.skeleton.find("head"));
   const double scale = c.motion.angle_scale();
   int f = 0;

@@ -185,7 +185,7 @@ Expected<void> compute_curve_track(const Scene& scene, int character, CurveTrack
   }
 
   Pose pose;
-  pose.resize(ch.skeleton);
+  pose.resize(ch.skeleton.bone_count());
   const double scale = ch.motion.angle_scale();
   std::vector<double> channels(static_cast<std::size_t>(ch.motion.channel_count));
   GazeFrame g;

@@ -73,7 +73,7 @@ HeadSignalPass::HeadSignalPass(const Skeleton& skeleton, const HeadFrame& head,
     sum += k == 0 ? kernel_[k] : 2.0 * kernel_[k];
   }
   for (double& w : kernel_) w /= sum;
-  pose_.resize(skeleton);
+  pose_.resize(skeleton.bone_count());
 }
 
 void HeadSignalPass::run(const Motion& motion, HeadSignal& out) {

@@ -35,7 +35,7 @@ Expected<InferredGaze> infer_gaze(const Skeleton& skeleton, const Motion& motion
   const int n = motion.frame_count();
   const int latency = static_cast<int>(std::lround(np.head_latency * fps));
   Pose pose;
-  pose.resize(skeleton);
+  pose.resize(skeleton.bone_count());
   for (const GazeShift& s : shifts) {
     const int first = std::max(s.onset - latency, 0);
     if (!g.fixations.empty() && first <= g.fixations.back().first + 1) continue;

@@ -40,7 +40,7 @@ GroundPlane find_ground_plane(const Skeleton& skeleton, const HeadFrame& head,
   std::sort(chain.begin(), chain.end());
   chain.erase(std::unique(chain.begin(), chain.end()), chain.end());
   Pose pose;
-  pose.resize(skeleton);
+  pose.resize(skeleton.bone_count());
   double lowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < motion.frame_count(); ++i) {
     compute_chain_pose(skeleton, chain, motion.frame(i), motion.angle_scale(), pose);

@@ -114,7 +114,7 @@ NaturalSolver::NaturalSolver(const Skeleton& skeleton, const HeadFrame& head,
   // The body: the captured parent of the neck chain's first joint (thorax on CMU skeletons).
   const int first = chain_.count > 0 ? chain_.bone[0] : head.bone;
   body_bone_ = skeleton.parent(first);
-  pose_.resize(skeleton);
+  pose_.resize(skeleton.bone_count());
   reset();
 }
 
