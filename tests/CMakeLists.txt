@@ -5,7 +5,9 @@ include(GoogleTest)
 get_filename_component(GLANCE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 
 file(GLOB_RECURSE GLANCE_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_executable(glance_core_tests ${GLANCE_CORE_TEST_SOURCES})
+# glance-cli's heap warm-up is tested in process (tests/core/util/heap_warmup_test.cpp).
+add_executable(glance_core_tests ${GLANCE_CORE_TEST_SOURCES}
+               ${PROJECT_SOURCE_DIR}/app/cli/heap_warmup.cpp)
 target_link_libraries(glance_core_tests PRIVATE glance_core glance_warnings GTest::gtest_main)
 target_compile_definitions(glance_core_tests PRIVATE
   GLANCE_SHARED_DIR="${GLANCE_SHARED_DIR}"

@@ -16,29 +16,13 @@
 
 namespace glance::cli {
 
-void warm_heap(const HeapPlan& plan) {
-  const std::size_t bytes = plan.bytes;
-  if (bytes == 0) return;
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  // Threads (the export's writers) allocate from this pre-mapped heap too, not fresh arenas;
-  // a batch's clip threads, which would wait for each other there, keep arenas of their own.
-  if (plan.one_arena) mallopt(M_ARENA_MAX, 1);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, static_cast<int>(bytes));
-  void* first = std::malloc(64);  // makes malloc grow the heap by the pad now
-  char* top = static_cast<char*>(sbrk(0));
-  if (top != reinterpret_cast<char*>(-1) && first != nullptr &&
-      top - static_cast<char*>(first) > 4096)
-    prefault(first, static_cast<std::size_t>(top - static_cast<char*>(first)));
-  std::free(first);
-  mallopt(M_TOP_PAD, 128 * 1024);  // later growth as usual
-}
+namespace {
 
-void warm_thread_heap(std::size_t bytes) {
-  // One block of that size, freed at once: the arena keeps it (warm_heap() raised the trim
-  // threshold) and serves the clips to come from it. Its whole 2 MiB pages are offered to the
-  // kernel as huge pages: one page fault where there would be 512, each of them costing
-  // microseconds on a VM.
+// One block of `bytes`, freed at once: the arena keeps it (warm_heap() raised the trim
+// threshold) and serves the allocations to come from it. Its whole 2 MiB pages are offered to
+// the kernel as huge pages: one page fault where there would be 512, each of them costing
+// microseconds on a VM.
+void map_now(std::size_t bytes) {
   char* block = static_cast<char*>(std::malloc(bytes));
   if (block == nullptr) return;
   const std::uintptr_t huge = std::uintptr_t{2} << 20;
@@ -48,6 +32,21 @@ void warm_thread_heap(std::size_t bytes) {
   prefault(block, bytes);
   std::free(block);
 }
+
+}  // namespace
+
+void warm_heap(const HeapPlan& plan) {
+  const std::size_t bytes = plan.bytes;
+  if (bytes == 0) return;
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  // Threads (the export's writers) allocate from this pre-mapped heap too, not fresh arenas;
+  // a batch's clip threads, which would wait for each other there, keep arenas of their own.
+  if (plan.one_arena) mallopt(M_ARENA_MAX, 1);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  map_now(bytes);
+}
+
+void warm_thread_heap(std::size_t bytes) { map_now(bytes); }
 
 std::size_t heap_budget(std::size_t input_bytes, std::size_t whole_outputs,
                         std::size_t streamed_outputs) {
