@@ -2,12 +2,14 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/file_io.h"
 #include "core/scene/scene_environment.h"
+#include "core/util/parallel_for.h"
 
 namespace glance {
 
@@ -59,32 +61,45 @@ void finish(Scene& scene, const SceneLoadOptions& options) {
   if (options.progress) options.progress->report(1.0);
 }
 
+// The one character of a lone clip: its skeleton and, if named, its motion.
+Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoadOptions& options) {
+  SceneCharacter c;
+  c.name = stem_of(files.amc.empty() ? files.asf : files.amc);
+  c.asf_path = files.asf;
+  c.amc_path = files.amc;
+  if (auto loaded = load_skeleton(files.asf, c); !loaded) return loaded.error();
+  if (!files.amc.empty()) {
+    if (options.progress) options.progress->set_part(0.0, kMotionShare);
+    auto motion = load_amc(files.amc, c.skeleton, options.access, options.progress);
+    if (!motion) return motion.error();
+    c.motion = std::move(*motion);
+  } else {
+    c.motion = neutral_motion(c.skeleton);
+    c.has_motion = false;
+  }
+  return c;
+}
+
 Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& options) {
   Scene scene;
   if (!files.amc.empty() && files.asf.empty())
     return Error{files.amc, 0, "a motion needs a skeleton: open an ASF file first"};
-  if (!files.asf.empty()) {
-    SceneCharacter c;
-    c.name = stem_of(files.amc.empty() ? files.asf : files.amc);
-    c.asf_path = files.asf;
-    c.amc_path = files.amc;
-    if (auto loaded = load_skeleton(files.asf, c); !loaded) return loaded.error();
-    if (!files.amc.empty()) {
-      if (options.progress) options.progress->set_part(0.0, kMotionShare);
-      auto motion = load_amc(files.amc, c.skeleton, options.access, options.progress);
-      if (!motion) return motion.error();
-      c.motion = std::move(*motion);
-    } else {
-      c.motion = neutral_motion(c.skeleton);
-      c.has_motion = false;
-    }
-    scene.characters.push_back(std::move(c));
+  // The environment does not depend on the clip: it is read on another core meanwhile. The
+  // clip's error, if any, is still the one reported.
+  std::optional<Expected<SceneCharacter>> character;
+  std::optional<Expected<Environment>> env;
+  parallel_for(files.environment.empty() ? 1 : 2, [&](std::size_t task) {
+    if (task == 0 && !files.asf.empty()) character.emplace(load_character(files, options));
+    if (task == 1) env.emplace(load_environment(files.environment));
+  });
+  if (character) {
+    if (!*character) return character->error();
+    scene.characters.push_back(std::move(**character));
   }
-  if (!files.environment.empty()) {
-    auto env = load_environment(files.environment);
-    if (!env) return env.error();
+  if (env) {
+    if (!*env) return env->error();
     scene.environment_path = files.environment;
-    scene.environment = std::move(*env);
+    scene.environment = std::move(**env);
     if (auto bones = check_attachments(scene); !bones) return bones.error();
     if (auto names = check_directives(scene); !names) return names.error();
   }

@@ -62,5 +62,25 @@ TEST(LoadScene, BadFilesNameTheFile) {
   EXPECT_NE(missing.error().str().find("/nonexistent/x.asf"), std::string::npos);
 }
 
+TEST(LoadScene, AClipAndItsEnvironmentBothBrokenReportTheClipsError) {
+  // The environment is read beside the clip, on another core; the error reported is still the
+  // clip's, as when they were read one after the other.
+  const std::string dir = ::testing::TempDir();
+  const std::string amc = dir + "/glance_both_bad.amc", env = dir + "/glance_both_bad.environment";
+  std::ofstream(amc) << ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\nnosuchbone 1 2 3\n";
+  std::ofstream(env) << "1 ball 0 0 0 1\n2 ball zero 0 0 1\n";
+  for (int run = 0; run < 20; ++run) {
+    auto s = load_scene(SceneFiles{test::demo_asf(), amc, env});
+    ASSERT_FALSE(s);
+    EXPECT_EQ(s.error().file, amc);
+    EXPECT_EQ(s.error().line, 5);
+  }
+  // The environment's own error once the clip is good.
+  auto s = load_scene(SceneFiles{test::demo_asf(), test::demo_amc(), env});
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().file, env);
+  EXPECT_EQ(s.error().line, 2);
+}
+
 }  // namespace
 }  // namespace glance
