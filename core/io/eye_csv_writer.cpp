@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string_view>
 
@@ -16,44 +17,54 @@ const char* const kEyeCsvHeader =
 
 namespace {
 
-// Appends v with 6 decimals. Fast path: v * 1e6 rounded to an integer, printed digit by digit.
-// For |v| < 1e6 the product is off by less than 2.3e-4, so away from a rounding tie it rounds as
-// the exact value does; within 1e-3 of a tie, for larger |v| or non-finite v, the exactly
-// rounded std::to_chars is used. Either way the text equals to_chars' own (minus "-0.000000").
-void put_number(std::string& out, double v) {
-  out.push_back(',');
+// Writes ',' and v with 6 decimals at `p` (room for kNumberBytes); returns the end. Fast path:
+// v * 1e6 rounded to an integer, printed digit by digit. For |v| < 1e6 the product is off by
+// less than 2.3e-4, so away from a rounding tie it rounds as the exact value does; within 1e-3
+// of a tie, for larger |v| or non-finite v, the exactly rounded std::to_chars is used. Either
+// way the text equals to_chars' own (minus "-0.000000").
+constexpr std::size_t kNumberBytes = 352;  // ',' and the longest fixed text of a double
+char* put_number(char* p, double v) {
+  *p++ = ',';
   const double scaled = v * 1e6;
   const double r = std::nearbyint(scaled);
   if (std::abs(scaled) < 1e12 && std::abs(std::abs(scaled - r) - 0.5) > 1e-3) {
     long long n = static_cast<long long>(r);
     if (n < 0) {
-      out.push_back('-');
+      *p++ = '-';
       n = -n;
     }
+    // Digits right to left into the 19 bytes a |v| < 1e6 needs at most ("999999.999999").
     char digits[24];
+    char* d = digits + sizeof digits;
     int len = 0;
-    for (; len < 6 || n > 0; n /= 10) digits[len++] = static_cast<char>('0' + n % 10);
-    if (len == 6) digits[len++] = '0';
-    for (int i = len - 1; i >= 0; --i) {
-      out.push_back(digits[i]);
-      if (i == 6) out.push_back('.');
+    for (; len < 6 || n > 0; ++len, n /= 10) {
+      if (len == 6) *--d = '.';
+      *--d = static_cast<char>('0' + n % 10);
     }
-    return;  // a negative v that rounds to 0 gives r = -0, n = 0: "0.000000", no minus
+    if (len == 6) {  // no whole part: "0."
+      *--d = '.';
+      *--d = '0';
+    }
+    const std::size_t bytes = static_cast<std::size_t>(digits + sizeof digits - d);
+    std::memcpy(p, d, bytes);
+    return p + bytes;  // a negative v that rounds to 0 gives r = -0, n = 0: "0.000000", no minus
   }
-  char buf[400];
-  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
-  std::string_view text(buf, ec == std::errc() ? p - buf : 0);
-  if (text == "-0.000000") text = "0.000000";
-  if (ec == std::errc())
-    out.append(text);
-  else
-    out.append("nan");
+  auto [end, ec] = std::to_chars(p, p + kNumberBytes - 1, v, std::chars_format::fixed, 6);
+  if (ec != std::errc()) {
+    std::memcpy(p, "nan", 3);
+    return p + 3;
+  }
+  if (std::string_view(p, static_cast<std::size_t>(end - p)) == "-0.000000") {
+    std::memcpy(p, "0.000000", 8);
+    return p + 8;
+  }
+  return end;
 }
 
-void put_vec(std::string& out, const glm::dvec3& v) {
-  put_number(out, v.x);
-  put_number(out, v.y);
-  put_number(out, v.z);
+char* put_vec(char* p, const glm::dvec3& v) {
+  p = put_number(p, v.x);
+  p = put_number(p, v.y);
+  return put_number(p, v.z);
 }
 
 void put_name(std::string& out, const std::string& name) {
@@ -80,32 +91,44 @@ void append_eye_csv_rows(std::string& out, const GazeTrack& t,
                          const std::vector<std::string>& names, bool with_blink, int first,
                          int last) {
   const double deg = 180.0 / M_PI;
+  // Each row's numbers are written into one buffer and appended at once: 30 numbers at most
+  // after the name, each within kNumberBytes.
+  constexpr std::size_t kNumbers = 30;
+  char row[kNumbers * kNumberBytes + 32];
   for (int f = first; f < last; ++f) {
-    out += std::to_string(f < static_cast<int>(frame_numbers.size()) ? frame_numbers[f] : f);
+    char* p = row;
+    const int number = f < static_cast<int>(frame_numbers.size()) ? frame_numbers[f] : f;
+    p = std::to_chars(p, p + 16, number).ptr;
     const bool fixated = t.state[f] == GazeState::fixated;
-    out += fixated ? ",fixated," : ",idle,";
+    const std::string_view state = fixated ? ",fixated," : ",idle,";
+    std::memcpy(p, state.data(), state.size());
+    p += state.size();
     const int target = t.target[f];
-    if (fixated && target >= 0 && target < static_cast<int>(names.size()))
+    if (fixated && target >= 0 && target < static_cast<int>(names.size())) {
+      out.append(row, p);
       put_name(out, names[target]);
-    else
-      out.push_back('-');
-    put_vec(out, t.fix[f]);
-    put_number(out, t.head_yaw[f] * deg);
-    put_number(out, t.head_pitch[f] * deg);
+      p = row;
+    } else {
+      *p++ = '-';
+    }
+    p = put_vec(p, t.fix[f]);
+    p = put_number(p, t.head_yaw[f] * deg);
+    p = put_number(p, t.head_pitch[f] * deg);
     for (int e = 0; e < 2; ++e) {
-      put_number(out, t.eye_yaw[e][f] * deg);
-      put_number(out, t.eye_pitch[e][f] * deg);
+      p = put_number(p, t.eye_yaw[e][f] * deg);
+      p = put_number(p, t.eye_pitch[e][f] * deg);
     }
     for (int e = 0; e < 2; ++e) {
-      put_vec(out, t.eye_centre[e][f]);
-      put_vec(out, t.eye_dir[e][f]);
+      p = put_vec(p, t.eye_centre[e][f]);
+      p = put_vec(p, t.eye_dir[e][f]);
     }
     if (with_blink) {
-      put_number(out, f < static_cast<int>(t.blink.size()) ? t.blink[f] : 0.0);
+      p = put_number(p, f < static_cast<int>(t.blink.size()) ? t.blink[f] : 0.0);
       for (int e = 0; e < 2; ++e)
-        put_number(out, f < static_cast<int>(t.lid[e].size()) ? t.lid[e][f] : 0.0);
+        p = put_number(p, f < static_cast<int>(t.lid[e].size()) ? t.lid[e][f] : 0.0);
     }
-    out.push_back('\n');
+    *p++ = '\n';
+    out.append(row, p);
   }
 }
 

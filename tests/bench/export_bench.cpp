@@ -63,6 +63,8 @@ void export_formats(benchmark::State& state, std::vector<std::string> names) {
 }
 void BM_ExportAmcAndEyes(benchmark::State& s) { export_formats(s, {"amc", "eyes"}); }
 BENCHMARK(BM_ExportAmcAndEyes)->Unit(benchmark::kMillisecond);
+void BM_ExportEyes(benchmark::State& s) { export_formats(s, {"eyes"}); }
+BENCHMARK(BM_ExportEyes)->Unit(benchmark::kMillisecond);
 void BM_ExportBvh(benchmark::State& s) { export_formats(s, {"bvh"}); }
 BENCHMARK(BM_ExportBvh)->Unit(benchmark::kMillisecond);
 void BM_ExportGltf(benchmark::State& s) { export_formats(s, {"gltf"}); }
