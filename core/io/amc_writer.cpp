@@ -110,7 +110,18 @@ class AmcPieceMaker {
     pieces.clear();
     parts_.clear();
     const int last = std::min(m_.frame_count(), next_frame_ + stretch_);
-    for (; next_frame_ < last; ++next_frame_) frame(next_frame_, generated);
+    bool reserved = false;
+    for (; next_frame_ < last; ++next_frame_) {
+      frame(next_frame_, generated);
+      // The stretch's rewritten text, guessed from the first frame that rewrites any (a gaze
+      // run rewrites the same lines every frame once it turns the head), is reserved at once:
+      // no regrowth copying it over and over.
+      if (!reserved && !generated.empty()) {
+        reserved = true;
+        const auto left = static_cast<std::size_t>(last - next_frame_);
+        generated.reserve(generated.size() + generated.size() * left / 8 * 9 + 256);
+      }
+    }
     if (done()) take_source(src_.size());
     pieces.reserve(parts_.size());
     for (const Piece& p : parts_)

@@ -11,8 +11,10 @@
 
 #include "core/evaluate/augment.h"
 #include "core/evaluate/gaze_evaluator.h"
+#include "core/io/amc_writer.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/evaluate/scene_test_support.h"
+#include "tests/core/support/shared_data.h"
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #define GLANCE_COUNT_MALLOC 1
@@ -60,6 +62,34 @@ TEST_P(SceneAllocation, SteppingEveryCharacterAllocatesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Models, SceneAllocation,
                          ::testing::Values(GazeModel::thesis, GazeModel::natural));
+
+TEST(AmcContentAllocation, AGazedClipsRewrittenLinesAreReservedOnce) {
+  // The natural model rewrites five lines a frame of 135_06; their text is reserved from the
+  // first frame's, not regrown (and copied) a doubling at a time.
+#ifndef GLANCE_COUNT_MALLOC
+  GTEST_SKIP() << "malloc cannot be counted in this build (AddressSanitizer or not glibc)";
+#else
+  const std::string mocap = test::shared_path("mocap/");
+  GazeParams params;
+  params.model = GazeModel::natural;
+  auto scene =
+      load_scene(SceneFiles{mocap + "135-martialArts.asf", mocap + "135_06-martialArts.amc",
+                            std::string(GLANCE_SOURCE_DIR) +
+                                "/tests/bench/data/five-moving-objects.environment"},
+                 {params});
+  ASSERT_TRUE(scene) << scene.error().str();
+  auto gaze = augment_scene_in_place(*scene);
+  ASSERT_TRUE(gaze) << gaze.error().str();
+  const long before = g_mallocs.load();
+  FileContent content =
+      amc_file_content(scene->characters[0].motion, scene->characters[0].skeleton);
+  std::size_t bytes = 0;
+  content.consume([&](std::string_view p) { bytes += p.size(); });
+  const long mallocs = g_mallocs.load() - before;
+  EXPECT_GT(bytes, 2500000u);
+  EXPECT_LE(mallocs, 16);  // 13 now; 24 when the text regrew a doubling at a time
+#endif
+}
 
 }  // namespace
 }  // namespace glance
