@@ -320,9 +320,9 @@ int run_augment(int argc, char** argv) {
   }
 
   // The scene was loaded for this run only: its motions are rewritten in place.
-  auto results = augment_scene_in_place(*scene);
-  if (!results) {
-    report("augment: " + results.error().str());
+  auto run = SceneGazeRun::create(*scene);
+  if (!run) {
+    report("augment: " + run.error().str());
     return 2;
   }
 
@@ -334,8 +334,17 @@ int run_augment(int argc, char** argv) {
       return 1;
     }
   }
-  if (auto written = write_outputs(*scene, *results, outputs, metres_per_unit, std::move(extra));
-      !written) {
+  // The files are made and written on other threads while the gaze runs here, each stretch of
+  // frames as soon as it is gazed.
+  GazeProgress progress(run->frame_counts());
+  Expected<void> written;
+  std::thread writer([&] {
+    written = write_outputs(*scene, run->results(), outputs, metres_per_unit, std::move(extra),
+                            &progress);
+  });
+  run->run(&progress);
+  writer.join();
+  if (!written) {
     report(written.error().str());
     return 1;
   }

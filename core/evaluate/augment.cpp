@@ -19,15 +19,21 @@ void keep_gazed_values(const GazeEvaluator& g, int c, const Skeleton& skeleton, 
   if (chain.size() > 1) keep_values_as_read(motion, skeleton, std::span(chain).subspan(1));
 }
 
-// Steps character c of `g` through every frame of `motion` (its clip, rewritten in place).
-void run_character(GazeEvaluator& g, int c, Motion& motion, GazeTrack& track) {
+// How many frames a run steps between two reports to its GazeProgress.
+constexpr int kProgressFrames = 64;
+
+// Steps character c of `g` through every frame of `motion` (its clip, rewritten in place) into
+// `track`, already sized; reports to `progress` every kProgressFrames frames and at the end.
+void run_character(GazeEvaluator& g, int c, Motion& motion, GazeTrack& track,
+                   GazeProgress* progress = nullptr) {
   const int n = motion.frame_count();
-  track.resize(n);
   GazeFrame frame;
   for (int f = 0; f < n; ++f) {
     g.step_character(c, f, motion.frame(f), frame);
     track.set(f, frame);
+    if (progress && (f + 1) % kProgressFrames == 0) progress->publish(c, f + 1);
   }
+  if (progress) progress->publish(c, n);
 }
 
 }  // namespace
@@ -42,21 +48,57 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene) {
     r.motion = scene.characters[c].motion;
     r.target_names = gaze->target_names(c);
     keep_gazed_values(*gaze, c, scene.characters[c].skeleton, r.motion);
+    r.track.resize(r.motion.frame_count());
     run_character(*gaze, c, r.motion, r.track);
   }
   return out;
 }
 
-Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene) {
+struct SceneGazeRun::Impl {
+  Scene& scene;
+  GazeEvaluator gaze;
+  bool ran = false;
+};
+
+SceneGazeRun::SceneGazeRun(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SceneGazeRun::SceneGazeRun(SceneGazeRun&&) noexcept = default;
+SceneGazeRun& SceneGazeRun::operator=(SceneGazeRun&&) noexcept = default;
+SceneGazeRun::~SceneGazeRun() = default;
+
+Expected<SceneGazeRun> SceneGazeRun::create(Scene& scene) {
   auto gaze = GazeEvaluator::create(scene);
   if (!gaze) return gaze.error();
-  std::vector<CharacterGaze> out(scene.characters.size());
-  for (int c = 0; c < gaze->character_count(); ++c) {
-    out[c].target_names = gaze->target_names(c);
-    keep_gazed_values(*gaze, c, scene.characters[c].skeleton, scene.characters[c].motion);
-    run_character(*gaze, c, scene.characters[c].motion, out[c].track);
+  SceneGazeRun run(std::make_unique<Impl>(Impl{scene, std::move(*gaze)}));
+  run.results_.resize(scene.characters.size());
+  for (int c = 0; c < run.impl_->gaze.character_count(); ++c) {
+    CharacterGaze& r = run.results_[static_cast<std::size_t>(c)];
+    SceneCharacter& who = scene.characters[static_cast<std::size_t>(c)];
+    r.target_names = run.impl_->gaze.target_names(c);
+    keep_gazed_values(run.impl_->gaze, c, who.skeleton, who.motion);
+    r.track.resize(who.motion.frame_count());
   }
-  return out;
+  return run;
+}
+
+std::vector<int> SceneGazeRun::frame_counts() const {
+  std::vector<int> frames;
+  for (const SceneCharacter& c : impl_->scene.characters) frames.push_back(c.motion.frame_count());
+  return frames;
+}
+
+void SceneGazeRun::run(GazeProgress* progress) {
+  if (impl_->ran) return;
+  impl_->ran = true;
+  for (int c = 0; c < impl_->gaze.character_count(); ++c)
+    run_character(impl_->gaze, c, impl_->scene.characters[static_cast<std::size_t>(c)].motion,
+                  results_[static_cast<std::size_t>(c)].track, progress);
+}
+
+Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene) {
+  auto run = SceneGazeRun::create(scene);
+  if (!run) return run.error();
+  run->run();
+  return std::move(run->results());
 }
 
 Expected<GazeTrack> augment_motion(const Skeleton& skeleton, const EnvironmentTrack& objects,

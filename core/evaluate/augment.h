@@ -3,9 +3,11 @@
 // clip, with the one evaluator (gaze_evaluator.h). The results are what the output formats
 // write (core/output): each character's gazed motion and its gaze track.
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/evaluate/gaze_progress.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/gaze_track.h"
 #include "core/io/environment.h"
@@ -40,6 +42,35 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene);
 // targets still come from the captured motions, read before any is rewritten. Fails as
 // GazeEvaluator::create() does, with `scene` unchanged.
 Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene);
+
+// augment_scene_in_place() in two steps, so that a scene's outputs can be made on other
+// threads while the gaze runs (core/evaluate/gaze_progress.h): create() names every target,
+// sizes every track and keeps the values as read that the gaze changes; run() then steps every
+// character through its clip, publishing each character's frames as they are done.
+class SceneGazeRun {
+ public:
+  // Fails as GazeEvaluator::create() does, with `scene` unchanged. `scene` must outlive the
+  // run.
+  static Expected<SceneGazeRun> create(Scene& scene);
+  SceneGazeRun(SceneGazeRun&&) noexcept;
+  SceneGazeRun& operator=(SceneGazeRun&&) noexcept;
+  ~SceneGazeRun();
+
+  // The results, complete once run() returns; a character's frames published to run()'s
+  // progress are final already.
+  const std::vector<CharacterGaze>& results() const { return results_; }
+  std::vector<CharacterGaze>& results() { return results_; }
+  // Each character's frame count, as GazeProgress takes them.
+  std::vector<int> frame_counts() const;
+  // Runs once. With `progress`, publishes every character's frames as they are done.
+  void run(GazeProgress* progress = nullptr);
+
+ private:
+  struct Impl;
+  explicit SceneGazeRun(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+  std::vector<CharacterGaze> results_;
+};
 
 // One clip, as a one-character scene at the identity placement: `objects` (sampled at the
 // clip's frames) and `params`; rewrites `motion` in place. Fails as GazeEvaluator::create()

@@ -87,10 +87,12 @@ void format_fresh(const Motion& m, const Skeleton& s, const AmcFrameLines& extra
 // the growth of the caller's `generated`.
 class AmcPieceMaker {
  public:
-  AmcPieceMaker(const Motion& m, const Skeleton& s, AmcFrameLines extra, int frames_per_stretch)
+  AmcPieceMaker(const Motion& m, const Skeleton& s, AmcFrameLines extra, int frames_per_stretch,
+                FramesReady ready = {})
       : m_(m),
         s_(s),
         extra_(std::move(extra)),
+        ready_(std::move(ready)),
         src_(m.source.view()),
         bones_(std::min(s.bone_count(), m.line_stride)),
         stretch_(frames_per_stretch),
@@ -110,6 +112,7 @@ class AmcPieceMaker {
     pieces.clear();
     parts_.clear();
     const int last = std::min(m_.frame_count(), next_frame_ + stretch_);
+    if (ready_) ready_(last);
     bool reserved = false;
     for (; next_frame_ < last; ++next_frame_) {
       frame(next_frame_, generated);
@@ -221,6 +224,7 @@ class AmcPieceMaker {
   const Motion& m_;
   const Skeleton& s_;
   AmcFrameLines extra_;
+  FramesReady ready_;
   std::string_view src_;
   int bones_;
   int stretch_;
@@ -235,6 +239,8 @@ class AmcPieceMaker {
 // Frames per stretch of a written file's pieces: a few MB of text, so that writing a long clip
 // holds little of it in memory at once.
 constexpr int kFramesPerStretch = 4096;
+// The same while the frames are still being gazed: the file follows the gaze closely.
+constexpr int kFramesPerStretchFollowing = 256;
 
 }  // namespace
 
@@ -264,16 +270,18 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
 }
 
 FileContent amc_file_content(const Motion& m, const Skeleton& s, const AmcFrameLines& extra,
-                             std::size_t reserve_per_frame) {
+                             std::size_t reserve_per_frame, FramesReady ready) {
   FileContent c;
   c.storage = std::make_unique<std::string>();
   if (!m.has_source()) {
+    if (ready) ready(m.frame_count());
     format_amc_pieces(m, s, *c.storage, c.pieces, extra);
     return c;
   }
+  const int stretch = ready ? kFramesPerStretchFollowing : kFramesPerStretch;
   c.storage->reserve(reserve_per_frame *
-                     static_cast<std::size_t>(std::min(kFramesPerStretch, m.frame_count())));
-  auto maker = std::make_shared<AmcPieceMaker>(m, s, extra, kFramesPerStretch);
+                     static_cast<std::size_t>(std::min(stretch, m.frame_count())));
+  auto maker = std::make_shared<AmcPieceMaker>(m, s, extra, stretch, std::move(ready));
   maker->make(*c.storage, c.pieces);
   if (!maker->done())
     c.more = [maker](FileContent& next) {

@@ -34,8 +34,12 @@ void format_amc_pieces(const Motion& motion, const Skeleton& skeleton, std::stri
 // and do not change. `extra` as for format_amc_pieces() (it is called while the content is
 // written, so whatever it refers to must live as long); `reserve_per_frame` bytes of generated
 // text a frame are reserved up front.
+//
+// With `ready`, each stretch of frames is made once ready() says they are final, and the
+// stretches are a few hundred frames, so that writing follows a gaze run closely.
 FileContent amc_file_content(const Motion& motion, const Skeleton& skeleton,
-                             const AmcFrameLines& extra = {}, std::size_t reserve_per_frame = 0);
+                             const AmcFrameLines& extra = {}, std::size_t reserve_per_frame = 0,
+                             FramesReady ready = {});
 
 // Writes format_amc()'s text to `path` atomically, straight from the pieces. Fails like
 // write_file_atomic().

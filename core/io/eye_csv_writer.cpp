@@ -136,6 +136,8 @@ void append_eye_csv_rows(std::string& out, const GazeTrack& t,
 constexpr std::size_t kRowBytes = 330;
 // Rows per stretch of eye_csv_content(): a few MB of text.
 constexpr int kRowsPerStretch = 8192;
+// The same while the frames are still being gazed.
+constexpr int kRowsPerStretchFollowing = 256;
 
 }  // namespace
 
@@ -150,20 +152,25 @@ std::string format_eye_csv(const GazeTrack& t, const std::vector<int>& frame_num
 }
 
 FileContent eye_csv_content(const GazeTrack& track, const std::vector<int>& frame_numbers,
-                            const std::vector<std::string>& names, bool with_blink) {
+                            const std::vector<std::string>& names, bool with_blink,
+                            FramesReady ready) {
   FileContent c;
   c.storage = std::make_unique<std::string>();
   std::string& out = *c.storage;
-  const int rows = std::min(kRowsPerStretch, track.frame_count);
+  const int stretch = ready ? kRowsPerStretchFollowing : kRowsPerStretch;
+  const int rows = std::min(stretch, track.frame_count);
   out.reserve(64 + static_cast<size_t>(rows) * kRowBytes);
   prefault(out.data(), out.capacity());
   append_eye_csv_header(out, with_blink);
+  if (ready) ready(rows);
   append_eye_csv_rows(out, track, frame_numbers, names, with_blink, 0, rows);
   c.pieces.push_back(out);
   if (rows < track.frame_count)
-    c.more = [&track, &frame_numbers, &names, with_blink, next = rows](FileContent& c) mutable {
+    c.more = [&track, &frame_numbers, &names, with_blink, stretch, ready = std::move(ready),
+              next = rows](FileContent& c) mutable {
       if (next >= track.frame_count) return false;
-      const int last = std::min(track.frame_count, next + kRowsPerStretch);
+      const int last = std::min(track.frame_count, next + stretch);
+      if (ready) ready(last);
       c.storage->clear();
       append_eye_csv_rows(*c.storage, track, frame_numbers, names, with_blink, next, last);
       next = last;

@@ -29,8 +29,11 @@ std::string format_eye_csv(const GazeTrack& track, const std::vector<int>& frame
 // The same text as a file content made a few thousand rows at a time as it is written (a
 // long clip's eye file is never all in memory); `track`, `frame_numbers` and `names` must
 // outlive it.
+// With `ready`, each stretch of rows is made once ready() says its frames are final, a few
+// hundred rows at a time (the file follows a gaze run closely).
 FileContent eye_csv_content(const GazeTrack& track, const std::vector<int>& frame_numbers,
-                            const std::vector<std::string>& names, bool with_blink = false);
+                            const std::vector<std::string>& names, bool with_blink = false,
+                            FramesReady ready = {});
 
 // Whether the eye file of `model` carries the blink and lid columns (the natural model's; the
 // thesis' columns stay exactly as they are). The one place the CLI, scenes and viewer exports ask.

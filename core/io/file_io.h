@@ -43,6 +43,11 @@ struct FileContent {
   }
 };
 
+// Blocks until the first `frames` frames of what a content is made from are final: a content
+// made while its clip is still being gazed waits so for each stretch of frames. Empty: all
+// frames are final already.
+using FramesReady = std::function<void(int frames)>;
+
 // One file to write.
 struct FileWrite {
   std::string path;

@@ -37,7 +37,7 @@ FileContent write_amc_with_eyes(const OutputContext& c) {
   const Motion& motion = c.motion();
   const Skeleton& skeleton = c.who().skeleton;
   auto bones = eye_bones_of(c);
-  if (!bones) return amc_file_content(motion, skeleton);
+  if (!bones) return amc_file_content(motion, skeleton, {}, 0, c.ready());
   // The eye lines are made while the file is written: what they need lives with them.
   struct EyeLines {
     EyeBones bones;
@@ -66,7 +66,7 @@ FileContent write_amc_with_eyes(const OutputContext& c) {
     }
   };
   // Room for the clip's own rewritten lines and two eye lines a frame.
-  return amc_file_content(motion, skeleton, eye_lines, 512);
+  return amc_file_content(motion, skeleton, eye_lines, 512, c.ready());
 }
 
 }  // namespace glance

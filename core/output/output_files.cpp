@@ -81,12 +81,15 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
 Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
                              const std::vector<const CharacterGaze*>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit,
-                             std::vector<FileWrite> extra) {
+                             std::vector<FileWrite> extra, const GazeProgress* progress) {
   // The files are independent: each is made on its own core.
   std::vector<FileWrite> files(outputs.size());
   parallel_for(outputs.size(), [&](std::size_t i) {
     const OutputFile& out = outputs[i];
-    const OutputContext context{scene, out.character, motions, gaze, outputs, metres_per_unit};
+    // A format made whole needs the whole run.
+    if (progress && !out.format->streamed) progress->wait_all();
+    const OutputContext context{scene,   out.character,   motions, gaze,
+                                outputs, metres_per_unit, progress};
     files[i] = {out.path, out.format->write(context)};
   });
   for (FileWrite& f : extra) files.push_back(std::move(f));
@@ -95,14 +98,15 @@ Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*
 
 Expected<void> write_outputs(const Scene& scene, const std::vector<CharacterGaze>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit,
-                             std::vector<FileWrite> extra) {
+                             std::vector<FileWrite> extra, const GazeProgress* progress) {
   std::vector<const Motion*> motions;
   std::vector<const CharacterGaze*> tracks;
   for (std::size_t c = 0; c < scene.characters.size() && c < gaze.size(); ++c) {
     motions.push_back(&scene.characters[c].motion);
     tracks.push_back(&gaze[c]);
   }
-  return write_outputs(scene, motions, tracks, outputs, metres_per_unit, std::move(extra));
+  return write_outputs(scene, motions, tracks, outputs, metres_per_unit, std::move(extra),
+                       progress);
 }
 
 }  // namespace glance

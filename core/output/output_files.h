@@ -57,15 +57,20 @@ Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
 // ASF's own scale (--metres-per-unit). All files are written to temporaries first and then
 // renamed together (file_io.h), with the `extra` files a caller made itself (the environment
 // an inference wrote). Fails as write_files_atomic() does.
+//
+// With `progress`, the gaze is still running on another thread: the streamed formats are made
+// and written as its frames are done, every other one once it has finished.
 Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*>& motions,
                              const std::vector<const CharacterGaze*>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit = 0.0,
-                             std::vector<FileWrite> extra = {});
+                             std::vector<FileWrite> extra = {},
+                             const GazeProgress* progress = nullptr);
 
 // The same after augment_scene_in_place(): character c's motion is scene.characters[c]'s own
 // (gazed in place) and its track `gaze[c]`.
 Expected<void> write_outputs(const Scene& scene, const std::vector<CharacterGaze>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit = 0.0,
-                             std::vector<FileWrite> extra = {});
+                             std::vector<FileWrite> extra = {},
+                             const GazeProgress* progress = nullptr);
 
 }  // namespace glance

@@ -15,13 +15,13 @@ FileContent write_amc(const OutputContext& c) {
   // Beside an ASF with eye bones, the AMC is that skeleton's: its frames move the eyes too.
   // (An output folder writes that pair under its own names and keeps this AMC plain.)
   if (c.writes("asf") && !c.writes("amc-eyebones")) return write_amc_with_eyes(c);
-  return amc_file_content(c.motion(), c.who().skeleton);
+  return amc_file_content(c.motion(), c.who().skeleton, {}, 0, c.ready());
 }
 
 FileContent write_eyes(const OutputContext& c) {
   // The natural model's files carry its blink column.
   return eye_csv_content(c.gaze().track, c.motion().frame_numbers, c.gaze().target_names,
-                         eye_csv_has_blink(c.who().params.model));
+                         eye_csv_has_blink(c.who().params.model), c.ready());
 }
 
 using S = OutputScope;
@@ -55,6 +55,11 @@ double OutputContext::metres_per_unit(int c) const {
   return metres_per_unit_override > 0.0
              ? metres_per_unit_override
              : scene.characters[static_cast<std::size_t>(c)].metres_per_unit;
+}
+
+FramesReady OutputContext::ready() const {
+  if (!progress) return {};
+  return [p = progress, c = character](int frames) { p->wait_for(c, frames); };
 }
 
 bool OutputContext::writes(std::string_view name) const {

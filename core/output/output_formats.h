@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/evaluate/augment.h"
+#include "core/evaluate/gaze_progress.h"
 #include "core/io/file_io.h"
 #include "core/motion/motion.h"
 #include "core/scene/scene.h"
@@ -25,6 +26,9 @@ struct OutputContext {
   std::span<const CharacterGaze* const> gazes;  // per character
   std::span<const OutputFile> outputs;          // all files of this run
   double metres_per_unit_override = 0.0;        // > 0: replaces every ASF's own
+  // Set while the gaze still runs (the outputs follow it): a streamed format waits for each
+  // stretch of frames (ready()); write_outputs() waits for the whole run before the others.
+  const GazeProgress* progress = nullptr;
 
   const SceneCharacter& who() const {
     return scene.characters[static_cast<std::size_t>(character)];
@@ -35,6 +39,8 @@ struct OutputContext {
   double metres_per_unit(int c) const;
   // Whether this run also writes the format called `name` (for character `character`).
   bool writes(std::string_view name) const;
+  // What a streamed format waits with for this character's frames: empty without `progress`.
+  FramesReady ready() const;
 };
 
 // Whether a format writes one file per character or one for the whole scene.
