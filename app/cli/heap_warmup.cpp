@@ -52,10 +52,13 @@ std::size_t heap_budget(std::size_t input_bytes, std::size_t whole_outputs,
                         std::size_t streamed_outputs) {
   // A parsed clip (its values, where its lines are, the gazed channels' values as read) and
   // its gaze track come to about 1.3 times its text, which stays in the page cache (mapped);
-  // an output made whole costs about the inputs' size, one written a stretch at a time a few
-  // MiB. Pre-mapping more than a run uses would only add to its memory.
-  const std::size_t budget = input_bytes * 13 / 10 + input_bytes * whole_outputs +
-                             streamed_outputs * (4u << 20) + (2u << 20);
+  // an output made whole costs about the inputs' size, one written a stretch at a time (at
+  // most 4096 frames, of which it rewrites a few lines each) at most half of it, and never
+  // over 4 MiB. Pre-mapping more than a run uses would only add to its memory and to the
+  // time the kernel takes to clear it.
+  const std::size_t stretch = std::min<std::size_t>(input_bytes / 2, 4u << 20);
+  const std::size_t budget =
+      input_bytes * 13 / 10 + input_bytes * whole_outputs + streamed_outputs * stretch + (2u << 20);
   return std::min(budget, std::size_t{512} << 20);
 }
 

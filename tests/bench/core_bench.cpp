@@ -6,6 +6,7 @@
 
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
+#include "core/io/environment_reader.h"
 #include "core/io/file_io.h"
 #include "core/kinematics/batch_pose.h"
 #include "core/kinematics/pose.h"
@@ -48,6 +49,20 @@ void BM_AmcParse(benchmark::State& state) {
                           static_cast<int64_t>(c.text.size()));
 }
 BENCHMARK(BM_AmcParse)->Unit(benchmark::kMillisecond);
+
+// The environment augment's whole-process figure reads beside 135_06: five objects keyed on
+// every frame (16,305 lines, 646 KB).
+void BM_EnvironmentParse(benchmark::State& state) {
+  const std::string text = *read_file(std::string(GLANCE_SOURCE_DIR) +
+                                      "/tests/bench/data/five-moving-objects.environment");
+  for (auto _ : state) {
+    auto env = parse_environment(text, "five-moving-objects.environment");
+    benchmark::DoNotOptimize(env);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(text.size()));
+}
+BENCHMARK(BM_EnvironmentParse)->Unit(benchmark::kMillisecond);
 
 void BM_AmcCopyOnly(benchmark::State& state) {
   const Clip& c = clip();

@@ -57,5 +57,17 @@ TEST(HeapWarmup, AnEmptyPlanLeavesTheHeapAlone) {
       ::testing::ExitedWithCode(0), "");
 }
 
+TEST(HeapWarmup, TheBudgetIsWhatARunUses) {
+  const std::size_t mib = std::size_t{1} << 20;
+  // 135_06 and its environment (3.1 MB) with the AMC and the eye file, both streamed: 1.3x the
+  // inputs, half of them per streamed output, 2 MiB (augment's heap peaks at 5.5 MB there).
+  EXPECT_EQ(heap_budget(3100000, 0, 2), 3100000 * 13 / 10 + 2 * 1550000 + 2 * mib);
+  // A file made whole costs the inputs' size again.
+  EXPECT_EQ(heap_budget(3100000, 1, 0), 3100000 * 13 / 10 + 3100000 + 2 * mib);
+  // A streamed output holds at most 4 MiB however long the clip; the whole at most 512 MiB.
+  EXPECT_EQ(heap_budget(100 * mib, 0, 1), 130 * mib + 4 * mib + 2 * mib);
+  EXPECT_EQ(heap_budget(1000 * mib, 2, 2), 512 * mib);
+}
+
 }  // namespace
 }  // namespace glance::cli
