@@ -27,6 +27,7 @@ inline void right_rotate(glm::dmat3& x, int axis, double s, double c) {
 // Sines and cosines either precomputed for the whole frame or computed on the spot.
 // Sines and cosines precomputed for the whole frame (compute_pose).
 struct TableTrig {
+  static constexpr bool kPaired = false;
   const double* sines;
   const double* cosines;
   void at(int channel, double& s, double& c) const {
@@ -37,14 +38,28 @@ struct TableTrig {
 
 // Sines and cosines computed on the spot (a chain of a few bones).
 struct DirectTrig {
+  static constexpr bool kPaired = true;
   const double* channels;
   double scale;
   void at(int channel, double& s, double& c) const { fast_sincos(channels[channel] * scale, s, c); }
+  // Two channels in one paired pass, with the bits of two at() calls.
+  void at2(int a, int b, double& sa, double& ca, double& sb, double& cb) const {
+    fast_sincos2(channels[a] * scale, channels[b] * scale, sa, ca, sb, cb);
+  }
 };
 
 template <class Trig>
 [[gnu::always_inline]] inline void apply_motion(glm::dmat3& x, const BoneChannels& ch,
                                                 const Trig& trig) {
+  if constexpr (Trig::kPaired) {
+    if (ch.rot_count == 3) {
+      double s[3], c[3];
+      trig.at2(ch.rot_channel[2], ch.rot_channel[1], s[2], c[2], s[1], c[1]);
+      trig.at(ch.rot_channel[0], s[0], c[0]);
+      for (int r = 2; r >= 0; --r) right_rotate(x, ch.rot_axis[r], s[r], c[r]);
+      return;
+    }
+  }
   for (int r = ch.rot_count - 1; r >= 0; --r) {
     double s, c;
     trig.at(ch.rot_channel[r], s, c);

@@ -1,5 +1,7 @@
 // Forward kinematics against poses worked out by hand.
 
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,6 +114,47 @@ TEST(Pose, ChainPoseEqualsFullPoseOnTheChain) {
       EXPECT_NEAR(glm::length(full.end[b] - chain.end[b]), 0, 1e-10);
     }
   }
+}
+
+TEST(Pose, ChainPoseHasTheBitsOfTheFullPose) {
+  // The chain takes its sines and cosines on the spot (two angles of a bone in one paired
+  // pass), the full pose from one table: the same bits, so both models' captured head is the
+  // one the exports and the viewer pose.
+  auto s = load_asf(std::string(GLANCE_SHARED_DIR) + "/mocap/135-martialArts.asf");
+  ASSERT_TRUE(s);
+  auto m = load_amc(std::string(GLANCE_SHARED_DIR) + "/mocap/135_06-martialArts.amc", *s);
+  ASSERT_TRUE(m);
+  Pose full, chain;
+  full.resize(s->bone_count());
+  chain.resize(s->bone_count());
+  const std::vector<int> to_head = s->chain_to(s->find("head"));
+  int differing = 0;
+  for (int f = 0; f < m->frame_count(); ++f) {
+    compute_pose(*s, m->frame(f), m->angle_scale(), full);
+    compute_chain_pose(*s, to_head, m->frame(f), m->angle_scale(), chain);
+    for (int b : to_head)
+      differing += std::memcmp(&full.rotation[b], &chain.rotation[b], sizeof(glm::dmat3)) != 0 ||
+                   std::memcmp(&full.frame[b], &chain.frame[b], sizeof(glm::dmat3)) != 0 ||
+                   std::memcmp(&full.end[b], &chain.end[b], sizeof(glm::dvec3)) != 0;
+  }
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(FastSincos, TwoAnglesInOnePassHaveTheBitsOfTwoCalls) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-4000.0, 4000.0);
+  int differing = 0;
+  for (int i = 0; i < 100000; ++i) {
+    // Motion angles, and now and then one past the fast range (the portable fallback).
+    const double a = i % 1000 == 0 ? 3e5 : u(rng), b = i % 777 == 0 ? -2e6 : u(rng);
+    double sa, ca, sb, cb, s0, c0, s1, c1;
+    fast_sincos2(a, b, sa, ca, sb, cb);
+    fast_sincos(a, s0, c0);
+    fast_sincos(b, s1, c1);
+    differing += std::memcmp(&sa, &s0, 8) != 0 || std::memcmp(&ca, &c0, 8) != 0 ||
+                 std::memcmp(&sb, &s1, 8) != 0 || std::memcmp(&cb, &c1, 8) != 0;
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 TEST(FastSincos, MatchesLibmAcrossMotionAngles) {
