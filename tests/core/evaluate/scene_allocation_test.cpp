@@ -14,7 +14,7 @@
 #include "core/io/amc_writer.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/evaluate/scene_test_support.h"
-#include "tests/core/support/shared_data.h"
+#include "tests/core/support/martial_arts_scene.h"
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #define GLANCE_COUNT_MALLOC 1
@@ -69,20 +69,12 @@ TEST(AmcContentAllocation, AGazedClipsRewrittenLinesAreReservedOnce) {
 #ifndef GLANCE_COUNT_MALLOC
   GTEST_SKIP() << "malloc cannot be counted in this build (AddressSanitizer or not glibc)";
 #else
-  const std::string mocap = test::shared_path("mocap/");
-  GazeParams params;
-  params.model = GazeModel::natural;
-  auto scene =
-      load_scene(SceneFiles{mocap + "135-martialArts.asf", mocap + "135_06-martialArts.amc",
-                            std::string(GLANCE_SOURCE_DIR) +
-                                "/tests/bench/data/five-moving-objects.environment"},
-                 {params});
-  ASSERT_TRUE(scene) << scene.error().str();
-  auto gaze = augment_scene_in_place(*scene);
+  Scene scene = test::martial_arts_with_five_objects(GazeModel::natural);
+  ASSERT_EQ(scene.characters.size(), 1u);
+  auto gaze = augment_scene_in_place(scene);
   ASSERT_TRUE(gaze) << gaze.error().str();
   const long before = g_mallocs.load();
-  FileContent content =
-      amc_file_content(scene->characters[0].motion, scene->characters[0].skeleton);
+  FileContent content = amc_file_content(scene.characters[0].motion, scene.characters[0].skeleton);
   std::size_t bytes = 0;
   content.consume([&](std::string_view p) { bytes += p.size(); });
   const long mallocs = g_mallocs.load() - before;

@@ -95,49 +95,42 @@ TEST(Pose, RootRotationAndRadians) {
   for (int b = 0; b < 3; ++b) expect_vec(p.rotation[b] * glm::dvec3(0, 1, 0), {-1, 0, 0});
 }
 
-TEST(Pose, ChainPoseEqualsFullPoseOnTheChain) {
-  auto s = load_asf(std::string(GLANCE_SHARED_DIR) + "/mocap/131-dance.asf");
+// Every `step`-th frame of a clip posed whole and as the root-to-head chain: the chain's bones
+// agree to rounding, and to the bit (the chain takes its sines and cosines on the spot, two
+// angles of a bone in one paired pass, the full pose from one table), so both models' captured
+// head is the one the exports and the viewer pose.
+void expect_chain_pose_equals_full_pose(const std::string& asf, const std::string& amc, int step) {
+  auto s = load_asf(std::string(GLANCE_SHARED_DIR) + "/mocap/" + asf);
   ASSERT_TRUE(s);
-  auto m = load_amc(std::string(GLANCE_SHARED_DIR) + "/mocap/131_04-dance.amc", *s);
+  auto m = load_amc(std::string(GLANCE_SHARED_DIR) + "/mocap/" + amc, *s);
   ASSERT_TRUE(m);
   Pose full, chain;
   full.resize(s->bone_count());
   chain.resize(s->bone_count());
-  std::vector<int> to_head = s->chain_to(s->find("head"));
+  const std::vector<int> to_head = s->chain_to(s->find("head"));
   ASSERT_EQ(to_head.size(), 7u);  // root lowerback upperback thorax lowerneck upperneck head
-  for (int f = 0; f < m->frame_count(); f += 97) {
+  int differing = 0;
+  for (int f = 0; f < m->frame_count(); f += step) {
     compute_pose(*s, m->frame(f), m->angle_scale(), full);
     compute_chain_pose(*s, to_head, m->frame(f), m->angle_scale(), chain);
     for (int b : to_head) {
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(glm::length(full.rotation[b][c] - chain.rotation[b][c]), 0, 1e-12);
       EXPECT_NEAR(glm::length(full.end[b] - chain.end[b]), 0, 1e-10);
-    }
-  }
-}
-
-TEST(Pose, ChainPoseHasTheBitsOfTheFullPose) {
-  // The chain takes its sines and cosines on the spot (two angles of a bone in one paired
-  // pass), the full pose from one table: the same bits, so both models' captured head is the
-  // one the exports and the viewer pose.
-  auto s = load_asf(std::string(GLANCE_SHARED_DIR) + "/mocap/135-martialArts.asf");
-  ASSERT_TRUE(s);
-  auto m = load_amc(std::string(GLANCE_SHARED_DIR) + "/mocap/135_06-martialArts.amc", *s);
-  ASSERT_TRUE(m);
-  Pose full, chain;
-  full.resize(s->bone_count());
-  chain.resize(s->bone_count());
-  const std::vector<int> to_head = s->chain_to(s->find("head"));
-  int differing = 0;
-  for (int f = 0; f < m->frame_count(); ++f) {
-    compute_pose(*s, m->frame(f), m->angle_scale(), full);
-    compute_chain_pose(*s, to_head, m->frame(f), m->angle_scale(), chain);
-    for (int b : to_head)
       differing += std::memcmp(&full.rotation[b], &chain.rotation[b], sizeof(glm::dmat3)) != 0 ||
                    std::memcmp(&full.frame[b], &chain.frame[b], sizeof(glm::dmat3)) != 0 ||
                    std::memcmp(&full.end[b], &chain.end[b], sizeof(glm::dvec3)) != 0;
+    }
   }
-  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(differing, 0) << amc;
+}
+
+TEST(Pose, ChainPoseEqualsFullPoseOnTheChain) {
+  expect_chain_pose_equals_full_pose("131-dance.asf", "131_04-dance.amc", 97);
+}
+
+TEST(Pose, ChainPoseHasTheBitsOfTheFullPose) {
+  expect_chain_pose_equals_full_pose("135-martialArts.asf", "135_06-martialArts.amc", 1);
 }
 
 TEST(FastSincos, TwoAnglesInOnePassHaveTheBitsOfTwoCalls) {

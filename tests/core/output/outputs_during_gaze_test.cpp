@@ -18,25 +18,13 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
-#include "core/scene/scene_loader.h"
-#include "tests/core/support/shared_data.h"
+#include "tests/core/support/martial_arts_scene.h"
 #include "tests/core/support/temp_files.h"
 
 namespace glance {
 namespace {
 
-Scene martial_arts(GazeModel model) {
-  const std::string mocap = test::shared_path("mocap/");
-  GazeParams params;
-  params.model = model;
-  auto scene =
-      load_scene(SceneFiles{mocap + "135-martialArts.asf", mocap + "135_06-martialArts.amc",
-                            std::string(GLANCE_SOURCE_DIR) +
-                                "/tests/bench/data/five-moving-objects.environment"},
-                 {params});
-  EXPECT_TRUE(scene) << scene.error().str();
-  return scene ? std::move(*scene) : Scene{};
-}
+Scene martial_arts(GazeModel model) { return test::martial_arts_with_five_objects(model); }
 
 // Every format a clip can have, into `dir`.
 std::vector<OutputFile> every_output(const std::filesystem::path& dir) {
