@@ -14,14 +14,9 @@ Expected<std::unique_ptr<GazeSolver>> make_gaze_solver(const Skeleton& skeleton,
     case GazeModel::thesis:
       return std::unique_ptr<GazeSolver>(
           std::make_unique<ThesisSolver>(skeleton, head, params, angle_scale));
-    case GazeModel::natural: {
-      // keep_head: the head stays as captured. No turn is allowed, so the solver writes no
-      // channel and aims the eyes from the captured head; the eyes alone follow the gaze.
-      GazeParams p = params;
-      if (p.natural.keep_head != 0.0) p.natural.head_yaw_limit = p.natural.head_pitch_limit = 0.0;
+    case GazeModel::natural:
       return std::unique_ptr<GazeSolver>(
-          std::make_unique<NaturalSolver>(skeleton, head, p, angle_scale));
-    }
+          std::make_unique<NaturalSolver>(skeleton, head, params, angle_scale));
   }
   return Error{
       "", 0,

@@ -74,11 +74,9 @@ double InhibitionOfReturn::factor(int object, double now, double ior_time, doubl
   return 1.0;
 }
 
-bool in_reach(const NaturalAttention& a, const AttentionView& v, const EnvironmentFrame& objects,
-              int o) {
-  if (!objects.present[o]) return false;
-  const glm::dvec3 rel = objects.position[o] - v.eye_mid;
-  return glm::length(rel) > a.safety_distance && in_natural_view(a, *v.head, v.to_local * rel);
+bool can_hold_look(const NaturalAttention& a, const AttentionView& v,
+                   const EnvironmentFrame& objects, int o) {
+  return objects.present[o] && glm::length(objects.position[o] - v.eye_mid) > a.safety_distance;
 }
 
 double object_weight(const NaturalAttention& a, const AttentionView& v,

@@ -55,10 +55,13 @@ struct AttentionView {
   glm::dvec3 eye_mid{0.0};   // world
 };
 
-// True when object `o` is present, in view and outside the safety margin: where a `look`
-// directive can hold the gaze on it (ignores, priorities and occlusion do not matter then).
-bool in_reach(const NaturalAttention& a, const AttentionView& view, const EnvironmentFrame& objects,
-              int o);
+// True when object `o` is present and outside the safety margin: where a `look` directive
+// holds the gaze on it. The field of view, ignores, priorities and occlusion do not matter
+// then: a look at something behind turns the eyes to their range and the head to its limits
+// toward it at once (eyes first), as an authored look-at does, instead of waiting for the
+// captured motion to bring it into view.
+bool can_hold_look(const NaturalAttention& a, const AttentionView& view,
+                   const EnvironmentFrame& objects, int o);
 
 // The eq. 2.1 weight of object `o`, times its priority factor, when it is selectable
 // (EnvironmentFrame::selectable), in view, outside the safety margin and (with occlusion on)

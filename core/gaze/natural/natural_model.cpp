@@ -78,6 +78,9 @@ NaturalSolver::NaturalSolver(const Skeleton& skeleton, const HeadFrame& head,
       chain_(find_neck_chain(skeleton, head, params.natural, angle_scale)),
       angle_scale_(angle_scale),
       dt_(1.0 / params.fps) {
+  // keep_head: the head stays as captured. No turn is allowed, so the solver writes no channel
+  // and aims the eyes from the captured head; the eyes alone follow the gaze.
+  if (np_.keep_head != 0.0) np_.head_yaw_limit = np_.head_pitch_limit = 0.0;
   eye_step_ = np_.eye_max_speed * kRad * dt_;
   head_speed_ = np_.head_max_speed * kRad;
   head_accel_ = np_.head_max_accel * kRad;
@@ -134,7 +137,9 @@ void NaturalSolver::reset() {
   last_pos_ = glm::dvec3(0.0);
   saccade_ = SaccadePlan{};
   saccade_t_ = 0.0;
+  saccade_s_ = 0.0;
   saccade_from_yaw_ = saccade_from_pitch_ = 0.0;
+  for (int e = 0; e < 2; ++e) eye_from_yaw_[e] = eye_from_pitch_[e] = 0.0;
   trajectory_.reset();
   shift_ = ShiftTiming{};
   shift_saccade_ = false;
@@ -174,11 +179,29 @@ void NaturalSolver::alignment(const glm::dmat3& at, const glm::dvec3& pivot, con
   if (yaw < -M_PI - behind_) yaw += 2.0 * M_PI;
 }
 
+void NaturalSolver::clamp_eye_goal(double& yaw, double& pitch) const {
+  if (np_.keep_head == 0.0) return;
+  // The wider of the two eyes' yaw limits: the eye turned toward the nose lands on its edge
+  // at the saccade's end, the one turned toward the ear stops on its own (narrower) edge.
+  const double sy = std::max(range_.in, range_.out), sp = range_.pitch_axis(pitch, 1.0);
+  if (!(sy > 0.0) || !(sp > 0.0)) {
+    yaw = pitch = 0.0;
+    return;
+  }
+  const double r = norm(yaw / sy, pitch / sp);
+  if (r > 1.0) yaw /= r, pitch /= r;
+}
+
 void NaturalSolver::start_saccade(const glm::dvec3& gaze_local, const glm::dvec3& goal_local,
                                   bool shift) {
   double y0, p0, y1, p1;
   yaw_pitch(head_, gaze_local, y0, p0);
   yaw_pitch(head_, goal_local, y1, p1);
+  if (np_.keep_head != 0.0) {  // from where the eyes are (the gaze may be beyond their range)
+    y0 = 0.5 * (eye_yaw_[0] + eye_yaw_[1]);
+    p0 = 0.5 * (eye_pitch_[0] + eye_pitch_[1]);
+    clamp_eye_goal(y1, p1);
+  }
   // A straight line in (yaw, pitch) without unwrapping passes in front of the body.
   const double amplitude = norm(y1 - y0, p1 - p0) * kDeg;
   if (shift) blink_.gaze_shift(np_, rng_, amplitude);
@@ -186,6 +209,7 @@ void NaturalSolver::start_saccade(const glm::dvec3& gaze_local, const glm::dvec3
   saccade_t_ = 0.0;
   saccade_from_yaw_ = y0;
   saccade_from_pitch_ = p0;
+  for (int e = 0; e < 2; ++e) eye_from_yaw_[e] = eye_yaw_[e], eye_from_pitch_[e] = eye_pitch_[e];
 }
 
 struct NaturalSolver::Captured {
@@ -222,7 +246,9 @@ glm::dmat3 NaturalSolver::carried_head(const Captured& c) const { return c.body 
 double NaturalSolver::track_target(const AttentionView& view, const EnvironmentFrame& objects) {
   if (target_ < 0) return -1.0;
   const double w = object_weight(attention_, view, objects, target_);
-  if (w >= 0.0) {
+  // A look's object is followed wherever it is, in view or not.
+  const bool looked = target_ == objects.look && objects.present[target_];
+  if (w >= 0.0 || looked) {
     last_pos_ = objects.position[target_];
     lost_ = 0.0;
   } else {
@@ -235,7 +261,7 @@ int NaturalSolver::choose_target(const AttentionView& view, const EnvironmentFra
                                  double cur_w, bool blinking) {
   // A `look` directive overrides the policy at both ends: its target is taken at once, and
   // when it ends the dwell on it no longer holds the gaze there.
-  const bool forced = objects.look >= 0 && in_reach(attention_, view, objects, objects.look);
+  const bool forced = objects.look >= 0 && can_hold_look(attention_, view, objects, objects.look);
   if (forced != forced_) {
     forced_ = forced;
     if (!forced) since_switch_ = np_.min_dwell;
@@ -357,7 +383,9 @@ void NaturalSolver::advance_saccade(const Captured& c, const glm::dvec3& goal_di
   } else {
     double y1, p1;
     yaw_pitch(head_, c.at * goal_dir, y1, p1);
+    clamp_eye_goal(y1, p1);
     const double s = saccade_progress(saccade_, tau);
+    saccade_s_ = s;
     gaze_ = c.a * direction(head_, saccade_from_yaw_ + (y1 - saccade_from_yaw_) * s,
                             saccade_from_pitch_ + (p1 - saccade_from_pitch_) * s);
   }
@@ -445,9 +473,18 @@ void NaturalSolver::converge(double half, double dist, bool first) {
 }
 
 void NaturalSolver::aim_eye(int e, const glm::dmat3& turned, const glm::dvec3& centre,
-                            const glm::dvec3& d, GazeFrame& out) {
+                            const glm::dvec3& d, const glm::dvec3* saccade_goal, GazeFrame& out) {
   double ey = 0.0, ep = 0.0;
-  if (glm::dot(d, d) > 0.0) yaw_pitch(head_, d, ey, ep);
+  if (saccade_goal) {
+    double gy = 0.0, gp = 0.0;
+    if (glm::dot(*saccade_goal, *saccade_goal) > 0.0) yaw_pitch(head_, *saccade_goal, gy, gp);
+    gy = unwrap_near(gy, eye_from_yaw_[e]);
+    range_.clamp(e, range_scale_, gy, gp);
+    ey = eye_from_yaw_[e] + (gy - eye_from_yaw_[e]) * saccade_s_;
+    ep = eye_from_pitch_[e] + (gp - eye_from_pitch_[e]) * saccade_s_;
+  } else if (glm::dot(d, d) > 0.0) {
+    yaw_pitch(head_, d, ey, ep);
+  }
   ey = unwrap_near(ey, eye_yaw_[e]);  // a target behind keeps the eye on its side
   ey += fixational_.yaw();
   ep += fixational_.pitch();
@@ -475,10 +512,15 @@ void NaturalSolver::aim_eyes(const Captured& c, const TurnedHead& t, const Goal&
   const bool parallel = !(vergence_ > 0.0);
   const glm::dvec3 aim = parallel ? u : mid2 + u * (std::abs(half) / pmath::tan(0.5 * vergence_));
   const glm::dmat3 to_head = glm::transpose(t.rotation);
+  // With the head kept, each eye's saccade lands on the goal or on the edge of its own range.
+  const bool eyes_only = np_.keep_head != 0.0 && in_saccade();
+  const glm::dvec3 goal_point = c.mid + goal.dir * goal.dist;
   eyes_clamped_ = false;
   for (int e = 0; e < 2; ++e) {
     const glm::dvec3 centre = t.pivot + t.rotation * head_.eye_offset[e];
-    aim_eye(e, t.rotation, centre, to_head * (parallel ? aim : aim - centre), out);
+    const glm::dvec3 to_goal = to_head * (goal_point - centre);
+    aim_eye(e, t.rotation, centre, to_head * (parallel ? aim : aim - centre),
+            eyes_only ? &to_goal : nullptr, out);
   }
   out.fix = fix;
 }

@@ -118,6 +118,10 @@ class NaturalSolver final : public GazeSolver {
   // Starts a saccade from the current gaze toward `goal_local` (body frame); `shift` marks a
   // target switch (it may blink).
   void start_saccade(const glm::dvec3& gaze_local, const glm::dvec3& goal_local, bool shift);
+  // With the head kept as captured, the eyes alone gaze: a saccade runs from where the eyes
+  // are to the nearest direction within their range, so that it has the duration of the eyes'
+  // own movement and lands on the range's edge; the rest waits for the captured head.
+  void clamp_eye_goal(double& yaw, double& pitch) const;
   // The torso's share of a whole-turn angle `x` (radians): torso_share of the part beyond
   // torso_threshold, on a ramp that is smooth across the threshold.
   double torso_part(double x) const;
@@ -176,9 +180,11 @@ class NaturalSolver final : public GazeSolver {
                        GazeFrame& out);
   // Moves the vergence toward that of a point `dist` away (capped, at most verg_step_).
   inline void converge(double half, double dist, bool first);
-  // Turns eye `e` toward head-frame direction `d` within +-omr and at most eye_step_.
+  // Turns eye `e` toward head-frame direction `d` within +-omr and at most eye_step_. During
+  // an eyes-only saccade (`saccade_goal`: the head-frame direction from the eye to the goal),
+  // the eye instead runs on its own path from where it started to that goal within its range.
   inline void aim_eye(int e, const glm::dmat3& turned, const glm::dvec3& centre,
-                      const glm::dvec3& d, GazeFrame& out);
+                      const glm::dvec3& d, const glm::dvec3* saccade_goal, GazeFrame& out);
 
   const Skeleton& skeleton_;
   HeadFrame head_;
@@ -216,6 +222,9 @@ class NaturalSolver final : public GazeSolver {
   SaccadePlan saccade_;
   double saccade_from_yaw_ = 0.0, saccade_from_pitch_ = 0.0;  // body frame, radians
   double saccade_t_ = 0.0;
+  double saccade_s_ = 0.0;  // its progress this frame, 0..1
+  // Each eye where an eyes-only saccade (keep_head) started, radians in the head.
+  double eye_from_yaw_[2] = {0.0, 0.0}, eye_from_pitch_[2] = {0.0, 0.0};
   HeadTrajectory trajectory_;
   ShiftTiming shift_;
   bool shift_saccade_ = false;                    // the saccade under way is the last shift's
