@@ -8,6 +8,7 @@
 #include "core/evaluate/augment.h"
 #include "tests/app/recording_dialogs.h"
 #include "tests/ui/scene/scene_test_paths.h"
+#include "tests/ui/window/event_wait.h"
 #include "ui/curves/curve_panel_draw.h"
 #include "ui/window/main_window.h"
 #include "ui/window/theme.h"
@@ -25,9 +26,7 @@ class CurvesWindow : public ::testing::Test {
     win->show();
     panel = win->curves_panel();
     // Until the panel has its track and has drawn it.
-    for (int i = 0; i < 500 && (model.curves().tracks_taken() == 0 || panel->draw_count() == 0);
-         ++i)
-      Fl::wait(0.01);
+    test::wait_until([&] { return model.curves().tracks_taken() > 0 && panel->draw_count() > 0; });
     ASSERT_EQ(panel->gl_error(), "");
     ASSERT_EQ(model.curves().track().frame_count, 600);
     drawn();
@@ -41,7 +40,7 @@ class CurvesWindow : public ::testing::Test {
   const render::PanelDrawList& drawn() {
     const long before = panel->draw_count();
     panel->redraw();
-    for (int i = 0; i < 200 && panel->draw_count() == before; ++i) Fl::wait(0.01);
+    test::wait_until([&] { return panel->draw_count() != before; });
     EXPECT_GT(panel->draw_count(), before);
     return panel->last_draw_list();
   }
@@ -153,9 +152,7 @@ TEST_F(CurvesWindow, InferFromMotionShadesTheDetectedShifts) {
   const std::string mocap = std::string(GLANCE_SHARED_DIR) + "/mocap/";
   ASSERT_TRUE(model.open_files({mocap + "07-walk.asf", mocap + "07_05-walk.amc"}));
   win->refresh();
-  const auto wait_for = [&](auto done) {
-    for (int i = 0; i < 500 && !done(); ++i) Fl::wait(0.01);
-  };
+  const auto wait_for = [&](auto done) { test::wait_until(done); };
   const auto bands = [&] {
     int n = 0;
     for (const render::PanelRect& r : drawn().base.rects)
@@ -182,7 +179,7 @@ TEST_F(CurvesWindow, InferFromMotionShadesTheDetectedShifts) {
 TEST_F(CurvesWindow, ASpanOnARowBecomesALookThatUndoes) {
   // Wait until the panel holds the track of the document as it is now.
   const auto settle = [&](long taken) {
-    for (int i = 0; i < 500 && model.curves().tracks_taken() == taken; ++i) Fl::wait(0.01);
+    test::wait_until([&] { return model.curves().tracks_taken() != taken; });
     drawn();
   };
   const curves::CurveLayout& layout = panel->layout();
@@ -248,7 +245,7 @@ TEST_F(CurvesWindow, AParameterChangeRedrawsTheCurvesSoon) {
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(model.set_params(p));
   win->refresh();
-  for (int i = 0; i < 500 && model.curves().tracks_taken() == before; ++i) Fl::wait(0.005);
+  test::wait_until([&] { return model.curves().tracks_taken() != before; }, 60.0, 0.005);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_GT(model.curves().tracks_taken(), before);

@@ -7,6 +7,7 @@
 
 #include "tests/app/recording_dialogs.h"
 #include "tests/ui/scene/scene_test_paths.h"
+#include "tests/ui/window/event_wait.h"
 #include "ui/window/main_window.h"
 #include "ui/window/theme.h"
 
@@ -35,7 +36,7 @@ class LongLoad : public ::testing::Test {
     ASSERT_TRUE(model.open_files({test::demo_asf(), test::demo_amc(), test::demo_env()}));
     win = std::make_unique<MainWindow>(1280 + 300, 720 + 94, model);
     win->show();
-    for (int i = 0; i < 500 && win->viewport()->draw_count() == 0; ++i) Fl::wait(0.01);
+    test::wait_until([&] { return win->viewport()->draw_count() > 0; });
     ASSERT_GT(win->viewport()->draw_count(), 0);
   }
   void TearDown() override {
@@ -90,7 +91,7 @@ TEST_F(LongLoad, WindowKeepsHandlingEventsAndShowsProgress) {
   EXPECT_NE(label.find("Loading 135-martialArts.asf, long.amc  "), std::string::npos) << label;
   EXPECT_NE(label.find('%'), std::string::npos) << label;
   // The load bar goes once the scene is in: the whole clip, from frame 0.
-  for (int i = 0; i < 100 && bar->visible(); ++i) Fl::wait(0.01);
+  test::wait_until([&] { return !bar->visible(); });
   EXPECT_FALSE(bar->visible());
   EXPECT_EQ(model.document().frame_count(), 100000);
   EXPECT_EQ(model.playback().frame(), 0);
@@ -108,7 +109,7 @@ TEST_F(LongLoad, EscapeCancelsAndTheSceneStays) {
   Fl::e_text = const_cast<char*>("\x1b");
   Fl::e_length = 1;
   Fl::handle(FL_SHORTCUT, win.get());
-  for (int i = 0; i < 500 && win->load_bar()->visible(); ++i) Fl::wait(0.01);
+  test::wait_until([&] { return !win->load_bar()->visible(); });
   EXPECT_FALSE(win->load_bar()->visible());
   EXPECT_FALSE(model.loading());
   EXPECT_TRUE(win->shown());  // Esc cancelled the load, it did not close the window

@@ -16,6 +16,7 @@
 #include "core/gaze/thesis_params.h"
 #include "tests/app/recording_dialogs.h"
 #include "tests/ui/scene/scene_test_paths.h"
+#include "tests/ui/window/event_wait.h"
 #include "ui/scene/scene_draw.h"
 #include "ui/window/main_window.h"
 #include "ui/window/theme.h"
@@ -45,7 +46,7 @@ class Window : public ::testing::Test {
     model.view_state().reset_camera(model.frames(), win->viewport()->aspect());
     win->show();
     // Until the viewport's GL context exists and it has drawn once.
-    for (int i = 0; i < 500 && win->viewport()->draw_count() == 0; ++i) Fl::wait(0.01);
+    test::wait_until([&] { return win->viewport()->draw_count() > 0; });
     ASSERT_EQ(win->viewport()->gl_error(), "");
     ASSERT_GT(win->viewport()->draw_count(), 0);
   }
@@ -56,15 +57,14 @@ class Window : public ::testing::Test {
   }
   // Runs the event loop until the load the window started (menu, drop) has ended.
   void wait_for_load() {
-    for (int i = 0; i < 3000 && (model.loading() || win->load_bar()->visible()); ++i)
-      Fl::wait(0.01);
+    test::wait_until([&] { return !model.loading() && !win->load_bar()->visible(); });
     ASSERT_FALSE(model.loading());
   }
   // Lets FLTK redraw what changed; returns the list the viewport drew.
   const render::DrawList& drawn() {
     const long before = win->viewport()->draw_count();
     win->viewport()->redraw();
-    for (int i = 0; i < 200 && win->viewport()->draw_count() == before; ++i) Fl::wait(0.01);
+    test::wait_until([&] { return win->viewport()->draw_count() != before; });
     EXPECT_GT(win->viewport()->draw_count(), before);
     return win->viewport()->last_draw_list();
   }
@@ -516,7 +516,7 @@ TEST_F(Window, GlResourcesAreRebuiltForANewContext) {
   Fl::wait(0.05);
   win->show();
   const long draws = win->viewport()->draw_count();
-  for (int i = 0; i < 500 && win->viewport()->draw_count() == draws; ++i) Fl::wait(0.01);
+  test::wait_until([&] { return win->viewport()->draw_count() != draws; });
   ASSERT_GT(win->viewport()->draw_count(), draws);
   EXPECT_EQ(win->viewport()->gl_error(), "");
   EXPECT_EQ(yellow_pixels(win->viewport()), before);

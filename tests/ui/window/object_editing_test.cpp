@@ -14,6 +14,7 @@
 #include "core/io/environment_writer.h"
 #include "tests/app/recording_dialogs.h"
 #include "tests/ui/scene/scene_test_paths.h"
+#include "tests/ui/window/event_wait.h"
 #include "ui/scene/scene_draw.h"
 #include "ui/window/event_recording.h"
 #include "ui/window/main_window.h"
@@ -37,7 +38,7 @@ class Editor : public ::testing::Test {
     model.view_state().camera.frame({-40.0f, 0.0f, -30.0f}, {40.0f, 60.0f, 60.0f},
                                     win->viewport()->aspect());
     win->show();
-    for (int i = 0; i < 500 && win->viewport()->draw_count() == 0; ++i) Fl::wait(0.01);
+    test::wait_until([&] { return win->viewport()->draw_count() > 0; });
     ASSERT_GT(win->viewport()->draw_count(), 0);
   }
   void TearDown() override {
