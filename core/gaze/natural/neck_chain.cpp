@@ -98,11 +98,11 @@ bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* 
     compute_chain_pose(s, single, channels, angle_scale, pose);
   } else {
     // The channels give the target rotation (to rounding): pose it without re-evaluating them.
-    const glm::dmat3 target = t * pose.rotation[b];
-    pose.rotation[b] = target;
+    // With the identity axis (CMU's neck and torso) the rotation is the axis frame, bit for bit.
+    pose.rotation[b] = s.axis_is_identity(b) ? turned_frame : t * pose.rotation[b];
     pose.frame[b] = turned_frame;
     pose.start[b] = pose.end[p];  // p >= 0 here
-    pose.end[b] = pose.start[b] + target * s.bone_vector(b);
+    pose.end[b] = pose.start[b] + pose.rotation[b] * s.bone_vector(b);
   }
   return clamped;
 }
