@@ -1,10 +1,12 @@
 #include "core/evaluate/augment.h"
 
+#include <algorithm>
 #include <span>
 #include <utility>
 
 #include "core/evaluate/gaze_evaluator.h"
 #include "core/io/amc_source.h"
+#include "core/kinematics/batch_pose.h"
 
 namespace glance {
 
@@ -24,12 +26,18 @@ constexpr int kProgressFrames = 64;
 
 // Steps character c of `g` through every frame of `motion` (its clip, rewritten in place) into
 // `track`, already sized; reports to `progress` every kProgressFrames frames and at the end.
-void run_character(GazeEvaluator& g, int c, Motion& motion, GazeTrack& track,
-                   GazeProgress* progress = nullptr) {
+void run_character(GazeEvaluator& g, int c, const Skeleton& skeleton, Motion& motion,
+                   GazeTrack& track, GazeProgress* progress = nullptr) {
   const int n = motion.frame_count();
   GazeFrame frame;
+  // The captured head chain, posed eight frames at a time just before they are gazed (the
+  // frames ahead still hold their captured values): the same bits as the model's own pose.
+  ChainBatchPoser captured(skeleton, g.head(c).chain);
+  const bool batched = captured.valid();
   for (int f = 0; f < n; ++f) {
-    g.step_character(c, f, motion.frame(f), frame);
+    const int lane = f % ChainBatchPoser::kLanes;
+    if (batched && lane == 0) captured.run(motion, f, std::min(n - f, ChainBatchPoser::kLanes));
+    g.step_character(c, f, motion.frame(f), batched ? captured.frame(lane) : nullptr, frame);
     track.set(f, frame);
     if (progress && (f + 1) % kProgressFrames == 0) progress->publish(c, f + 1);
   }
@@ -49,7 +57,7 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene) {
     r.target_names = gaze->target_names(c);
     keep_gazed_values(*gaze, c, scene.characters[c].skeleton, r.motion);
     r.track.resize(r.motion.frame_count());
-    run_character(*gaze, c, r.motion, r.track);
+    run_character(*gaze, c, scene.characters[c].skeleton, r.motion, r.track);
   }
   return out;
 }
@@ -89,9 +97,11 @@ std::vector<int> SceneGazeRun::frame_counts() const {
 void SceneGazeRun::run(GazeProgress* progress) {
   if (impl_->ran) return;
   impl_->ran = true;
-  for (int c = 0; c < impl_->gaze.character_count(); ++c)
-    run_character(impl_->gaze, c, impl_->scene.characters[static_cast<std::size_t>(c)].motion,
+  for (int c = 0; c < impl_->gaze.character_count(); ++c) {
+    SceneCharacter& who = impl_->scene.characters[static_cast<std::size_t>(c)];
+    run_character(impl_->gaze, c, who.skeleton, who.motion,
                   results_[static_cast<std::size_t>(c)].track, progress);
+  }
 }
 
 Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene) {

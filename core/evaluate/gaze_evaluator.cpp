@@ -211,7 +211,8 @@ void GazeEvaluator::reset() {
   last_frame_ = -1;
 }
 
-void GazeEvaluator::step_character(int c, int frame, double* channels, GazeFrame& out) {
+void GazeEvaluator::step_character(int c, int frame, double* channels, const BonePose* captured,
+                                   GazeFrame& out) {
   Character& ch = *characters_[c];
   const ScenePlacement& place = ch.source->placement;
   // The character's targets at this frame, moved into its own space.
@@ -234,7 +235,10 @@ void GazeEvaluator::step_character(int c, int frame, double* channels, GazeFrame
     ch.targets.ignored = ch.ignored.data() + static_cast<std::size_t>(frame) * ch.names.size();
   }
 
-  ch.solver->step(channels, ch.targets, out);
+  if (captured)
+    ch.solver->step_posed(channels, captured, ch.targets, out);
+  else
+    ch.solver->step(channels, ch.targets, out);
   out.fix = place.to_world(out.fix);
   for (int e = 0; e < 2; ++e) {
     out.eye_centre[e] = place.to_world(out.eye_centre[e]);

@@ -36,6 +36,7 @@
 #include "core/gaze/gaze_frame.h"
 #include "core/gaze/gaze_params.h"
 #include "core/gaze/head_frame.h"
+#include "core/kinematics/pose.h"
 #include "core/scene/scene.h"
 #include "core/util/error.h"
 
@@ -90,7 +91,12 @@ class GazeEvaluator {
   // its captured values of clip_frame(c, frame); `out` in world coordinates. Characters are
   // independent, so each may be stepped through its frames on its own (augment does).
   // Allocates nothing.
-  void step_character(int c, int frame, double* channels, GazeFrame& out);
+  void step_character(int c, int frame, double* channels, GazeFrame& out) {
+    step_character(c, frame, channels, nullptr, out);
+  }
+  // The same, with the captured head chain of those values already posed (`captured`: see
+  // GazeSolver::step_posed; null: the model poses it). Bit for bit the same result.
+  void step_character(int c, int frame, double* channels, const BonePose* captured, GazeFrame& out);
 
   // Character c's result of the last evaluate(): world coordinates.
   const GazeFrame& gaze(int c) const;

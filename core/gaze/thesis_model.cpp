@@ -92,9 +92,13 @@ ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
   pose_.resize(skeleton.bone_count());
 }
 
-void ThesisSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {
+void ThesisSolver::run(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
+                       GazeFrame& out) {
   const int hb = head_.bone;
-  compute_chain_pose(skeleton_, head_.chain, channels, angle_scale_, pose_);
+  if (captured)
+    set_chain_pose(head_.chain, captured, pose_);
+  else
+    compute_chain_pose(skeleton_, head_.chain, channels, angle_scale_, pose_);
   const glm::dmat3 r = pose_.rotation[hb];
   const glm::dvec3 pivot = pose_.start[hb];
   const glm::dvec3 mid = pivot + r * head_.eye_mid_offset;

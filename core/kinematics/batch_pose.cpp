@@ -37,6 +37,44 @@ inline void right_rotate(Mat& __restrict x, int axis, const double* __restrict s
     }
 }
 
+// A bone's axis frame and rotation on every lane: W = W_parent * (C_parent^-1 * C) (the root:
+// its axis C), then its rotation dofs, the last first; R = W * C^-1 (a child without rotation
+// dofs: its parent's). `parent`, `parent_rotation`: the parent's lanes (null for the root);
+// `row(channel)`: the channel's row in sine/cosine.
+template <class Mat, class Row>
+inline void frame_and_rotation_lanes(const Skeleton& sk, int b, const Mat* parent,
+                                     const Mat* parent_rotation, const double* sine,
+                                     const double* cosine, Row row, Mat& w, Mat& rot) {
+  if (!parent) {
+    const glm::dmat3& c = sk.axis(b);
+    for (int e = 0; e < 9; ++e)
+      for (int l = 0; l < L; ++l) w.m[e][l] = c[e / 3][e % 3];
+  } else if (sk.parent_to_axis_is_identity(b)) {
+    w = *parent;
+  } else {
+    mul_const(*parent, sk.parent_to_axis(b), w);
+  }
+  const BoneChannels& ch = sk.channels(b);
+  for (int r = ch.rot_count - 1; r >= 0; --r) {
+    const size_t at = static_cast<size_t>(row(ch.rot_channel[r])) * L;
+    right_rotate(w, ch.rot_axis[r], sine + at, cosine + at);
+  }
+  if (parent && ch.rot_count == 0)
+    rot = *parent_rotation;
+  else if (sk.axis_is_identity(b))
+    rot = w;
+  else
+    mul_const(w, sk.axis_inverse(b), rot);
+}
+
+// Lane l of a lane matrix, as a glm matrix.
+template <class Mat>
+inline glm::dmat3 lane_matrix(const Mat& x, int l) {
+  glm::dmat3 m;
+  for (int e = 0; e < 9; ++e) m[e / 3][e % 3] = x.m[e][l];
+  return m;
+}
+
 typedef double Pair __attribute__((vector_size(16)));
 
 // Elements 0..n-1 of lanes l and l + 1 of `rows` (rows[e][lane]) into a[0..n-1] and
@@ -129,26 +167,11 @@ inline void BatchPoser::pose_lanes(const Motion& motion, int first, int lanes, P
     const BoneChannels& ch = sk.channels(b);
     const int p = sk.parent(b);
     Mat& w = frame_[b];
-    if (p == kNoParent) {
-      const glm::dmat3& c = sk.axis(b);
-      for (int e = 0; e < 9; ++e)
-        for (int l = 0; l < L; ++l) w.m[e][l] = c[e / 3][e % 3];
-    } else if (sk.parent_to_axis_is_identity(b)) {
-      w = frame_[p];
-    } else {
-      mul_const(frame_[p], sk.parent_to_axis(b), w);
-    }
-    for (int r = ch.rot_count - 1; r >= 0; --r) {
-      const size_t at = static_cast<size_t>(ch.rot_channel[r]) * L;
-      right_rotate(w, ch.rot_axis[r], sine_.data() + at, cosine_.data() + at);
-    }
     Mat& rot = rotation_[b];
-    if (p != kNoParent && ch.rot_count == 0)
-      rot = rotation_[p];
-    else if (sk.axis_is_identity(b))
-      rot = w;
-    else
-      mul_const(w, sk.axis_inverse(b), rot);
+    const bool root = p == kNoParent;
+    frame_and_rotation_lanes(
+        sk, b, root ? nullptr : &frame_[p], root ? nullptr : &rotation_[p], sine_.data(),
+        cosine_.data(), [](int channel) { return channel; }, w, rot);
 
     Vec& end = end_[b];
     if (p == kNoParent) {
@@ -165,11 +188,7 @@ inline void BatchPoser::pose_lanes(const Motion& motion, int first, int lanes, P
     if (moves) {
       // Rare dofs: per lane, exactly as compute_pose does them.
       for (int l = 0; l < L; ++l) {
-        glm::dmat3 rp, r;
-        for (int e = 0; e < 9; ++e) {
-          rp[e / 3][e % 3] = rotation_[p].m[e][l];
-          r[e / 3][e % 3] = rot.m[e][l];
-        }
+        const glm::dmat3 rp = lane_matrix(rotation_[p], l), r = lane_matrix(rot, l);
         glm::dvec3 start(end_[p].v[0][l], end_[p].v[1][l], end_[p].v[2][l]);
         glm::dvec3 t(0.0);
         for (int a = 0; a < 3; ++a)
@@ -220,6 +239,171 @@ inline void BatchPoser::pose_lanes(const Motion& motion, int first, int lanes, P
       for (int a = 0; a < 3; ++a) {
         out[l].end[b][a] = end_[b].v[a][l];
         out[l].start[b][a] = src.v[a][l];
+      }
+    }
+  }
+}
+
+ChainBatchPoser::ChainBatchPoser(const Skeleton& skeleton, std::vector<int> chain)
+    : skeleton_(skeleton),
+      chain_(std::move(chain)),
+      parent_(chain_.size(), -1),
+      slot_(skeleton.channel_count(), -1),
+      frame_(chain_.size()),
+      rotation_(chain_.size()),
+      start_(chain_.size()),
+      end_(chain_.size()),
+      out_(chain_.size() * L),
+      level_(simd_level()) {
+  const auto read = [&](int channel) {
+    if (channel < 0 || slot_[channel] >= 0) return;
+    slot_[channel] = static_cast<int>(channels_.size());
+    channels_.push_back(channel);
+  };
+  for (std::size_t k = 0; k < chain_.size(); ++k) {
+    const int b = chain_[k];
+    const int p = skeleton.parent(b);
+    if (p == kNoParent) {
+      valid_ = valid_ && k == 0;
+    } else {
+      for (std::size_t j = 0; j < k; ++j)
+        if (chain_[j] == p) parent_[k] = static_cast<int>(j);
+      valid_ = valid_ && parent_[k] >= 0;
+    }
+    const BoneChannels& ch = skeleton.channels(b);
+    for (int r = 0; r < ch.rot_count; ++r) read(ch.rot_channel[r]);
+    for (int a = 0; a < 3; ++a) read(ch.trans_channel[a]);
+    read(ch.length_channel);
+  }
+  angle_.resize(channels_.size() * L);
+  sine_.resize(angle_.size());
+  cosine_.resize(angle_.size());
+}
+
+void ChainBatchPoser::run(const Motion& motion, int first, int count) {
+  if (!valid_ || count <= 0 || chain_.empty()) return;
+  const int lanes = count < L ? count : L;
+  switch (level_) {
+    case SimdLevel::avx512:
+      return lanes_avx512(motion, first, lanes);
+    case SimdLevel::avx2:
+      return lanes_avx2(motion, first, lanes);
+    case SimdLevel::baseline:
+      return lanes_baseline(motion, first, lanes);
+  }
+}
+
+__attribute__((flatten)) void ChainBatchPoser::lanes_baseline(const Motion& motion, int first,
+                                                              int lanes) {
+  pose_lanes(motion, first, lanes);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"), flatten)) void ChainBatchPoser::lanes_avx2(const Motion& motion,
+                                                                          int first, int lanes) {
+  pose_lanes(motion, first, lanes);
+}
+__attribute__((target("avx512f,avx512dq,avx512vl"), flatten)) void ChainBatchPoser::lanes_avx512(
+    const Motion& motion, int first, int lanes) {
+  pose_lanes(motion, first, lanes);
+}
+#else
+void ChainBatchPoser::lanes_avx2(const Motion& motion, int first, int lanes) {
+  lanes_baseline(motion, first, lanes);
+}
+void ChainBatchPoser::lanes_avx512(const Motion& motion, int first, int lanes) {
+  lanes_baseline(motion, first, lanes);
+}
+#endif
+
+// compute_chain_pose()'s operations, in its order, on every lane: each sum is associated as
+// glm associates it (a matrix times a vector: ((x + y) + z), then added to the start), so the
+// bits are its bits.
+inline void ChainBatchPoser::pose_lanes(const Motion& motion, int first, int lanes) {
+  const Skeleton& sk = skeleton_;
+  const double scale = motion.angle_scale();
+  const int n = static_cast<int>(channels_.size());
+  for (int l = 0; l < L; ++l) {
+    const double* v = motion.frame(first + (l < lanes ? l : lanes - 1));
+    for (int i = 0; i < n; ++i) angle_[static_cast<size_t>(i) * L + l] = v[channels_[i]];
+  }
+  fast_sincos_batch(angle_.data(), scale, n * L, sine_.data(), cosine_.data());
+  const auto value = [&](int channel, int l) {
+    return angle_[static_cast<size_t>(slot_[channel]) * L + l];
+  };
+
+  const int count = static_cast<int>(chain_.size());
+  for (int k = 0; k < count; ++k) {
+    const int b = chain_[k];
+    const int pk = parent_[k];
+    const BoneChannels& ch = sk.channels(b);
+    Mat& w = frame_[k];
+    Mat& rot = rotation_[k];
+    frame_and_rotation_lanes(
+        sk, b, pk < 0 ? nullptr : &frame_[pk], pk < 0 ? nullptr : &rotation_[pk], sine_.data(),
+        cosine_.data(), [&](int channel) { return slot_[channel]; }, w, rot);
+
+    Vec& start = start_[k];
+    Vec& end = end_[k];
+    if (pk < 0) {
+      const glm::dvec3& base = sk.root_position();
+      for (int a = 0; a < 3; ++a)
+        for (int l = 0; l < L; ++l)
+          start.v[a][l] = end.v[a][l] =
+              ch.trans_channel[a] >= 0 ? value(ch.trans_channel[a], l) : base[a];
+      continue;
+    }
+    if (!ch.moves) {
+      const glm::dvec3& d = sk.bone_vector(b);
+      for (int r = 0; r < 3; ++r)
+        for (int l = 0; l < L; ++l) {
+          const double s = end_[pk].v[r][l];
+          start.v[r][l] = s;
+          end.v[r][l] = s + (rot.m[0 * 3 + r][l] * d.x + rot.m[1 * 3 + r][l] * d.y +
+                             rot.m[2 * 3 + r][l] * d.z);
+        }
+      continue;
+    }
+    // Translation or length dofs (rare): per lane, exactly as compute_chain_pose.
+    for (int l = 0; l < L; ++l) {
+      const glm::dmat3 rp = lane_matrix(rotation_[pk], l), r = lane_matrix(rot, l);
+      glm::dvec3 s(end_[pk].v[0][l], end_[pk].v[1][l], end_[pk].v[2][l]);
+      double length = sk.length(b);
+      if (ch.length_channel >= 0) length += value(ch.length_channel, l);
+      if (ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0) {
+        glm::dvec3 t(0.0);
+        for (int a = 0; a < 3; ++a)
+          if (ch.trans_channel[a] >= 0) t[a] = value(ch.trans_channel[a], l);
+        s += rp * (sk.axis(b) * t);
+      }
+      const glm::dvec3 e = s + r * (sk.direction(b) * length);
+      for (int a = 0; a < 3; ++a) {
+        start.v[a][l] = s[a];
+        end.v[a][l] = e[a];
+      }
+    }
+  }
+
+  // Lanes back to one BonePose per frame and bone, two lanes at a time (BatchPoser's transpose).
+  static_assert(sizeof(BonePose) == 24 * sizeof(double), "BonePose: 9 + 9 + 3 + 3 doubles");
+  for (int k = 0; k < count; ++k) {
+    int l = 0;
+    for (; l + 1 < lanes; l += 2) {
+      BonePose& a = out_[static_cast<size_t>(l) * count + k];
+      BonePose& c = out_[static_cast<size_t>(l + 1) * count + k];
+      transpose_pair(rotation_[k].m, 9, l, &a.rotation[0][0], &c.rotation[0][0]);
+      transpose_pair(frame_[k].m, 9, l, &a.frame[0][0], &c.frame[0][0]);
+      transpose_pair(start_[k].v, 3, l, &a.start[0], &c.start[0]);
+      transpose_pair(end_[k].v, 3, l, &a.end[0], &c.end[0]);
+    }
+    for (; l < lanes; ++l) {
+      BonePose& a = out_[static_cast<size_t>(l) * count + k];
+      for (int e = 0; e < 9; ++e) {
+        (&a.rotation[0][0])[e] = rotation_[k].m[e][l];
+        (&a.frame[0][0])[e] = frame_[k].m[e][l];
+      }
+      for (int e = 0; e < 3; ++e) {
+        a.start[e] = start_[k].v[e][l];
+        a.end[e] = end_[k].v[e][l];
       }
     }
   }

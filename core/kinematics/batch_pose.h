@@ -52,4 +52,53 @@ class BatchPoser {
   SimdLevel level_;
 };
 
+// The pose of one chain of bones (a root-first list from Skeleton::chain_to: each bone's parent
+// just before it) for many frames, eight side by side as BatchPoser does them, with the bits
+// compute_chain_pose() gives one frame at a time: the gaze models pose the captured root-to-head
+// chain of every frame, and a whole-clip run does it this way (GazeSolver::step_posed).
+class ChainBatchPoser {
+ public:
+  static constexpr int kLanes = BatchPoser::kLanes;
+
+  // Sizes its scratch for `chain` of `skeleton` (which must outlive it); nothing is allocated
+  // later. valid() is false when a bone of the chain but its first has its parent outside it,
+  // or the first is not the root (run() then poses nothing).
+  ChainBatchPoser(const Skeleton& skeleton, std::vector<int> chain);
+  bool valid() const { return valid_; }
+  void set_simd_level(SimdLevel level) { level_ = level; }
+  SimdLevel level() const { return level_; }
+  const std::vector<int>& chain() const { return chain_; }
+
+  // Poses frames `first` .. `first + count - 1` of `motion` (count <= kLanes).
+  void run(const Motion& motion, int first, int count);
+  // The chain's pose on frame `first + i` of the last run(): element k is chain()[k]'s.
+  const BonePose* frame(int i) const {
+    return out_.data() + static_cast<size_t>(i) * chain_.size();
+  }
+
+ private:
+  struct alignas(64) Mat {
+    double m[9][kLanes];
+  };
+  struct alignas(64) Vec {
+    double v[3][kLanes];
+  };
+  void lanes_baseline(const Motion& motion, int first, int lanes);
+  void lanes_avx2(const Motion& motion, int first, int lanes);
+  void lanes_avx512(const Motion& motion, int first, int lanes);
+  inline void pose_lanes(const Motion& motion, int first, int lanes);
+
+  const Skeleton& skeleton_;
+  std::vector<int> chain_;
+  std::vector<int> parent_;    // [k]: the chain index of chain_[k]'s parent (-1: the root)
+  std::vector<int> channels_;  // the channels the chain reads, each once
+  std::vector<int> slot_;      // [channel]: its row in angle_/sine_/cosine_, -1 if unread
+  std::vector<Mat> frame_, rotation_;
+  std::vector<Vec> start_, end_;
+  std::vector<double> angle_, sine_, cosine_;  // [slot * kLanes + lane]
+  std::vector<BonePose> out_;                  // [lane * chain size + k]
+  SimdLevel level_;
+  bool valid_ = true;
+};
+
 }  // namespace glance

@@ -2,6 +2,7 @@
 // Forward kinematics: the world pose of every bone for one frame. Conventions of
 // ../shared/reference/README.md: R = R_parent * C * M * C^-1, end = start + length * R * dir.
 
+#include <cstddef>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -22,6 +23,23 @@ struct Pose {
 
   void resize(int bone_count);
 };
+
+// One bone's part of a Pose, for passing a chain's pose around on its own.
+struct BonePose {
+  glm::dmat3 rotation, frame;
+  glm::dvec3 start, end;
+};
+
+// Copies bone chain[k]'s pose from bones[k] into `pose` (sized for the skeleton).
+inline void set_chain_pose(const std::vector<int>& chain, const BonePose* bones, Pose& pose) {
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const int b = chain[k];
+    pose.rotation[b] = bones[k].rotation;
+    pose.frame[b] = bones[k].frame;
+    pose.start[b] = bones[k].start;
+    pose.end[b] = bones[k].end;
+  }
+}
 
 // Computes the pose of every bone from one frame of channel values. `angle_scale` turns a
 // stored angle into radians (Motion::angle_scale()). `pose` must be sized for the skeleton;

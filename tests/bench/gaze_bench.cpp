@@ -2,6 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_track.h"
+#include "core/kinematics/batch_pose.h"
 #include "core/scene/scene_loader.h"
 
 namespace glance {
@@ -39,7 +41,10 @@ Environment circling_objects(const Motion& m, int count) {
   return env;
 }
 
-void gaze_step(benchmark::State& state, GazeModel model) {
+// One frame per iteration through the clip, with 8 circling objects. `batched`: as a whole-clip
+// run does it (augment, the curves track), the captured head chain posed eight frames at a time
+// (ChainBatchPoser, GazeSolver::step_posed); else one frame alone, as the viewer steps.
+void gaze_step(benchmark::State& state, GazeModel model, bool batched) {
   static Skeleton skeleton = *load_asf(kMocap + "135-martialArts.asf");
   static Motion motion = *load_amc(kMocap + "135_06-martialArts.amc", skeleton);
   static EnvironmentTrack objects =
@@ -53,14 +58,26 @@ void gaze_step(benchmark::State& state, GazeModel model) {
     return;
   }
   std::vector<double> channels(motion.values);
+  ChainBatchPoser captured(skeleton, head.chain);
   GazeFrame out;
   int f = 0;
   (*solver)->reset();
   for (auto _ : state) {
-    (*solver)->step(channels.data() + static_cast<size_t>(f) * motion.channel_count,
-                    objects.frame(f), out);
+    double* frame = channels.data() + static_cast<size_t>(f) * motion.channel_count;
+    if (batched) {
+      const int lane = f % ChainBatchPoser::kLanes;
+      if (lane == 0)
+        captured.run(motion, f, std::min(ChainBatchPoser::kLanes, motion.frame_count() - f));
+      (*solver)->step_posed(frame, captured.frame(lane), objects.frame(f), out);
+    } else {
+      (*solver)->step(frame, objects.frame(f), out);
+    }
     benchmark::DoNotOptimize(out);
     if (++f == motion.frame_count()) {
+      // Every pass gazes the captured values (the last one rewrote the neck channels).
+      state.PauseTiming();
+      std::copy(motion.values.begin(), motion.values.end(), channels.begin());
+      state.ResumeTiming();
       f = 0;
       (*solver)->reset();
     }
@@ -68,12 +85,24 @@ void gaze_step(benchmark::State& state, GazeModel model) {
   state.SetItemsProcessed(state.iterations());  // items = frames
 }
 
-// Head-chain FK + attention over 8 moving objects + head turn + both eyes, one frame.
-void BM_ThesisGazeFrame(benchmark::State& state) { gaze_step(state, GazeModel::thesis); }
+// Head-chain FK + attention over 8 moving objects + head turn + both eyes, one frame, as a
+// whole clip is gazed.
+void BM_ThesisGazeFrame(benchmark::State& state) { gaze_step(state, GazeModel::thesis, true); }
 BENCHMARK(BM_ThesisGazeFrame);
 
-void BM_NaturalGazeFrame(benchmark::State& state) { gaze_step(state, GazeModel::natural); }
+void BM_NaturalGazeFrame(benchmark::State& state) { gaze_step(state, GazeModel::natural, true); }
 BENCHMARK(BM_NaturalGazeFrame);
+
+// The same, each frame on its own (the head chain posed by the model), as the viewer steps.
+void BM_ThesisGazeFrameAlone(benchmark::State& state) {
+  gaze_step(state, GazeModel::thesis, false);
+}
+BENCHMARK(BM_ThesisGazeFrameAlone);
+
+void BM_NaturalGazeFrameAlone(benchmark::State& state) {
+  gaze_step(state, GazeModel::natural, false);
+}
+BENCHMARK(BM_NaturalGazeFrameAlone);
 
 // The whole street scene (16 characters, a car, characters as targets), batch.
 void street(benchmark::State& state, GazeModel model) {

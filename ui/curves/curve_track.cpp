@@ -9,6 +9,7 @@
 #include "core/gaze/infer/head_signal.h"
 #include "core/gaze/infer/scene_inference.h"
 #include "core/gaze/infer/shift_detector.h"
+#include "core/kinematics/batch_pose.h"
 #include "core/kinematics/pose.h"
 #include "ui/scene/scene_draw.h"
 
@@ -189,19 +190,39 @@ Expected<void> compute_curve_track(const Scene& scene, int character, CurveTrack
   const double scale = ch.motion.angle_scale();
   std::vector<double> channels(static_cast<std::size_t>(ch.motion.channel_count));
   GazeFrame g;
+  // The captured head chain of the clip's frames, posed eight at a time (as augment does).
+  ChainBatchPoser chain_poser(ch.skeleton, head.chain);
+  const auto head_at = std::find(head.chain.begin(), head.chain.end(), head.bone);
+  const bool batched = chain_poser.valid() && head_at != head.chain.end();
+  const std::size_t head_k = static_cast<std::size_t>(head_at - head.chain.begin());
   gaze.reset();
   for (int f = 0; f < n; ++f) {
     if ((f & 255) == 0 && progress) {
       if (progress->cancelled.load(std::memory_order_relaxed)) return Error{"", 0, "cancelled"};
       progress->frames_done.store(f, std::memory_order_relaxed);
     }
-    const double* captured = ch.motion.frame(gaze.clip_frame(character, f));
+    const int clip_f = gaze.clip_frame(character, f);
+    const double* captured = ch.motion.frame(clip_f);
     std::copy(captured, captured + channels.size(), channels.begin());
+    const BonePose* posed = nullptr;  // beyond the clip's end it repeats its last frame
+    if (batched && clip_f == f) {
+      const int lane = f % ChainBatchPoser::kLanes;
+      if (lane == 0)
+        chain_poser.run(ch.motion, f,
+                        std::min(ChainBatchPoser::kLanes, ch.motion.frame_count() - f));
+      posed = chain_poser.frame(lane);
+    }
     // The head's world heading before and after the gaze turns it.
     for (int k = 0; k < 2; ++k) {
-      if (k == 1) gaze.step_character(character, f, channels.data(), g);
-      compute_chain_pose(ch.skeleton, head.chain, channels.data(), scale, pose);
-      const glm::dvec3 forward = ch.placement.dir_to_world(pose.rotation[head.bone] * head.forward);
+      glm::dmat3 head_rotation;
+      if (k == 0 && posed) {
+        head_rotation = posed[head_k].rotation;
+      } else {
+        if (k == 1) gaze.step_character(character, f, channels.data(), posed, g);
+        compute_chain_pose(ch.skeleton, head.chain, channels.data(), scale, pose);
+        head_rotation = pose.rotation[head.bone];
+      }
+      const glm::dvec3 forward = ch.placement.dir_to_world(head_rotation * head.forward);
       double yaw = 0.0, pitch = 0.0;
       heading_pitch(forward, yaw, pitch);
       // The captured heading follows its own previous frame; the gazed one stays within half

@@ -230,8 +230,11 @@ struct NaturalSolver::TurnedHead {
   glm::dvec3 pivot;
 };
 
-NaturalSolver::Captured NaturalSolver::capture_head(double* channels) {
-  compute_chain_pose(skeleton_, head_.chain, channels, angle_scale_, pose_);
+NaturalSolver::Captured NaturalSolver::capture_head(double* channels, const BonePose* captured) {
+  if (captured)
+    set_chain_pose(head_.chain, captured, pose_);
+  else
+    compute_chain_pose(skeleton_, head_.chain, channels, angle_scale_, pose_);
   Captured c;
   c.a = pose_.rotation[head_.bone];
   c.at = glm::transpose(c.a);
@@ -525,8 +528,9 @@ void NaturalSolver::aim_eyes(const Captured& c, const TurnedHead& t, const Goal&
   out.fix = fix;
 }
 
-void NaturalSolver::step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {
-  const Captured c = capture_head(channels);
+void NaturalSolver::run(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
+                        GazeFrame& out) {
+  const Captured c = capture_head(channels, captured);
   const bool first = !started_;
   if (first) {
     gaze_ = c.a * head_.forward;
