@@ -270,8 +270,13 @@ ChainBatchPoser::ChainBatchPoser(const Skeleton& skeleton, std::vector<int> chai
         if (chain_[j] == p) parent_[k] = static_cast<int>(j);
       valid_ = valid_ && parent_[k] >= 0;
     }
+    for (int r = 0; r < skeleton.channels(b).rot_count; ++r)
+      read(skeleton.channels(b).rot_channel[r]);
+  }
+  // The rotation channels first: only their rows take sines and cosines.
+  rotation_rows_ = static_cast<int>(channels_.size());
+  for (int b : chain_) {
     const BoneChannels& ch = skeleton.channels(b);
-    for (int r = 0; r < ch.rot_count; ++r) read(ch.rot_channel[r]);
     for (int a = 0; a < 3; ++a) read(ch.trans_channel[a]);
     read(ch.length_channel);
   }
@@ -326,7 +331,7 @@ inline void ChainBatchPoser::pose_lanes(const Motion& motion, int first, int lan
     const double* v = motion.frame(first + (l < lanes ? l : lanes - 1));
     for (int i = 0; i < n; ++i) angle_[static_cast<size_t>(i) * L + l] = v[channels_[i]];
   }
-  fast_sincos_batch(angle_.data(), scale, n * L, sine_.data(), cosine_.data());
+  fast_sincos_batch(angle_.data(), scale, rotation_rows_ * L, sine_.data(), cosine_.data());
   const auto value = [&](int channel, int l) {
     return angle_[static_cast<size_t>(slot_[channel]) * L + l];
   };

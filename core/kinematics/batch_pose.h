@@ -91,7 +91,8 @@ class ChainBatchPoser {
   const Skeleton& skeleton_;
   std::vector<int> chain_;
   std::vector<int> parent_;    // [k]: the chain index of chain_[k]'s parent (-1: the root)
-  std::vector<int> channels_;  // the channels the chain reads, each once
+  std::vector<int> channels_;  // the channels the chain reads, each once: rotations first
+  int rotation_rows_ = 0;      // how many of them are rotation channels
   std::vector<int> slot_;      // [channel]: its row in angle_/sine_/cosine_, -1 if unread
   std::vector<Mat> frame_, rotation_;
   std::vector<Vec> start_, end_;
