@@ -110,6 +110,21 @@ void BM_HeadChainPose(benchmark::State& state) {
 }
 BENCHMARK(BM_HeadChainPose);
 
+// The same chain, eight frames at a time with the same bits, as a whole-clip gaze run poses it.
+void BM_HeadChainBatchPose(benchmark::State& state) {
+  const Clip& c = clip();
+  ChainBatchPoser poser(c.skeleton, c.skeleton.chain_to(c.skeleton.find("head")));
+  int f = 0;
+  for (auto _ : state) {
+    poser.run(c.motion, f, ChainBatchPoser::kLanes);
+    benchmark::DoNotOptimize(poser.frame(0));
+    f += ChainBatchPoser::kLanes;
+    if (f + ChainBatchPoser::kLanes > c.motion.frame_count()) f = 0;
+  }
+  state.SetItemsProcessed(state.iterations() * ChainBatchPoser::kLanes);  // items = frames
+}
+BENCHMARK(BM_HeadChainBatchPose);
+
 }  // namespace
 }  // namespace glance
 
