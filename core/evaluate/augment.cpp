@@ -1,6 +1,5 @@
 #include "core/evaluate/augment.h"
 
-#include <algorithm>
 #include <span>
 #include <utility>
 
@@ -33,11 +32,8 @@ void run_character(GazeEvaluator& g, int c, const Skeleton& skeleton, Motion& mo
   // The captured head chain, posed eight frames at a time just before they are gazed (the
   // frames ahead still hold their captured values): the same bits as the model's own pose.
   ChainBatchPoser captured(skeleton, g.head(c).chain);
-  const bool batched = captured.valid();
   for (int f = 0; f < n; ++f) {
-    const int lane = f % ChainBatchPoser::kLanes;
-    if (batched && lane == 0) captured.run(motion, f, std::min(n - f, ChainBatchPoser::kLanes));
-    g.step_character(c, f, motion.frame(f), batched ? captured.frame(lane) : nullptr, frame);
+    g.step_character(c, f, motion.frame(f), captured.pose_of(motion, f), frame);
     track.set(f, frame);
     if (progress && (f + 1) % kProgressFrames == 0) progress->publish(c, f + 1);
   }

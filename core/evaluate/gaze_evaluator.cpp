@@ -235,10 +235,7 @@ void GazeEvaluator::step_character(int c, int frame, double* channels, const Bon
     ch.targets.ignored = ch.ignored.data() + static_cast<std::size_t>(frame) * ch.names.size();
   }
 
-  if (captured)
-    ch.solver->step_posed(channels, captured, ch.targets, out);
-  else
-    ch.solver->step(channels, ch.targets, out);
+  ch.solver->step_posed(channels, captured, ch.targets, out);
   out.fix = place.to_world(out.fix);
   for (int e = 0; e < 2; ++e) {
     out.eye_centre[e] = place.to_world(out.eye_centre[e]);

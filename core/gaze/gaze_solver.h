@@ -21,16 +21,15 @@ class GazeSolver {
   // rewrites the rotation channels it turns in place (the head bone's for the thesis model, the
   // neck chain's -- lowerneck, upperneck, head -- for the natural one) and leaves every other value
   // alone. Allocates nothing.
-  virtual void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) = 0;
-  // The same, with the captured head chain already posed: `captured[k]` is the pose of bone
-  // HeadFrame::chain[k] on `channels`, as compute_chain_pose() makes it (to the bit), so that a
-  // whole-clip run poses that chain eight frames at a time (ChainBatchPoser). The same result
-  // as step(), bit for bit.
-  virtual void step_posed(double* channels, const BonePose* captured,
-                          const EnvironmentFrame& objects, GazeFrame& out) {
-    (void)captured;
-    step(channels, objects, out);
+  void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) {
+    step_posed(channels, nullptr, objects, out);
   }
+  // The same, with the captured head chain already posed when `captured` is not null:
+  // `captured[k]` is the pose of bone HeadFrame::chain[k] on `channels`, as compute_chain_pose()
+  // makes it (to the bit), so that a whole-clip run poses that chain eight frames at a time
+  // (ChainBatchPoser). Null: the model poses it. The same result either way, bit for bit.
+  virtual void step_posed(double* channels, const BonePose* captured,
+                          const EnvironmentFrame& objects, GazeFrame& out) = 0;
   // A copy carrying this solver's state between frames, stepping on exactly as this one would:
   // the viewer keeps copies along a long clip, so that a seek steps from the nearest one
   // instead of from frame 0. Null for a model that cannot be copied (seeks then replay).

@@ -92,8 +92,8 @@ ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
   pose_.resize(skeleton.bone_count());
 }
 
-void ThesisSolver::run(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
-                       GazeFrame& out) {
+void ThesisSolver::step_posed(double* channels, const BonePose* captured,
+                              const EnvironmentFrame& objects, GazeFrame& out) {
   const int hb = head_.bone;
   if (captured)
     set_chain_pose(head_.chain, captured, pose_);

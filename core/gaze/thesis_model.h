@@ -55,22 +55,14 @@ class ThesisSolver final : public GazeSolver {
                double angle_scale);
 
   void reset() override {}
-  void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) override {
-    run(channels, nullptr, objects, out);
-  }
+  using GazeSolver::step;
   void step_posed(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
-                  GazeFrame& out) override {
-    run(channels, captured, objects, out);
-  }
+                  GazeFrame& out) override;
 
   // The pose of the head chain computed by the last step() (before the head was turned).
   const Pose& pose() const { return pose_; }
 
  private:
-  // step(): the head chain posed from `channels`, or copied from `captured` when given.
-  void run(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
-           GazeFrame& out);
-
   const Skeleton& skeleton_;
   HeadFrame head_;
   GazeParams params_;

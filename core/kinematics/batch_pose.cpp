@@ -1,5 +1,6 @@
 #include "core/kinematics/batch_pose.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/kinematics/fast_sincos.h"
@@ -285,9 +286,19 @@ ChainBatchPoser::ChainBatchPoser(const Skeleton& skeleton, std::vector<int> chai
   cosine_.resize(angle_.size());
 }
 
+const BonePose* ChainBatchPoser::pose_of(const Motion& motion, int f) {
+  if (!valid_ || chain_.empty() || f < 0 || f >= motion.frame_count()) return nullptr;
+  if (&motion != ran_motion_ || f < ran_first_ || f >= ran_first_ + ran_count_)
+    run(motion, f, std::min(L, motion.frame_count() - f));
+  return frame(f - ran_first_);
+}
+
 void ChainBatchPoser::run(const Motion& motion, int first, int count) {
   if (!valid_ || count <= 0 || chain_.empty()) return;
   const int lanes = count < L ? count : L;
+  ran_motion_ = &motion;
+  ran_first_ = first;
+  ran_count_ = lanes;
   switch (level_) {
     case SimdLevel::avx512:
       return lanes_avx512(motion, first, lanes);

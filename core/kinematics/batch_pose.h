@@ -75,6 +75,11 @@ class ChainBatchPoser {
   const BonePose* frame(int i) const {
     return out_.data() + static_cast<size_t>(i) * chain_.size();
   }
+  // The chain's pose on frame `f` of `motion`, running the eight frames from f first unless
+  // the last run() holds it: stepping through a clip poses each block once, just before its
+  // first frame is used (so frames a caller rewrites after using them are read before).
+  // Null when the chain is not valid() or f is not a frame of the clip.
+  const BonePose* pose_of(const Motion& motion, int f);
 
  private:
   struct alignas(64) Mat {
@@ -100,6 +105,8 @@ class ChainBatchPoser {
   std::vector<BonePose> out_;                  // [lane * chain size + k]
   SimdLevel level_;
   bool valid_ = true;
+  const Motion* ran_motion_ = nullptr;  // what the last run() posed: frames ran_first_ ...
+  int ran_first_ = 0, ran_count_ = 0;
 };
 
 }  // namespace glance

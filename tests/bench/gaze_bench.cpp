@@ -64,14 +64,8 @@ void gaze_step(benchmark::State& state, GazeModel model, bool batched) {
   (*solver)->reset();
   for (auto _ : state) {
     double* frame = channels.data() + static_cast<size_t>(f) * motion.channel_count;
-    if (batched) {
-      const int lane = f % ChainBatchPoser::kLanes;
-      if (lane == 0)
-        captured.run(motion, f, std::min(ChainBatchPoser::kLanes, motion.frame_count() - f));
-      (*solver)->step_posed(frame, captured.frame(lane), objects.frame(f), out);
-    } else {
-      (*solver)->step(frame, objects.frame(f), out);
-    }
+    (*solver)->step_posed(frame, batched ? captured.pose_of(motion, f) : nullptr, objects.frame(f),
+                          out);
     benchmark::DoNotOptimize(out);
     if (++f == motion.frame_count()) {
       // Every pass gazes the captured values (the last one rewrote the neck channels).

@@ -204,14 +204,7 @@ Expected<void> compute_curve_track(const Scene& scene, int character, CurveTrack
     const int clip_f = gaze.clip_frame(character, f);
     const double* captured = ch.motion.frame(clip_f);
     std::copy(captured, captured + channels.size(), channels.begin());
-    const BonePose* posed = nullptr;  // beyond the clip's end it repeats its last frame
-    if (batched && clip_f == f) {
-      const int lane = f % ChainBatchPoser::kLanes;
-      if (lane == 0)
-        chain_poser.run(ch.motion, f,
-                        std::min(ChainBatchPoser::kLanes, ch.motion.frame_count() - f));
-      posed = chain_poser.frame(lane);
-    }
+    const BonePose* posed = batched ? chain_poser.pose_of(ch.motion, clip_f) : nullptr;
     // The head's world heading before and after the gaze turns it.
     for (int k = 0; k < 2; ++k) {
       glm::dmat3 head_rotation;

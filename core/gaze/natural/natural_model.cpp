@@ -528,8 +528,8 @@ void NaturalSolver::aim_eyes(const Captured& c, const TurnedHead& t, const Goal&
   out.fix = fix;
 }
 
-void NaturalSolver::run(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
-                        GazeFrame& out) {
+void NaturalSolver::step_posed(double* channels, const BonePose* captured,
+                               const EnvironmentFrame& objects, GazeFrame& out) {
   const Captured c = capture_head(channels, captured);
   const bool first = !started_;
   if (first) {

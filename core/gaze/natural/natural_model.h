@@ -93,13 +93,9 @@ class NaturalSolver final : public GazeSolver {
                 double angle_scale);
 
   void reset() override;
-  void step(double* channels, const EnvironmentFrame& objects, GazeFrame& out) override {
-    run(channels, nullptr, objects, out);
-  }
+  using GazeSolver::step;
   void step_posed(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
-                  GazeFrame& out) override {
-    run(channels, captured, objects, out);
-  }
+                  GazeFrame& out) override;
   std::unique_ptr<GazeSolver> clone() const override {
     return std::make_unique<NaturalSolver>(*this);
   }
@@ -148,9 +144,6 @@ class NaturalSolver final : public GazeSolver {
   struct Goal;
   // The head bone after the neck turn.
   struct TurnedHead;
-  // step(): the head chain posed from `channels`, or copied from `captured` when given.
-  void run(double* channels, const BonePose* captured, const EnvironmentFrame& objects,
-           GazeFrame& out);
   // Poses the head chain from the captured channels (or takes `captured`, that pose).
   inline Captured capture_head(double* channels, const BonePose* captured);
   // Attention: keeps, switches or drops the target; true when it changed (a shift).

@@ -61,13 +61,11 @@ void expect_posed_equals_step(const std::string& asf, const std::string& amc, Ga
   std::vector<double> a(cc), b(cc);
   int turned = 0;
   for (int f = 0; f < m.frame_count(); ++f) {
-    const int lane = f % ChainBatchPoser::kLanes;
-    if (lane == 0) captured.run(m, f, std::min(ChainBatchPoser::kLanes, m.frame_count() - f));
     std::memcpy(a.data(), m.frame(f), sizeof(double) * cc);
     std::memcpy(b.data(), m.frame(f), sizeof(double) * cc);
     GazeFrame ga, gb;
     (*plain)->step(a.data(), objects.frame(f), ga);
-    (*posed)->step_posed(b.data(), captured.frame(lane), objects.frame(f), gb);
+    (*posed)->step_posed(b.data(), captured.pose_of(m, f), objects.frame(f), gb);
     ASSERT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * cc), 0) << amc << " frame " << f;
     ASSERT_EQ(ga.state, gb.state) << f;
     ASSERT_EQ(ga.target, gb.target) << f;

@@ -82,6 +82,27 @@ TEST_P(ChainBatchPoserClips, HasTheBitsOfComputeChainPose) {
 
 INSTANTIATE_TEST_SUITE_P(Clips, ChainBatchPoserClips, ::testing::ValuesIn(test::shared_clips()));
 
+// pose_of() in any order: each frame's pose, whichever block it had to run.
+TEST(ChainBatchPoser, PoseOfAnyFrameInAnyOrder) {
+  const Skeleton s = load_asf(test::shared_path("mocap/07-walk.asf")).value();
+  const Motion m = load_amc(test::shared_path("mocap/07_05-walk.amc"), s).value();
+  const std::vector<int> chain = s.chain_to(s.find("head"));
+  ChainBatchPoser poser(s, chain);
+  Pose want;
+  want.resize(s.bone_count());
+  for (int f : {0, 1, 7, 8, 3, 516, 515, 100, 101, 99, 0}) {
+    const BonePose* got = poser.pose_of(m, f);
+    ASSERT_NE(got, nullptr) << f;
+    compute_chain_pose(s, chain, m.frame(f), m.angle_scale(), want);
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      EXPECT_TRUE(same_bits(got[k].rotation, want.rotation[chain[k]])) << f;
+      EXPECT_TRUE(same_bits(got[k].end, want.end[chain[k]])) << f;
+    }
+  }
+  EXPECT_EQ(poser.pose_of(m, -1), nullptr);
+  EXPECT_EQ(poser.pose_of(m, m.frame_count()), nullptr);
+}
+
 Skeleton parsed(const char* asf) {
   auto d = parse_asf(asf, "t.asf");
   EXPECT_TRUE(d) << d.error().str();
