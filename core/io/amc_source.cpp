@@ -31,15 +31,10 @@ void AmcValuesAsRead::frame(int f, double* was) const {
   const std::size_t k = m_.kept_channels.size();
   const double* kept = m_.kept_values.data() + static_cast<std::size_t>(f) * k;
   // The frame as read if only kept channels changed, and its fingerprint.
-  std::uint64_t print = 0;
-  for (int c = 0, i = 0; c < cc; ++c) {
-    double v = now[c];
-    if (static_cast<std::size_t>(i) < k && m_.kept_channels[static_cast<std::size_t>(i)] == c)
-      v = kept[i++];
-    was[c] = v;
-    print ^= channel_print(c, v);
-  }
-  if (print == m_.value_print[static_cast<std::size_t>(f)]) return;
+  std::memcpy(was, now, static_cast<std::size_t>(cc) * sizeof(double));
+  for (std::size_t i = 0; i < k; ++i)
+    if (const int c = m_.kept_channels[i]; c < cc) was[c] = kept[i];
+  if (frame_print(was, cc) == m_.value_print[static_cast<std::size_t>(f)]) return;
   // Another value changed: every channel not kept as its line has it (each value parses to
   // the same bits as when the clip was read: number_parse.h), or the neutral 0 without one.
   const std::string_view text = m_.source.view();

@@ -18,11 +18,16 @@ const char* const kEyeCsvHeader =
 namespace {
 
 // Writes ',' and v with 6 decimals at `p` (room for kNumberBytes); returns the end. Fast path:
-// v * 1e6 rounded to an integer, printed digit by digit. For |v| < 1e6 the product is off by
+// v * 1e6 rounded to an integer, printed two digits at a time. For |v| < 1e6 the product is off by
 // less than 2.3e-4, so away from a rounding tie it rounds as the exact value does; within 1e-3
 // of a tie, for larger |v| or non-finite v, the exactly rounded std::to_chars is used. Either
 // way the text equals to_chars' own (minus "-0.000000").
 constexpr std::size_t kNumberBytes = 352;  // ',' and the longest fixed text of a double
+// "00" "01" ... "99": the text of each two-digit number.
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
 char* put_number(char* p, double v) {
   *p++ = ',';
   const double scaled = v * 1e6;
@@ -33,21 +38,14 @@ char* put_number(char* p, double v) {
       *p++ = '-';
       n = -n;
     }
-    // Digits right to left into the 19 bytes a |v| < 1e6 needs at most ("999999.999999").
-    char digits[24];
-    char* d = digits + sizeof digits;
-    int len = 0;
-    for (; len < 6 || n > 0; ++len, n /= 10) {
-      if (len == 6) *--d = '.';
-      *--d = static_cast<char>('0' + n % 10);
-    }
-    if (len == 6) {  // no whole part: "0."
-      *--d = '.';
-      *--d = '0';
-    }
-    const std::size_t bytes = static_cast<std::size_t>(digits + sizeof digits - d);
-    std::memcpy(p, d, bytes);
-    return p + bytes;  // a negative v that rounds to 0 gives r = -0, n = 0: "0.000000", no minus
+    // The whole part as to_chars writes an integer, then the six decimals two at a time.
+    p = std::to_chars(p, p + 20, n / 1000000).ptr;
+    *p++ = '.';
+    const auto frac = static_cast<unsigned>(n % 1000000);
+    std::memcpy(p, kDigitPairs + 2 * (frac / 10000), 2);
+    std::memcpy(p + 2, kDigitPairs + 2 * (frac / 100 % 100), 2);
+    std::memcpy(p + 4, kDigitPairs + 2 * (frac % 100), 2);
+    return p + 6;  // a negative v that rounds to 0 gives r = -0, n = 0: "0.000000", no minus
   }
   auto [end, ec] = std::to_chars(p, p + kNumberBytes - 1, v, std::chars_format::fixed, 6);
   if (ec != std::errc()) {

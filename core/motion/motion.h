@@ -4,6 +4,7 @@
 // it back reproduces every unchanged value with its original characters; what it keeps for
 // that costs a small share of the text's size (long clips: README, Long clips).
 
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -55,7 +56,22 @@ struct Motion {
 // that a share of channels can be taken out of it again. Each term is a bijection of the
 // value's bits, so a change of one value always changes the fingerprint, and a change of
 // several leaves it the same with a chance of 2^-64.
-std::uint64_t channel_print(int channel, double value);
-std::uint64_t frame_print(const double* values, int count);
+// Both are inline: they run on every value of every frame as a clip is read and written.
+inline std::uint64_t channel_print(int channel, double value) {
+  // The murmur3 finaliser (a bijection) of the bits, salted by the channel.
+  std::uint64_t x = std::bit_cast<std::uint64_t>(value) ^
+                    (static_cast<std::uint64_t>(channel) + 1) * 0x9e3779b97f4a7c15ull;
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  x *= 0xc4ceb9fe1a85ec53ull;
+  x ^= x >> 33;
+  return x;
+}
+inline std::uint64_t frame_print(const double* values, int count) {
+  std::uint64_t print = 0;
+  for (int c = 0; c < count; ++c) print ^= channel_print(c, values[c]);
+  return print;
+}
 
 }  // namespace glance
