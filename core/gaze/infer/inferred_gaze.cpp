@@ -4,14 +4,53 @@
 #include <cmath>
 
 #include "core/gaze/head_frame.h"
+#include "core/gaze/natural/eye_range.h"
 #include "core/kinematics/pose.h"
 #include "core/scene/scene_environment.h"
+#include "core/util/portable_math.h"
 
 namespace glance {
 
 namespace {
 
 constexpr double kRad = M_PI / 180.0;
+
+// Whether both eyes can point along `local` (a direction in the head's frame): its yaw and
+// pitch inside each eye's range.
+bool in_both_eyes_range(const HeadFrame& head, const EyeRange& range, const glm::dvec3& local) {
+  const double l = glm::dot(local, head.left), u = glm::dot(local, head.up);
+  const double f = glm::dot(local, head.forward);
+  double yaw, pitch;
+  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
+  for (int e = 0; e < 2; ++e) {
+    double y = yaw, p = pitch;
+    if (range.clamp(e, 1.0, y, p)) return false;
+  }
+  return true;
+}
+
+// Ends each fixation where the captured head has carried its target out of the eyes' range
+// after the shift: the body turned the head away without a head movement of its own that the
+// detector would see (a spin, a turn with the head still on the torso), so the actor no longer
+// looks at it; the eyes would otherwise wait on the edge of their range, the other eye turned
+// in beyond the target, until the next shift. A fixation keeps at least infer_min_fixation.
+void end_fixations_out_of_range(const Skeleton& skeleton, const HeadFrame& head,
+                                const Motion& motion, const NaturalParams& np, double fps,
+                                std::vector<InferredFixation>& fixations, Pose& pose) {
+  const EyeRange range = EyeRange::from(np);
+  const int hold = std::max(2, static_cast<int>(std::lround(np.infer_min_fixation * fps)));
+  for (InferredFixation& f : fixations) {
+    for (int i = std::max(f.shift.end, f.first + hold); i <= f.last; ++i) {
+      compute_chain_pose(skeleton, head.chain, motion.frame(i), motion.angle_scale(), pose);
+      const glm::dmat3& r = pose.rotation[head.bone];
+      const glm::dvec3 eye = pose.start[head.bone] + r * head.eye_mid_offset;
+      if (!in_both_eyes_range(head, range, glm::transpose(r) * (f.target.position - eye))) {
+        f.last = i - 1;
+        break;
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -61,6 +100,7 @@ Expected<InferredGaze> infer_gaze(const Skeleton& skeleton, const Motion& motion
     g.fixations.pop_back();
     if (!g.fixations.empty()) g.fixations.back().last = n - 1;
   }
+  end_fixations_out_of_range(skeleton, *head, motion, np, fps, g.fixations, pose);
   for (std::size_t i = 0; i < g.fixations.size(); ++i)
     g.fixations[i].name = inferred_target_name(static_cast<int>(i) + 1);
   return g;

@@ -23,7 +23,9 @@ struct InferredFixation {
   GazeShift shift;   // the head's shift into it
   // The frames the target exists and is looked at: from the eyes' saccade onset (head_latency
   // before the head's onset, as the eyes lead the head) to the frame before the next
-  // fixation's first frame, or the clip's last frame.
+  // fixation's first frame, or the clip's last frame; earlier where, after the shift, the
+  // captured body carries the head so far from the target that both eyes can no longer point
+  // at it (the last frame they can; never shorter than infer_min_fixation).
   int first = 0;
   int last = 0;
   PlacedTarget target;     // world (scene) coordinates

@@ -103,11 +103,10 @@ Figures measure(const TruthClip& t, const InferredGaze& g) {
 
 // `eyes_first`: the share of shifts whose eyes must reach the target before the head's peak.
 // The targets are static in the world (as inferred targets are) while the truth's rode on the
-// torso: where the body itself turns fast during a shift (dance, martial arts: 45 deg and more
-// between the eyes' saccade and the head's peak), the static target is then still beyond the
-// eyes' range at the head's peak on a fifth to a third of their shifts (the eyes wait at the
-// edge of their range for the head), so those clips are held to what they reach (19 and 17 of
-// 24).
+// torso: where the body itself turns fast during a shift (dance, martial arts), the gaze shift
+// in the world grows past the truth's 10-90 deg on the torso (to 100-170 deg on most of the
+// shifts missed), and the static target is then still beyond the eyes' range at the head's
+// peak, so those clips are held to what they reach (19 and 18 of 24).
 void check_clip(const std::string& asf, const std::string& amc, int passes, double eyes_first) {
   const TruthClip t = make_truth(asf, amc, passes);
   ASSERT_GE(t.shifts.size(), 20u) << amc;
@@ -131,7 +130,7 @@ void check_clip(const std::string& asf, const std::string& amc, int passes, doub
 TEST(InferredGazeTruth, MartialArts) {
   check_clip("135-martialArts.asf", "135_06-martialArts.amc", 1, 0.79);
 }
-TEST(InferredGazeTruth, Dance) { check_clip("131-dance.asf", "131_04-dance.amc", 3, 0.70); }
+TEST(InferredGazeTruth, Dance) { check_clip("131-dance.asf", "131_04-dance.amc", 3, 0.75); }
 TEST(InferredGazeTruth, Walk) { check_clip("07-walk.asf", "07_05-walk.amc", 6, 0.9); }
 
 }  // namespace
