@@ -283,14 +283,12 @@ FileContent amc_file_content(const Motion& m, const Skeleton& s, const AmcFrameL
                      static_cast<std::size_t>(std::min(stretch, m.frame_count())));
   auto maker = std::make_shared<AmcPieceMaker>(m, s, extra, stretch, std::move(ready));
   maker->make(*c.storage, c.pieces);
-  if (!maker->done()) {
-    c.size_hint = whole_size_hint(c.pieces, std::min(stretch, m.frame_count()), m.frame_count());
+  if (!maker->done())
     c.more = [maker](FileContent& next) {
       if (maker->done()) return false;
       maker->make(*next.storage, next.pieces);
       return true;
     };
-  }
   return c;
 }
 

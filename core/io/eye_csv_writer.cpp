@@ -163,7 +163,6 @@ FileContent eye_csv_content(const GazeTrack& track, const std::vector<int>& fram
   if (ready) ready(rows);
   append_eye_csv_rows(out, track, frame_numbers, names, with_blink, 0, rows);
   c.pieces.push_back(out);
-  if (rows < track.frame_count) c.size_hint = whole_size_hint(c.pieces, rows, track.frame_count);
   if (rows < track.frame_count)
     c.more = [&track, &frame_numbers, &names, with_blink, stretch, ready = std::move(ready),
               next = rows](FileContent& c) mutable {

@@ -174,24 +174,6 @@ bool write_pieces(int fd, std::span<const std::string_view> pieces) {
   return true;
 }
 
-// Below this, reserving a temporary's blocks first saves nothing worth a system call.
-constexpr std::size_t kReserveFrom = std::size_t{64} << 10;
-
-// The bytes to reserve for `content` before it is written: its pieces' size when they are the
-// whole of it, else its size hint.
-std::size_t reserve_size(const FileContent& content) {
-  if (content.more) return content.size_hint;
-  std::size_t bytes = 0;
-  for (std::string_view p : content.pieces) bytes += p.size();
-  return bytes;
-}
-
-// Reserves the first `bytes` of the empty file `fd` (its size becomes `bytes`); false where the
-// filesystem cannot (nothing changed then: the file is written as it would have been).
-bool reserve_blocks(int fd, std::size_t bytes) {
-  return bytes >= kReserveFrom && ::fallocate(fd, 0, 0, static_cast<off_t>(bytes)) == 0;
-}
-
 void remove_temporaries(std::vector<Temporary>& temps) {
   std::error_code ec;
   for (Temporary& t : temps) {
@@ -202,14 +184,6 @@ void remove_temporaries(std::vector<Temporary>& temps) {
 }
 
 }  // namespace
-
-std::size_t whole_size_hint(std::span<const std::string_view> first, int frames, int total) {
-  if (frames <= 0 || total <= 0) return 0;
-  std::size_t bytes = 0;
-  for (std::string_view p : first) bytes += p.size();
-  const double whole = static_cast<double>(bytes) * total / frames;
-  return static_cast<std::size_t>(whole + whole / 8);
-}
 
 Expected<void> write_files_atomic(std::span<FileWrite> files) {
   // Every temporary is written first, each file on its own core; then all get their names and
@@ -225,17 +199,9 @@ Expected<void> write_files_atomic(std::span<FileWrite> files) {
     }
     sweep_stale_temporaries(temps[i].dir);
     FileContent& content = files[i].content;
-    const std::size_t reserved = reserve_size(content);
-    const bool reserving = reserve_blocks(temps[i].fd, reserved);
     bool written = true;
-    std::size_t bytes = 0;
-    do {
-      written = write_pieces(temps[i].fd, content.pieces);
-      for (std::string_view p : content.pieces) bytes += p.size();
-    } while (written && content.more && content.more(content));
-    // A reservation beyond the content is cut back: the file is what was written, no more.
-    if (written && reserving && bytes < reserved)
-      written = ::ftruncate(temps[i].fd, static_cast<off_t>(bytes)) == 0;
+    do written = write_pieces(temps[i].fd, content.pieces);
+    while (written && content.more && content.more(content));
     if (!written) {
       errors[i] = Error{files[i].path, 0, "write failed (disk full?)"};
       failed[i] = 1;

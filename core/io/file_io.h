@@ -30,9 +30,6 @@ struct FileContent {
   std::unique_ptr<std::string> storage;
   std::vector<std::string_view> pieces;
   std::function<bool(FileContent&)> more;
-  // With `more`: about how many bytes the whole content comes to (0: unknown), so that the
-  // file's blocks are reserved before it is written (write_files_atomic()).
-  std::size_t size_hint = 0;
 
   // A content that is just `text`.
   static FileContent of_text(std::string text);
@@ -46,11 +43,6 @@ struct FileContent {
   }
 };
 
-// FileContent::size_hint of a content made in stretches of frames whose first `frames` of
-// `total` came to `first`: their size scaled to all frames, an eighth more for frames that
-// come out longer (a reservation beyond the content costs nothing: it is cut back).
-std::size_t whole_size_hint(std::span<const std::string_view> first, int frames, int total);
-
 // Blocks until the first `frames` frames of what a content is made from are final: a content
 // made while its clip is still being gazed waits so for each stretch of frames. Empty: all
 // frames are final already.
@@ -63,13 +55,9 @@ struct FileWrite {
 };
 
 // Writes every file to a temporary beside it, then renames all of them in one short sequence
-// (so outputs of one command are replaced together). A temporary of 64 KiB or more has its
-// blocks reserved first (its pieces' size, or the size hint; cut back to what was written):
-// written into reserved blocks, it is not flushed to disk when renamed over an older file, as
-// ext4 does with a file whose blocks are still to be allocated (milliseconds per megabyte). Fails,
-// removing every temporary and leaving every target as it was, when a folder is missing, a target
-// is a folder, or a write fails; a rename that fails after others succeeded is reported, the
-// renamed files stay new.
+// (so outputs of one command are replaced together). Fails, removing every temporary and
+// leaving every target as it was, when a folder is missing, a target is a folder, or a write
+// fails; a rename that fails after others succeeded is reported, the renamed files stay new.
 Expected<void> write_files_atomic(std::span<FileWrite> files);
 // One file: `data`, or data given in pieces.
 Expected<void> write_file_atomic(const std::string& path, const std::string& data);

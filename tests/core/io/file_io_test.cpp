@@ -48,56 +48,6 @@ TEST(WriteFileAtomic, ManyPiecesMoreThanOneWritevBatch) {
   fs::remove_all(d);
 }
 
-// A content made in stretches with a size hint: the file reserved for the hint holds exactly
-// what was written, whether the hint was too large (the rest cut back) or too small, and a
-// whole content of reserved size replaces an older, longer file exactly.
-TEST(WriteFileAtomic, ReservedBlocksHoldExactlyTheContent) {
-  fs::path d = temp_dir();
-  const std::string path = (d / "stretches.txt").string();
-  auto stretched = [](std::size_t hint, std::string& expect) {
-    FileContent c;
-    c.storage = std::make_unique<std::string>();
-    auto stretch = [](int k) {
-      std::string s;
-      for (int i = 0; i < 40000; ++i) s += static_cast<char>('a' + (i * 7 + k) % 26);
-      return s;
-    };
-    *c.storage = stretch(0);
-    c.pieces.assign(1, *c.storage);
-    expect = *c.storage + stretch(1) + stretch(2);
-    c.size_hint = hint;
-    c.more = [stretch, next = 1](FileContent& c) mutable {
-      if (next > 2) return false;
-      *c.storage = stretch(next++);
-      c.pieces.assign(1, *c.storage);
-      return true;
-    };
-    return c;
-  };
-  for (std::size_t hint : {std::size_t{1} << 20, std::size_t{70000}, std::size_t{120000}}) {
-    std::string expect;
-    FileWrite w{path, stretched(hint, expect)};
-    ASSERT_TRUE(write_files_atomic(std::span<FileWrite>(&w, 1)));
-    const auto got = read_file(path);
-    ASSERT_TRUE(got);
-    EXPECT_EQ(got->size(), expect.size()) << "hint " << hint;
-    EXPECT_TRUE(*got == expect) << "hint " << hint;
-  }
-  const std::string whole(100000, 'z');
-  ASSERT_TRUE(write_file_atomic(path, whole));
-  EXPECT_TRUE(*read_file(path) == whole);
-  fs::remove_all(d);
-}
-
-// The hint of a content made in stretches: the first stretch's bytes scaled to all frames,
-// and an eighth more.
-TEST(WholeSizeHint, TheFirstStretchScaledToAllFramesAndAnEighthMore) {
-  const std::string a(600, 'a'), b(400, 'b');
-  const std::string_view first[] = {a, b};
-  EXPECT_EQ(whole_size_hint(first, 10, 80), 9000u);  // 1000 * 8 * 9 / 8
-  EXPECT_EQ(whole_size_hint(first, 0, 80), 0u);
-}
-
 TEST(WriteAmcFile, SameBytesAsFormatAmcWithChangesAndAddedLines) {
   auto s = load_asf(test::shared_path("mocap/nonCMU-tabs.asf"));
   ASSERT_TRUE(s);
