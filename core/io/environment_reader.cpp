@@ -43,8 +43,18 @@ double parse_number(std::string_view w, const char* what, int line) {
   return v;
 }
 
+// parse_number() of a key line's word: its plain decimal read in place (the usual case), else
+// the general way with its message.
+double key_number(std::string_view w, const char* what, int line) {
+  const char* p = w.data();
+  const char* const end = p + w.size();
+  double v;
+  if (parse_plain_double(p, end, v) && p == end) return v;
+  return parse_number(w, what, line);
+}
+
 double parse_size(std::string_view w, int line) {
-  const double v = parse_number(w, "size", line);
+  const double v = key_number(w, "size", line);
   if (v < 0.0) throw ParseFailure{line, "size must be >= 0, got '" + std::string(w) + "'"};
   return v;
 }
@@ -237,8 +247,8 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
       KeyLine k;
       k.line = line_no;
       k.key.frame = parse_frame(w[0], line_no);
-      k.key.position = {parse_number(w[2], "x", line_no), parse_number(w[3], "y", line_no),
-                        parse_number(w[4], "z", line_no)};
+      k.key.position = {key_number(w[2], "x", line_no), key_number(w[3], "y", line_no),
+                        key_number(w[4], "z", line_no)};
       k.key.radius = parse_size(w[5], line_no);
       // Lines usually cycle through the same few objects: try the one after the last first.
       int object = -1;
