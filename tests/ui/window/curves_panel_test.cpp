@@ -236,22 +236,20 @@ TEST_F(CurvesWindow, ASpanOnARowBecomesALookThatUndoes) {
   EXPECT_TRUE(model.curves().track().targets[pot].look.empty());
 }
 
-TEST_F(CurvesWindow, AParameterChangeRedrawsTheCurvesSoon) {
+// A parameter change redraws the curves with no other event: the debounce and the worker's
+// run follow on their own (how soon is BM_CurvesAfterSliderMove135Natural's figure, not a
+// bound a shared test machine could trip).
+TEST_F(CurvesWindow, AParameterChangeRedrawsTheCurves) {
   const long before = model.curves().tracks_taken();
   const std::vector<double> yaw = model.curves().track().added_yaw;
   GazeParams p = model.params();
   p.model = GazeModel::thesis;
   p.k = 1.0;
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(model.set_params(p));
   win->refresh();
   test::wait_until([&] { return model.curves().tracks_taken() != before; }, 60.0, 0.005);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_GT(model.curves().tracks_taken(), before);
   EXPECT_NE(model.curves().track().added_yaw, yaw);
-  // Not a benchmark (README has the figures): a sanity bound on a shared machine.
-  EXPECT_LT(ms, 1500.0);
 }
 
 }  // namespace
