@@ -1,7 +1,6 @@
 #include "core/motion/motion.h"
 
 #include <algorithm>
-#include <bit>
 #include <numbers>
 
 namespace glance {
