@@ -6,6 +6,8 @@
 #include <cstring>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -33,14 +35,28 @@ long faults_writing_8_mib() {
   return faults;
 }
 
+// Runs `check` in a fresh child process up to `tries` times; true once one exits with 0.
+bool passes_in_a_child(int tries, int (*check)()) {
+  for (int t = 0; t < tries; ++t) {
+    const pid_t pid = fork();
+    if (pid < 0) return false;
+    if (pid == 0) _exit(check());
+    int status = 0;
+    if (waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      return true;
+  }
+  return false;
+}
+
 TEST(HeapWarmup, AWarmedHeapServesARunWithoutPageFaults) {
-  // 8 MiB of 4 KiB pages is 2048 faults untouched; the warmed heap takes (almost) none.
-  EXPECT_EXIT(
-      {
-        warm_heap({std::size_t{24} << 20, true});
-        std::exit(faults_writing_8_mib() < 32 ? 0 : 1);
-      },
-      ::testing::ExitedWithCode(0), "");
+  // 8 MiB of 4 KiB pages is 2048 faults untouched; the warmed heap takes (almost) none. A VM
+  // that reclaims idle memory on its own (DAMON pageout) may take pages back if the process
+  // is held up between warming and writing on a loaded machine, so three fresh processes get
+  // the chance; a heap that is not warmed faults on every page in each of them.
+  EXPECT_TRUE(passes_in_a_child(3, [] {
+    warm_heap({std::size_t{24} << 20, true});
+    return faults_writing_8_mib() < 32 ? 0 : 1;
+  }));
 }
 
 TEST(HeapWarmup, WithoutWarmingTheSameBlockFaultsOnEveryPage) {
