@@ -20,12 +20,17 @@ struct Figures {
   double recall = 0.0, precision = 0.0;
   double median_error = 0.0, p90_error = 0.0;  // degrees
   double eyes_first = 0.0;  // share of shifts whose eyes are on the target before the head peaks
+  // The same over the shifts of at most 90 deg in the world (from the captured head's forward
+  // to the target, seen from the eyes at the fixation's first frame), and their count: printed,
+  // to tell the misses the body's spin makes larger than any eyes reach from the others.
+  double eyes_first_within_90 = 0.0;
+  int within_90 = 0;
 };
 
 // The eyes synthesised for the inferred targets (the natural model, the head kept): the share
 // of fixations whose two eyes point within 2 deg of the target before the frame at which the
 // captured head's speed peaks.
-double eyes_before_head_peak(const TruthClip& t) {
+void eyes_before_head_peak(const TruthClip& t, Figures& out) {
   Scene scene;
   scene.fps = t.params.fps;
   SceneCharacter c;
@@ -40,20 +45,30 @@ double eyes_before_head_peak(const TruthClip& t) {
   EXPECT_TRUE(inferred) << inferred.error().str();
   auto results = augment_scene(scene);
   EXPECT_TRUE(results) << results.error().str();
-  if (!inferred || !results) return 0.0;
+  if (!inferred || !results) return;
   const std::vector<InferredFixation>& fixations = inferred->front().fixations;
-  int first = 0;
+  auto head = build_head_frame(t.skeleton, t.params);
+  Pose pose;
+  pose.resize(t.skeleton.bone_count());
+  int first = 0, first_within_90 = 0;
   for (const InferredFixation& f : fixations) {
-    for (int i = f.first; i <= f.shift.peak; ++i) {
+    bool reached = false;
+    for (int i = f.first; i <= f.shift.peak && !reached; ++i) {
       const GazeFrame g = results->front().track.get(i);
-      if (gaze_error(g, 0, f.target.position) <= 2.0 &&
-          gaze_error(g, 1, f.target.position) <= 2.0) {
-        ++first;
-        break;
-      }
+      reached =
+          gaze_error(g, 0, f.target.position) <= 2.0 && gaze_error(g, 1, f.target.position) <= 2.0;
     }
+    compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f.first), t.motion.angle_scale(),
+                       pose);
+    const glm::dmat3& r = pose.rotation[head->bone];
+    const glm::dvec3 mid = pose.start[head->bone] + r * head->eye_mid_offset;
+    const bool within_90 = angle_between(r * head->forward, f.target.position - mid) <= 90.0 * kDeg;
+    first += reached;
+    out.within_90 += within_90;
+    first_within_90 += reached && within_90;
   }
-  return fixations.empty() ? 0.0 : double(first) / fixations.size();
+  out.eyes_first = fixations.empty() ? 0.0 : double(first) / fixations.size();
+  out.eyes_first_within_90 = out.within_90 ? double(first_within_90) / out.within_90 : 0.0;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -113,13 +128,13 @@ void check_clip(const std::string& asf, const std::string& amc, int passes, doub
   auto g = infer_gaze(t.skeleton, t.motion, t.params, EnvironmentTrack{});
   ASSERT_TRUE(g) << g.error().str();
   Figures f = measure(t, *g);
-  f.eyes_first = eyes_before_head_peak(t);
+  eyes_before_head_peak(t, f);
   std::printf(
       "%s x%d: %d true shifts, %d inferred, recall %.1f%%, precision %.1f%%, "
       "direction error median %.2f deg, p90 %.2f deg, eyes on target before the head's "
-      "peak %.1f%%\n",
+      "peak %.1f%% (%.1f%% of the %d shifts of at most 90 deg in the world)\n",
       amc.c_str(), passes, f.truth, f.detected, 100 * f.recall, 100 * f.precision, f.median_error,
-      f.p90_error, 100 * f.eyes_first);
+      f.p90_error, 100 * f.eyes_first, 100 * f.eyes_first_within_90, f.within_90);
   EXPECT_GE(f.recall, 0.85) << amc;
   EXPECT_GE(f.precision, 0.85) << amc;
   EXPECT_LE(f.median_error, 5.0) << amc;
