@@ -3,14 +3,17 @@
 // eyes sit, all in the head bone's local frame -- the frame of its world rotation R from
 // forward kinematics, so that a local vector v points along R * v in the world.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/gaze/gaze_params.h"
 #include "core/kinematics/skeleton.h"
 #include "core/util/error.h"
+#include "core/util/portable_math.h"
 
 namespace glance {
 
@@ -41,5 +44,15 @@ int find_head_bone(const Skeleton& skeleton);
 // non-zero, replace the derived axes. Eyes: params' fractions of the head length (see
 // GazeParams). Fails when no head bone, a zero-length head, or no usable left/right pair.
 Expected<HeadFrame> build_head_frame(const Skeleton& skeleton, const GazeParams& params);
+
+// The yaw (about up, toward left positive) and pitch (elevation) of `local`, a direction in
+// the head's local frame, in radians: how both gaze models and the inference measure where
+// something lies for the head and the eyes.
+inline void head_yaw_pitch(const HeadFrame& head, const glm::dvec3& local, double& yaw,
+                           double& pitch) {
+  const double l = glm::dot(local, head.left), u = glm::dot(local, head.up);
+  const double f = glm::dot(local, head.forward);
+  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
+}
 
 }  // namespace glance

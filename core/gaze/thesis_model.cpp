@@ -20,12 +20,6 @@ double wrap_pi(double a) {
   return a;
 }
 
-// Yaw and pitch of a local direction: azimuth about up (toward left positive), elevation.
-void yaw_pitch(const HeadFrame& h, const glm::dvec3& d, double& yaw, double& pitch) {
-  const double l = glm::dot(d, h.left), u = glm::dot(d, h.up), f = glm::dot(d, h.forward);
-  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
-}
-
 }  // namespace
 
 void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h, double& theta_v) {
@@ -38,7 +32,7 @@ void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h
   const double r2 = glm::dot(t, t) - el * el;
   const double sp2 = r2 - eu * eu;
   if (sp2 <= 0.0 || (ef > 0.0 && sp2 <= ef * ef)) {
-    yaw_pitch(h, t - e, theta_h, theta_v);
+    head_yaw_pitch(h, t - e, theta_h, theta_v);
     return;
   }
   const double sp = std::sqrt(sp2);
@@ -156,7 +150,7 @@ void ThesisSolver::step_posed(double* channels, const BonePose* captured,
       continue;
     }
     double ey, ep;
-    yaw_pitch(head_, d, ey, ep);
+    head_yaw_pitch(head_, d, ey, ep);
     const double cy = std::clamp(ey, -eye_limit_, eye_limit_);
     const double cp = std::clamp(ep, -eye_limit_, eye_limit_);
     out.eye_yaw[e] = cy;

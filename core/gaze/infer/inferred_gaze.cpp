@@ -7,7 +7,6 @@
 #include "core/gaze/natural/eye_range.h"
 #include "core/kinematics/pose.h"
 #include "core/scene/scene_environment.h"
-#include "core/util/portable_math.h"
 
 namespace glance {
 
@@ -18,10 +17,8 @@ constexpr double kRad = M_PI / 180.0;
 // Whether both eyes can point along `local` (a direction in the head's frame): its yaw and
 // pitch inside each eye's range.
 bool in_both_eyes_range(const HeadFrame& head, const EyeRange& range, const glm::dvec3& local) {
-  const double l = glm::dot(local, head.left), u = glm::dot(local, head.up);
-  const double f = glm::dot(local, head.forward);
   double yaw, pitch;
-  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
+  head_yaw_pitch(head, local, yaw, pitch);
   for (int e = 0; e < 2; ++e) {
     double y = yaw, p = pitch;
     if (range.clamp(e, 1.0, y, p)) return false;

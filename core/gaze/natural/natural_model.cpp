@@ -29,12 +29,6 @@ double unwrap_near(double a, double ref) {
   return a + 2.0 * M_PI * std::round(turns);
 }
 
-// Yaw (about up, toward left positive) and pitch (up positive) of a local direction.
-void yaw_pitch(const HeadFrame& h, const glm::dvec3& d, double& yaw, double& pitch) {
-  const double l = glm::dot(d, h.left), u = glm::dot(d, h.up), f = glm::dot(d, h.forward);
-  pmath::atan2_pair(l, f, u, std::sqrt(l * l + f * f), yaw, pitch);
-}
-
 // The local unit direction of (yaw, pitch).
 glm::dvec3 direction(const HeadFrame& h, double yaw, double pitch) {
   double sy, cy, sp, cp;  // the bits of pmath::sin() and cos(), both angles in one pass
@@ -195,8 +189,8 @@ void NaturalSolver::clamp_eye_goal(double& yaw, double& pitch) const {
 void NaturalSolver::start_saccade(const glm::dvec3& gaze_local, const glm::dvec3& goal_local,
                                   bool shift) {
   double y0, p0, y1, p1;
-  yaw_pitch(head_, gaze_local, y0, p0);
-  yaw_pitch(head_, goal_local, y1, p1);
+  head_yaw_pitch(head_, gaze_local, y0, p0);
+  head_yaw_pitch(head_, goal_local, y1, p1);
   if (np_.keep_head != 0.0) {  // from where the eyes are (the gaze may be beyond their range)
     y0 = 0.5 * (eye_yaw_[0] + eye_yaw_[1]);
     p0 = 0.5 * (eye_pitch_[0] + eye_pitch_[1]);
@@ -385,7 +379,7 @@ void NaturalSolver::advance_saccade(const Captured& c, const glm::dvec3& goal_di
     if (shift_saccade_) shift_.eye_end = now_, shift_saccade_ = false;
   } else {
     double y1, p1;
-    yaw_pitch(head_, c.at * goal_dir, y1, p1);
+    head_yaw_pitch(head_, c.at * goal_dir, y1, p1);
     clamp_eye_goal(y1, p1);
     const double s = saccade_progress(saccade_, tau);
     saccade_s_ = s;
@@ -463,7 +457,7 @@ NaturalSolver::TurnedHead NaturalSolver::turn_neck(const Captured& c, double* ch
                     np_.joint_limits != 0.0, angle_scale_, channels, pose_, &room_);
     t.rotation = pose_.rotation[head_.bone];
     t.pivot = pose_.start[head_.bone];
-    yaw_pitch(head_, c.at * (t.rotation * head_.forward), out.head_yaw, out.head_pitch);
+    head_yaw_pitch(head_, c.at * (t.rotation * head_.forward), out.head_yaw, out.head_pitch);
   }
   return t;
 }
@@ -480,13 +474,13 @@ void NaturalSolver::aim_eye(int e, const glm::dmat3& turned, const glm::dvec3& c
   double ey = 0.0, ep = 0.0;
   if (saccade_goal) {
     double gy = 0.0, gp = 0.0;
-    if (glm::dot(*saccade_goal, *saccade_goal) > 0.0) yaw_pitch(head_, *saccade_goal, gy, gp);
+    if (glm::dot(*saccade_goal, *saccade_goal) > 0.0) head_yaw_pitch(head_, *saccade_goal, gy, gp);
     gy = unwrap_near(gy, eye_from_yaw_[e]);
     range_.clamp(e, range_scale_, gy, gp);
     ey = eye_from_yaw_[e] + (gy - eye_from_yaw_[e]) * saccade_s_;
     ep = eye_from_pitch_[e] + (gp - eye_from_pitch_[e]) * saccade_s_;
   } else if (glm::dot(d, d) > 0.0) {
-    yaw_pitch(head_, d, ey, ep);
+    head_yaw_pitch(head_, d, ey, ep);
   }
   ey = unwrap_near(ey, eye_yaw_[e]);  // a target behind keeps the eye on its side
   ey += fixational_.yaw();
