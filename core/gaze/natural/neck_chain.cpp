@@ -115,26 +115,20 @@ const JointRoom* joint_room(const Skeleton& s, int b, const double lo[3], const 
                             const double* channels, NeckRoom* smooth, int j, double gain,
                             JointRoom& scratch) {
   const BoneChannels& bc = s.channels(b);
-  JointRoom now;
+  JointRoom& kept = smooth ? smooth->joint[j] : scratch;
+  const bool follow = smooth && smooth->started;
   for (int r = 0; r < 3; ++r) {
     const double v = r < bc.rot_count ? channels[bc.rot_channel[r]] : 0.0;
-    now.down[r] = std::max(v - lo[r], 0.0);
-    now.up[r] = std::max(hi[r] - v, 0.0);
-  }
-  if (!smooth) {
-    scratch = now;
-    return &scratch;
-  }
-  JointRoom& kept = smooth->joint[j];
-  for (int r = 0; r < 3; ++r) {
-    if (!smooth->started || !std::isfinite(kept.down[r]) || !std::isfinite(now.down[r]))
-      kept.down[r] = now.down[r];
+    const double down = std::max(v - lo[r], 0.0), up = std::max(hi[r] - v, 0.0);
+    // A room without a limit (or after a non-finite value) is taken as it is, not followed.
+    if (follow && std::isfinite(kept.down[r]) && std::isfinite(down))
+      kept.down[r] += (down - kept.down[r]) * gain;
     else
-      kept.down[r] += (now.down[r] - kept.down[r]) * gain;
-    if (!smooth->started || !std::isfinite(kept.up[r]) || !std::isfinite(now.up[r]))
-      kept.up[r] = now.up[r];
+      kept.down[r] = down;
+    if (follow && std::isfinite(kept.up[r]) && std::isfinite(up))
+      kept.up[r] += (up - kept.up[r]) * gain;
     else
-      kept.up[r] += (now.up[r] - kept.up[r]) * gain;
+      kept.up[r] = up;
   }
   return &kept;
 }
