@@ -107,6 +107,41 @@ glm::dmat3 rotation_about_axis(int axis, double angle) {
   return m;
 }
 
+bool has_distinct_euler_axes(const BoneChannels& bc) {
+  return bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
+         bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
+}
+
+bool nearest_euler_angles(int i, int j, const EulerEntries& m, const double old[3], double x[3]) {
+  // M = R_k(c) R_j(b) R_i(a), i applied first; s = +1 for a cyclic (i, j, k).
+  const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
+  const double sb = -s * m.ki;
+  if (!(std::abs(sb) < 1.0 - 1e-12)) return false;
+  const double b = pmath::asin(sb);
+  double a, c;  // independent: both in one paired pass
+  pmath::atan2_pair(s * m.kj, m.kk, s * m.ji, m.ii, a, c);
+  double s1[3] = {unwrap_near(a, old[0]), unwrap_near(b, old[1]), unwrap_near(c, old[2])};
+  double d1 = 0;
+  for (int q = 0; q < 3; ++q) d1 += (s1[q] - old[q]) * (s1[q] - old[q]);
+  // The other solution's first and last angles lie half a turn from these, so it is at least
+  // (pi - e0)^2 + (pi - e2)^2 away (e the first solution's distances): when the first is
+  // clearly nearer than that, the second need not be worked out (with a margin far above
+  // rounding, so the choice is the one the full comparison makes).
+  const double g0 = M_PI - std::abs(s1[0] - old[0]), g2 = M_PI - std::abs(s1[2] - old[2]);
+  const double* best = s1;
+  double s2[3];
+  if (!(g0 >= 0.0 && g2 >= 0.0 && d1 < 0.99 * (g0 * g0 + g2 * g2) - 1e-9)) {
+    s2[0] = unwrap_near(a + M_PI, old[0]);
+    s2[1] = unwrap_near(M_PI - b, old[1]);
+    s2[2] = unwrap_near(c + M_PI, old[2]);
+    double d2 = 0;
+    for (int q = 0; q < 3; ++q) d2 += (s2[q] - old[q]) * (s2[q] - old[q]);
+    if (!(d1 <= d2)) best = s2;
+  }
+  for (int q = 0; q < 3; ++q) x[q] = best[q];
+  return true;
+}
+
 bool write_bone_rotation(const Skeleton& skeleton, int bone, const glm::dmat3& m,
                          double angle_scale, double* channels) {
   const BoneChannels& bc = skeleton.channels(bone);
@@ -119,38 +154,11 @@ bool write_bone_rotation(const Skeleton& skeleton, int bone, const glm::dmat3& m
     old[i] = channels[bc.rot_channel[i]] * angle_scale;
   }
   double x[3] = {old[0], old[1], old[2]};
-  const bool distinct = n == 3 && axis[0] != axis[1] && axis[1] != axis[2] && axis[0] != axis[2];
   bool solved = false;
-  if (distinct) {
-    // M = R_k(c) R_j(b) R_i(a), i applied first; s = +1 for a cyclic (i, j, k).
+  if (has_distinct_euler_axes(bc)) {
     const int i = axis[0], j = axis[1], k = axis[2];
-    const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
-    const double sb = -s * at(m, k, i);
-    if (std::abs(sb) < 1.0 - 1e-12) {
-      const double b = pmath::asin(sb);
-      double a, c;  // independent: both in one paired pass
-      pmath::atan2_pair(s * at(m, k, j), at(m, k, k), s * at(m, j, i), at(m, i, i), a, c);
-      double s1[3] = {unwrap_near(a, old[0]), unwrap_near(b, old[1]), unwrap_near(c, old[2])};
-      double d1 = 0;
-      for (int q = 0; q < 3; ++q) d1 += (s1[q] - old[q]) * (s1[q] - old[q]);
-      // The other solution's first and last angles lie half a turn from these, so it is at
-      // least (pi - e0)^2 + (pi - e2)^2 away (e the first solution's distances): when the first
-      // is clearly nearer than that, the second need not be worked out (with a margin far
-      // above rounding, so the choice is the one the full comparison makes).
-      const double g0 = M_PI - std::abs(s1[0] - old[0]), g2 = M_PI - std::abs(s1[2] - old[2]);
-      const double* best = s1;
-      double s2[3];
-      if (!(g0 >= 0.0 && g2 >= 0.0 && d1 < 0.99 * (g0 * g0 + g2 * g2) - 1e-9)) {
-        s2[0] = unwrap_near(a + M_PI, old[0]);
-        s2[1] = unwrap_near(M_PI - b, old[1]);
-        s2[2] = unwrap_near(c + M_PI, old[2]);
-        double d2 = 0;
-        for (int q = 0; q < 3; ++q) d2 += (s2[q] - old[q]) * (s2[q] - old[q]);
-        if (!(d1 <= d2)) best = s2;
-      }
-      for (int q = 0; q < 3; ++q) x[q] = best[q];
-      solved = true;
-    }
+    solved = nearest_euler_angles(
+        i, j, {at(m, k, i), at(m, k, j), at(m, k, k), at(m, j, i), at(m, i, i)}, old, x);
   }
   if (!solved) fit(axis, n, m, x);
   for (int i = 0; i < n; ++i) channels[bc.rot_channel[i]] = x[i] / angle_scale;

@@ -22,4 +22,20 @@ glm::dmat3 rotation_about_axis(int axis, double angle);
 bool write_bone_rotation(const Skeleton& skeleton, int bone, const glm::dmat3& m,
                          double angle_scale, double* channels);
 
+// Whether a bone's rotation dofs are three about distinct axes, whose Euler angles
+// write_bone_rotation() solves exactly.
+bool has_distinct_euler_axes(const BoneChannels& bc);
+
+// The five entries (row, column) of M = R_k(c) R_j(b) R_i(a), for distinct axes i, j, k in the
+// order the dofs apply, that its Euler angles depend on.
+struct EulerEntries {
+  double ki, kj, kk, ji, ii;
+};
+
+// The exact solve of write_bone_rotation() from those entries alone (a caller that builds M
+// only for them saves four of its nine dot products): the angles (radians) of the solution
+// nearer `old`, each unwrapped to within 180 degrees of its old value, into `x`. False, `x`
+// untouched, at gimbal lock (the middle angle +-90 degrees).
+bool nearest_euler_angles(int i, int j, const EulerEntries& m, const double old[3], double x[3]);
+
 }  // namespace glance

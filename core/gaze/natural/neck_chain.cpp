@@ -63,6 +63,31 @@ double eased_change(double d, double room, double margin) {
   return knee + m * (t - t * t * t + 0.5 * t * t * t * t);  // of 1 - 3t^2 + 2t^3
 }
 
+// Writes joint b's channels for its axis frame `turned` under its parent's `parent_frame`:
+// M = parent_frame^T turned, as write_bone_rotation() does, but for three distinct axes (CMU's
+// joints) only the five entries of M that its Euler angles take (each the dot product glm's
+// product computes, in the same order: the same bits). `old` holds the channels' values.
+void write_joint_rotation(const Skeleton& s, int b, const glm::dmat3& parent_frame,
+                          const glm::dmat3& turned, const double old[3], double angle_scale,
+                          double* channels) {
+  const BoneChannels& bc = s.channels(b);
+  if (has_distinct_euler_axes(bc)) {
+    // M(r, c) = column r of parent_frame . column c of turned.
+    auto m = [&](int r, int c) {
+      return parent_frame[r][0] * turned[c][0] + parent_frame[r][1] * turned[c][1] +
+             parent_frame[r][2] * turned[c][2];
+    };
+    const int i = bc.rot_axis[0], j = bc.rot_axis[1], k = bc.rot_axis[2];
+    const double from[3] = {old[0] * angle_scale, old[1] * angle_scale, old[2] * angle_scale};
+    double x[3];
+    if (nearest_euler_angles(i, j, {m(k, i), m(k, j), m(k, k), m(j, i), m(i, i)}, from, x)) {
+      for (int r = 0; r < 3; ++r) channels[bc.rot_channel[r]] = x[r] / angle_scale;
+      return;
+    }
+  }
+  write_bone_rotation(s, b, glm::transpose(parent_frame) * turned, angle_scale, channels);
+}
+
 // Turns joint b to world rotation t * R_b (R_b its pose on entry), writes its channels and
 // re-poses it. With `room` (per rotation dof, the room down and up to its ASF limits, in
 // stored units), each channel's change is eased by it (eased_change); true when that took
@@ -81,7 +106,7 @@ bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* 
   const BoneChannels& bc = s.channels(b);
   double old[3] = {0, 0, 0};
   for (int r = 0; r < bc.rot_count; ++r) old[r] = channels[bc.rot_channel[r]];
-  write_bone_rotation(s, b, glm::transpose(parent_frame) * turned_frame, angle_scale, channels);
+  write_joint_rotation(s, b, parent_frame, turned_frame, old, angle_scale, channels);
   bool clamped = false;
   if (room) {
     const double margin = kSoftLimitMargin * (M_PI / 180.0) / angle_scale;
