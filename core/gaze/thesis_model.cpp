@@ -80,9 +80,7 @@ ThesisSolver::ThesisSolver(const Skeleton& skeleton, const HeadFrame& head,
       attention_(make_attention_settings(params, head.length)),
       angle_scale_(angle_scale),
       eye_limit_(params.eye_limit * M_PI / 180.0) {
-  const BoneChannels& bc = skeleton.channels(head.bone);
-  exact_dofs_ = bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
-                bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
+  exact_dofs_ = has_distinct_euler_axes(skeleton.channels(head.bone));
   pose_.resize(skeleton.bone_count());
 }
 
