@@ -3,10 +3,11 @@
 // still (so that every head movement on the torso is a known one), the natural model (full head
 // alignment, so that the head's forward ray ends on the target, which is what the inference
 // assumes) gazes at a schedule of targets appearing left, right, up and down on the torso's
-// frame, and small head
-// noise (+-2 deg along a diagonal, 3 Hz) and a slow sway (+-3 deg, 0.2 Hz) are added to the
-// gazed motion. What the inference gets is that motion alone; the truth keeps when each shift's
-// head movement started and where its target was.
+// frame (at fixed times, or only where each shift also spans 10-90 deg in the world:
+// TruthSchedule), and small head noise (+-2 deg along a diagonal, 3 Hz) and a slow sway (+-3
+// deg, 0.2 Hz) are added to the gazed motion. What the inference gets is that motion alone; the
+// truth keeps when each shift's head movement started, where its target was and how far the
+// gaze shifted in the world.
 
 #include <cmath>
 #include <string>
@@ -28,6 +29,10 @@ namespace glance::test {
 struct TruthShift {
   int onset = 0;   // clip frame the head's movement toward the target starts
   int target = 0;  // its object in TruthClip::targets
+  // The gaze shift in the world (deg): the eyes' mean direction on the frame before it starts
+  // against the one on which both have landed on the target (within 2 deg); -1 if they never
+  // did.
+  double world_amplitude = -1.0;
 };
 
 struct TruthClip {
@@ -59,7 +64,7 @@ inline Motion ping_pong(const Skeleton& s, const Motion& m, int passes) {
 inline const std::vector<glm::dvec2>& truth_directions() {
   static const std::vector<glm::dvec2> d = {
       {-30, 0}, {30, 5},    {30, -20}, {-10, 20}, {45, 0},   {-40, -10}, {0, -25},  {-55, 15},
-      {15, 10}, {50, -15},  {-25, 0},  {-25, 25}, {35, 20},  {-60, 0},   {10, -20}, {60, 10},
+      {15, 10}, {50, -15},  {-25, 0},  {-25, 25}, {35, 20},  {-50, 0},   {10, -20}, {60, 10},
       {0, 0},   {-35, -20}, {20, 25},  {20, -5},  {-45, 10}, {40, -25},  {5, 15},   {-15, -10}};
   return d;
 }
@@ -70,9 +75,21 @@ inline glm::dvec3 torso_direction(const HeadFrame& h, const glm::dmat3& torso, g
                   std::cos(p) * std::cos(y) * h.forward);
 }
 
+// When each scheduled target appears. `on_torso`: every `spacing` seconds, whatever the body
+// does; a body that spins during a shift makes its gaze shift in the world larger than the step
+// on the torso (up to 170 deg on the dance). `world_span`: at the first frame from then on at
+// which the gaze shift stays between 10 and 90 deg in the world too, however the torso turns
+// while the shift runs (kShiftWindow), the later ones pushed along to keep the spacing.
+enum class TruthSchedule { on_torso, world_span };
+
+// The natural model's gaze shifts of up to 90 deg have their head settled within this long of
+// the target's appearance (reaction, the head's latency and its movement).
+inline constexpr double kShiftWindow = 0.8;  // s
+
 // Builds the truth for one clip; `passes` forth-and-back plays make it long enough for one
 // shift every `spacing` seconds.
 inline TruthClip make_truth(const std::string& asf, const std::string& amc, int passes,
+                            TruthSchedule schedule = TruthSchedule::on_torso,
                             double spacing = 1.1) {
   const std::string dir = std::string(GLANCE_SHARED_DIR) + "/mocap/";
   TruthClip t;
@@ -108,13 +125,41 @@ inline TruthClip make_truth(const std::string& asf, const std::string& amc, int 
   pose.resize(t.skeleton.bone_count());
   std::vector<int> starts;
   std::vector<glm::dvec3> offsets;  // in the torso's frame, from its start
+  std::vector<glm::dmat3> torso_at(n);
+  for (int f = 0; f < n; ++f) {
+    compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f), scale, pose);
+    torso_at[f] = pose.rotation[torso];
+  }
+  const glm::dmat3 still(1.0);
+  // The gaze before the first shift: the head's forward, held on the torso.
+  compute_chain_pose(t.skeleton, head->chain, t.motion.frame(0), scale, pose);
+  glm::dvec3 before =
+      glm::transpose(pose.rotation[torso]) * pose.rotation[head->bone] * head->forward;
+  const int window = static_cast<int>(std::lround(kShiftWindow * fps));
+  // Whether the shift from `before` to `after` (on the torso) starting at frame f spans
+  // 10-90 deg in the world on every frame of the window.
+  auto spans = [&](int f, const glm::dvec3& after) {
+    for (int i = f; i <= std::min(f + window, n - 1); ++i) {
+      const double a = angle_between(torso_at[f] * before, torso_at[i] * after) / kDeg;
+      if (a < 10.0 || a > 90.0) return false;
+    }
+    return true;
+  };
+  int next = static_cast<int>(std::lround(0.6 * fps));
   for (int k = 0;; ++k) {
-    const int f = static_cast<int>(std::lround((0.6 + k * spacing) * fps));
+    int f = next;
+    const glm::dvec2 d = truth_directions()[k % truth_directions().size()];
+    const glm::dvec3 after = torso_direction(*head, still, d);
+    if (schedule == TruthSchedule::world_span)
+      while (f + static_cast<int>(spacing * fps) < n && !spans(f, after)) ++f;
     if (f + static_cast<int>(spacing * fps) >= n) break;
+    before = after;
+    next = schedule == TruthSchedule::on_torso
+               ? static_cast<int>(std::lround((0.6 + (k + 1) * spacing) * fps))
+               : f + static_cast<int>(std::lround(spacing * fps));
     compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f), scale, pose);
     const glm::dvec3 mid =
         pose.start[head->bone] + pose.rotation[head->bone] * head->eye_mid_offset;
-    const glm::dvec2 d = truth_directions()[k % truth_directions().size()];
     const glm::dvec3 p =
         mid + 40.0 * head->length * torso_direction(*head, pose.rotation[torso], d);
     starts.push_back(f);
@@ -140,14 +185,28 @@ inline TruthClip make_truth(const std::string& asf, const std::string& amc, int 
   }
   NaturalSolver solver(t.skeleton, *head, t.params, scale);
   solver.reset();
-  GazeFrame g;
+  GazeFrame g, prev;
   double last_start = -1.0;
+  auto mean_dir = [](const GazeFrame& x) { return glm::normalize(x.eye_dir[0] + x.eye_dir[1]); };
+  glm::dvec3 from(0.0);
+  bool landing = false;
   for (int f = 0; f < n; ++f) {
+    prev = g;
     solver.step(t.motion.frame(f), track.frame(f), g);
     const ShiftTiming& st = solver.last_shift();
     if (st.eye_start != last_start && g.target >= 0) {
       last_start = st.eye_start;
       t.shifts.push_back({static_cast<int>(std::lround(st.head_start * fps)), g.target});
+      from = f > 0 ? mean_dir(prev) : mean_dir(g);
+      landing = true;
+    }
+    if (landing) {
+      const glm::dvec3 p = t.target_at(t.shifts.back(), f);
+      if (angle_between(g.eye_dir[0], p - g.eye_centre[0]) <= 2.0 * kDeg &&
+          angle_between(g.eye_dir[1], p - g.eye_centre[1]) <= 2.0 * kDeg) {
+        t.shifts.back().world_amplitude = angle_between(from, mean_dir(g)) / kDeg;
+        landing = false;
+      }
     }
   }
   // Noise and sway on the gazed head and upper neck: rx pitches, ry yaws on CMU skeletons.

@@ -9,6 +9,7 @@
 
 #include "core/evaluate/augment.h"
 #include "core/gaze/infer/scene_inference.h"
+#include "core/gaze/natural/eye_range.h"
 #include "tests/core/gaze/infer/infer_truth.h"
 #include "tests/core/gaze/natural/natural_test_support.h"
 
@@ -20,11 +21,11 @@ struct Figures {
   double recall = 0.0, precision = 0.0;
   double median_error = 0.0, p90_error = 0.0;  // degrees
   double eyes_first = 0.0;  // share of shifts whose eyes are on the target before the head peaks
-  // The same over the shifts of at most 90 deg in the world (from the captured head's forward
-  // to the target, seen from the eyes at the fixation's first frame), and their count: printed,
-  // to tell the misses the body's spin makes larger than any eyes reach from the others.
-  double eyes_first_within_90 = 0.0;
-  int within_90 = 0;
+  // The same over the shifts whose target lies inside both eyes' range at the head's peak (seen
+  // from each eye of the captured head there), and their count: the others no eyes could reach
+  // before the peak, however early they moved.
+  double eyes_first_reachable = 0.0;
+  int reachable = 0;
 };
 
 // The eyes synthesised for the inferred targets (the natural model, the head kept): the share
@@ -50,7 +51,8 @@ void eyes_before_head_peak(const TruthClip& t, Figures& out) {
   auto head = build_head_frame(t.skeleton, t.params);
   Pose pose;
   pose.resize(t.skeleton.bone_count());
-  int first = 0, first_within_90 = 0;
+  const EyeRange range = EyeRange::from(t.params.natural);
+  int first = 0, first_reachable = 0;
   for (const InferredFixation& f : fixations) {
     bool reached = false;
     for (int i = f.first; i <= f.shift.peak && !reached; ++i) {
@@ -58,17 +60,25 @@ void eyes_before_head_peak(const TruthClip& t, Figures& out) {
       reached =
           gaze_error(g, 0, f.target.position) <= 2.0 && gaze_error(g, 1, f.target.position) <= 2.0;
     }
-    compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f.first), t.motion.angle_scale(),
-                       pose);
-    const glm::dmat3& r = pose.rotation[head->bone];
-    const glm::dvec3 mid = pose.start[head->bone] + r * head->eye_mid_offset;
-    const bool within_90 = angle_between(r * head->forward, f.target.position - mid) <= 90.0 * kDeg;
+    // The head is the captured one (the head kept): the target seen from each eye at the peak.
+    compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f.shift.peak),
+                       t.motion.angle_scale(), pose);
+    const glm::dmat3 to_head = glm::transpose(pose.rotation[head->bone]);
+    bool inside = true;
+    for (int e = 0; e < 2; ++e) {
+      const glm::dvec3 centre =
+          pose.start[head->bone] + pose.rotation[head->bone] * head->eye_offset[e];
+      double yaw, pitch;
+      head_yaw_pitch(*head, to_head * (f.target.position - centre), yaw, pitch);
+      const double k = results->front().track.get(f.shift.peak).eye_range_scale;
+      inside = inside && !range.clamp(e, k, yaw, pitch);
+    }
     first += reached;
-    out.within_90 += within_90;
-    first_within_90 += reached && within_90;
+    out.reachable += inside;
+    first_reachable += reached && inside;
   }
   out.eyes_first = fixations.empty() ? 0.0 : double(first) / fixations.size();
-  out.eyes_first_within_90 = out.within_90 ? double(first_within_90) / out.within_90 : 0.0;
+  out.eyes_first_reachable = out.reachable ? double(first_reachable) / out.reachable : 0.0;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -119,11 +129,29 @@ Figures measure(const TruthClip& t, const InferredGaze& g) {
 // `eyes_first`: the share of shifts whose eyes must reach the target before the head's peak.
 // The targets are static in the world (as inferred targets are) while the truth's rode on the
 // torso: where the body itself turns fast during a shift (dance, martial arts), the gaze shift
-// in the world grows past the truth's 10-90 deg on the torso (to 100-170 deg on most of the
-// shifts missed), and the static target is then still beyond the eyes' range at the head's
-// peak, so those clips are held to what they reach (19 and 18 of 24).
-void check_clip(const std::string& asf, const std::string& amc, int passes, double eyes_first) {
-  const TruthClip t = make_truth(asf, amc, passes);
+// in the world grows past the truth's 10-90 deg on the torso (to up to 135 deg on the martial
+// arts and 122 on the dance, as measured on the truth's eyes), and the static target is then still
+// beyond the eyes' range at the head's peak, so those clips are held to what they reach (19 and 18
+// of 24). Of the shifts whose target is inside the eyes' range at the peak, the eyes must reach 90%
+// before it on every clip: whether they can is the captured head's doing, whether they do is the
+// synthesis'.
+void check_clip(const std::string& asf, const std::string& amc, int passes, double eyes_first,
+                TruthSchedule schedule = TruthSchedule::on_torso) {
+  const TruthClip t = make_truth(asf, amc, passes, schedule);
+  double lo = 180.0, hi = 0.0;
+  int landed = 0;
+  for (const TruthShift& s : t.shifts)
+    if (s.world_amplitude >= 0.0) {
+      lo = std::min(lo, s.world_amplitude);
+      hi = std::max(hi, s.world_amplitude);
+      ++landed;
+    }
+  std::printf("%s: the truth's %d landed gaze shifts span %.0f-%.0f deg in the world\n",
+              amc.c_str(), landed, lo, hi);
+  // The schedule's promise, measured on the truth's own eyes (2 deg for their landing).
+  if (schedule == TruthSchedule::world_span) {
+    EXPECT_LE(hi, 92.0) << amc;
+  }
   ASSERT_GE(t.shifts.size(), 20u) << amc;
   auto g = infer_gaze(t.skeleton, t.motion, t.params, EnvironmentTrack{});
   ASSERT_TRUE(g) << g.error().str();
@@ -132,14 +160,16 @@ void check_clip(const std::string& asf, const std::string& amc, int passes, doub
   std::printf(
       "%s x%d: %d true shifts, %d inferred, recall %.1f%%, precision %.1f%%, "
       "direction error median %.2f deg, p90 %.2f deg, eyes on target before the head's "
-      "peak %.1f%% (%.1f%% of the %d shifts of at most 90 deg in the world)\n",
+      "peak %.1f%% (%.1f%% of the %d whose target is inside the eyes' range at the peak)\n",
       amc.c_str(), passes, f.truth, f.detected, 100 * f.recall, 100 * f.precision, f.median_error,
-      f.p90_error, 100 * f.eyes_first, 100 * f.eyes_first_within_90, f.within_90);
+      f.p90_error, 100 * f.eyes_first, 100 * f.eyes_first_reachable, f.reachable);
   EXPECT_GE(f.recall, 0.85) << amc;
   EXPECT_GE(f.precision, 0.85) << amc;
   EXPECT_LE(f.median_error, 5.0) << amc;
   EXPECT_LE(f.p90_error, 10.0) << amc;
   EXPECT_GE(f.eyes_first, eyes_first) << amc;
+  // What the synthesis decides: the eyes reach before the head's peak every target they can.
+  EXPECT_GE(f.eyes_first_reachable, 0.9) << amc;
 }
 
 TEST(InferredGazeTruth, MartialArts) {
@@ -147,6 +177,19 @@ TEST(InferredGazeTruth, MartialArts) {
 }
 TEST(InferredGazeTruth, Dance) { check_clip("131-dance.asf", "131_04-dance.amc", 3, 0.75); }
 TEST(InferredGazeTruth, Walk) { check_clip("07-walk.asf", "07_05-walk.amc", 6, 0.9); }
+// The same with each shift held to 10-90 deg in the world (TruthSchedule::world_span). A shift
+// whose head starts with the eyes held to one side (the body turned under the last fixation)
+// still has more than the eyes' range left at the head's peak: 4 of the dance's 23, 3 of the
+// walk's 21.
+TEST(InferredGazeTruthWorld, MartialArts) {
+  check_clip("135-martialArts.asf", "135_06-martialArts.amc", 2, 0.9, TruthSchedule::world_span);
+}
+TEST(InferredGazeTruthWorld, Dance) {
+  check_clip("131-dance.asf", "131_04-dance.amc", 4, 0.78, TruthSchedule::world_span);
+}
+TEST(InferredGazeTruthWorld, Walk) {
+  check_clip("07-walk.asf", "07_05-walk.amc", 6, 0.85, TruthSchedule::world_span);
+}
 
 }  // namespace
 }  // namespace glance::test
