@@ -177,10 +177,11 @@ TEST(InferredGazeTruth, MartialArts) {
 }
 TEST(InferredGazeTruth, Dance) { check_clip("131-dance.asf", "131_04-dance.amc", 3, 0.75); }
 TEST(InferredGazeTruth, Walk) { check_clip("07-walk.asf", "07_05-walk.amc", 6, 0.9); }
-// The same with each shift held to 10-90 deg in the world (TruthSchedule::world_span). A shift
-// whose head starts with the eyes held to one side (the body turned under the last fixation)
-// still has more than the eyes' range left at the head's peak: 4 of the dance's 23, 3 of the
-// walk's 21.
+// The same with each shift held to 10-90 deg in the world (TruthSchedule::world_span). The
+// static target can still lie beyond the eyes' range at the head's peak: the head's own turn
+// to it is larger than the gaze shift, its speed peaks early on a plateau, or the target lies
+// toward a corner of the range's ellipse (the misses: 5 of the dance's 23 shifts, 3 of the
+// walk's 21).
 TEST(InferredGazeTruthWorld, MartialArts) {
   check_clip("135-martialArts.asf", "135_06-martialArts.amc", 2, 0.9, TruthSchedule::world_span);
 }
