@@ -125,8 +125,9 @@ inline TruthClip make_truth(const std::string& asf, const std::string& amc, int 
   pose.resize(t.skeleton.bone_count());
   std::vector<int> starts;
   std::vector<glm::dvec3> offsets;  // in the torso's frame, from its start
-  std::vector<glm::dmat3> torso_at(n);
-  for (int f = 0; f < n; ++f) {
+  // The torso's rotation on every frame, for the world-span schedule.
+  std::vector<glm::dmat3> torso_at(schedule == TruthSchedule::world_span ? n : 0);
+  for (int f = 0; f < static_cast<int>(torso_at.size()); ++f) {
     compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f), scale, pose);
     torso_at[f] = pose.rotation[torso];
   }

@@ -10,6 +10,7 @@
 #include "core/gaze/infer/scene_inference.h"
 #include "core/scene/scene_loader.h"
 #include "tests/core/gaze/gaze_test_support.h"
+#include "tests/core/gaze/infer/infer_truth.h"
 #include "tests/core/gaze/natural/natural_test_support.h"
 #include "tests/core/support/shared_data.h"
 
@@ -40,13 +41,7 @@ void check_lead(double latency) {
   ASSERT_TRUE(scene) << scene.error().str();
   // Four plays of the walk, so that it holds several shifts.
   Motion& m = scene->characters[0].motion;
-  std::vector<std::vector<double>> frames;
-  for (int k = 0; k < 4; ++k)
-    for (int f = 0; f < m.frame_count(); ++f) {
-      const int g = k % 2 == 0 ? f : m.frame_count() - 1 - f;
-      frames.emplace_back(m.frame(g), m.frame(g) + m.channel_count);
-    }
-  m = test::make_motion(scene->characters[0].skeleton, frames);
+  m = test::ping_pong(scene->characters[0].skeleton, m, 4);
   sample_scene_environment(*scene);
   auto inferred = add_inferred_gaze(*scene);
   ASSERT_TRUE(inferred) << inferred.error().str();

@@ -64,13 +64,13 @@ void eyes_before_head_peak(const TruthClip& t, Figures& out) {
     compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f.shift.peak),
                        t.motion.angle_scale(), pose);
     const glm::dmat3 to_head = glm::transpose(pose.rotation[head->bone]);
+    const double k = results->front().track.get(f.shift.peak).eye_range_scale;
     bool inside = true;
     for (int e = 0; e < 2; ++e) {
       const glm::dvec3 centre =
           pose.start[head->bone] + pose.rotation[head->bone] * head->eye_offset[e];
       double yaw, pitch;
       head_yaw_pitch(*head, to_head * (f.target.position - centre), yaw, pitch);
-      const double k = results->front().track.get(f.shift.peak).eye_range_scale;
       inside = inside && !range.clamp(e, k, yaw, pitch);
     }
     first += reached;
