@@ -255,14 +255,21 @@ bool apply_body_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& 
     if (!limits) return nullptr;
     return joint_room(s, b, lo, hi, channels, room, j, room ? room->gain : 1.0, scratch);
   };
-  // The turns are about the captured head's axes: a * head_turn * a^T, through a * basis.
-  const glm::dmat3 frame = pose.rotation[head.bone] * glm::dmat3(head.left, head.up, head.forward);
+  // The neck's turns are about the captured head's axes: a * head_turn * a^T, through
+  // a * basis.
+  const glm::dmat3 basis(head.left, head.up, head.forward);
+  const glm::dmat3 frame = pose.rotation[head.bone] * basis;
   bool clamped = false;
   const bool torso = c.torso_count > 0 && (torso_yaw != 0.0 || torso_pitch != 0.0);
   if (torso) {
     for (int j = 0; j < c.torso_count; ++j) {
       const double sh = c.torso_share[j];
-      const glm::dmat3 t = head_turn_in(frame, sh * torso_yaw, sh * torso_pitch);
+      // A torso joint twists about its own axes (the head's directions carried by the joint's
+      // captured rotation), so that what it adds, seen from the joint, is the turn itself:
+      // about the head's axes, the captured neck's and head's motion above it would swing it
+      // (a fast head, a one-frame glitch in the capture) and jolt the torso.
+      const glm::dmat3 t =
+          head_turn_in(pose.rotation[c.torso_bone[j]] * basis, sh * torso_yaw, sh * torso_pitch);
       const JointRoom* jr = room_of(c.torso_bone[j], c.torso_lo[j], c.torso_hi[j], j);
       clamped |=
           turn_joint(s, c.torso_bone[j], t, jr, angle_scale, c.torso_single[j], channels, pose);

@@ -16,8 +16,11 @@
 // Above the neck, up to two parents whose names contain "thorax", "chest", "spine" or "back"
 // (any case) and that carry rotation dofs form the torso (upperback, thorax on CMU): it takes
 // a turn of its own (torso_share of the head turn beyond torso_threshold, see natural_model.h),
-// split by weight_upperback and weight_thorax; the neck joints then take the rest, so the head
-// still ends at A Q of the whole turn.
+// split by weight_upperback and weight_thorax, about each torso joint's own captured axes
+// (B_j Q B_j^T with B_j its captured world rotation times the head's basis), so that the
+// rotation a torso joint adds, seen from the joint, is Q of its share however the captured
+// neck and head move above it; the neck joints then take the rest, so the head still ends at
+// A Q of the whole turn.
 
 #include <vector>
 

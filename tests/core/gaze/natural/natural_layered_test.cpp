@@ -150,8 +150,14 @@ int blink_on_object_0(const std::vector<test::Recorded>& r) {
 }
 
 TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
+  // A walk, two dances (one re-written by the CMU mocapPlayer's tool, its bones in another
+  // order), a fast spinning martial-arts clip whose torso turns with the head and whose
+  // capture has one-frame glitches in the neck and thorax, and another subject.
   const char* clips[][2] = {{"07-walk.asf", "07_05-walk.amc"},
-                            {"131-dance.asf", "131_04-dance.amc"}};
+                            {"131-dance.asf", "131_04-dance.amc"},
+                            {"131-dance.asf", "Dance_LinearEuler_15.amc"},
+                            {"135-martialArts.asf", "135_06-martialArts.amc"},
+                            {"08.asf", "08_04.amc"}};
   for (const auto& clip : clips) {
     SCOPED_TRACE(clip[1]);
     const GazeParams p = natural();
