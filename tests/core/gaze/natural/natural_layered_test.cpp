@@ -41,10 +41,11 @@ std::vector<double> world_head_yaw(const test::Loaded& c, const Motion& m) {
   return yaw;
 }
 
-// The walk with a yaw sway of the head bone (its ry, about its own up axis) of +-amp degrees at
+// A clip with a yaw sway of the head bone (its ry, about its own up axis) of +-amp degrees at
 // `hz`, added to the capture.
-test::Loaded swayed_walk(const GazeParams& p, double amp, double hz) {
-  test::Loaded c = test::load_clip("07-walk.asf", "07_05-walk.amc", p);
+test::Loaded swayed_clip(const char* asf, const char* amc, const GazeParams& p, double amp,
+                         double hz) {
+  test::Loaded c = test::load_clip(asf, amc, p);
   const BoneChannels& bc = c.s.channels(c.h.bone);
   int ry = -1;
   for (int r = 0; r < bc.rot_count; ++r)
@@ -73,20 +74,21 @@ EnvironmentTrack target_ahead(const test::Loaded& c, double fps, glm::dvec3* whe
   });
 }
 
-TEST(NaturalLayered, TheCapturedHeadSwayIsKeptAsHeadStabilizeSays) {
-  // A +-20 degree, 0.5 Hz yaw sway added to the walk's head; one static target ahead. The sway's
-  // peak-to-peak in the written head's world yaw is the difference between the runs with and
-  // without it: with s = 0 at least 90% of the 40 degrees, with the default s at least
-  // (1 - s) 90%; with s = 1 the head follows the target in the world, and only what the
-  // follow's lag (head_follow_time) leaves of the sway remains, well below the default's.
+// A +-20 degree, 0.5 Hz yaw sway added to a clip's head; one static target ahead. The sway's
+// peak-to-peak in the written head's world yaw is the difference between the runs with and
+// without it: with s = 0 at least 90% of the 40 degrees, with the default s at least
+// (1 - s) 90%; with s = 1 the head follows the target in the world, and only what the
+// follow's lag (head_follow_time) leaves of the sway remains, well below the default's.
+void check_sway_kept(const char* asf, const char* amc) {
+  SCOPED_TRACE(amc);
   double kept_by[3] = {0.0, 0.0, 0.0};
   int run_index = 0;
   for (double s : {0.0, GazeParams{}.natural.head_stabilize, 1.0}) {
     SCOPED_TRACE(s);
     GazeParams p = natural();
     p.natural.head_stabilize = s;
-    test::Loaded plain = test::load_clip("07-walk.asf", "07_05-walk.amc", p);
-    test::Loaded swayed = swayed_walk(p, 20.0, 0.5);
+    test::Loaded plain = test::load_clip(asf, amc, p);
+    test::Loaded swayed = swayed_clip(asf, amc, p, 20.0, 0.5);
     glm::dvec3 target;
     const EnvironmentTrack env = target_ahead(plain, p.fps, &target);
     const test::Written w0 = test::run_written(plain, env, p);
@@ -99,7 +101,7 @@ TEST(NaturalLayered, TheCapturedHeadSwayIsKeptAsHeadStabilizeSays) {
       hi = std::max(hi, y1[f] - y0[f]);
     }
     const double kept = (hi - lo) / 40.0;
-    std::printf("head-stabilize %.2f: %.1f%% of the sway kept\n", s, 100.0 * kept);
+    std::printf("%s, head-stabilize %.2f: %.1f%% of the sway kept\n", amc, s, 100.0 * kept);
     if (s < 1.0) {
       EXPECT_GE(kept, (1.0 - s) * 0.9);
     }
@@ -119,6 +121,14 @@ TEST(NaturalLayered, TheCapturedHeadSwayIsKeptAsHeadStabilizeSays) {
     EXPECT_GE(on, 0.95 * fixated) << on << " of " << fixated;
   }
   EXPECT_LT(kept_by[2], kept_by[1] - 0.2);
+}
+
+// Three subjects, walking and moving about (clips long enough for the sway's whole cycle after
+// the first shift; one of them with CRLF line endings).
+TEST(NaturalLayered, TheCapturedHeadSwayIsKeptAsHeadStabilizeSays) {
+  check_sway_kept("07-walk.asf", "07_05-walk.amc");
+  check_sway_kept("08.asf", "08_04.amc");
+  check_sway_kept("12-crlf.asf", "02_01-crlf.amc");
 }
 
 // Two objects beside the clip's head path (kept at frame 0's offsets, so they travel with the
