@@ -18,6 +18,9 @@ double braking_speed(double room, double accel, double dt) {
   return std::min(-h + std::sqrt(h * h + 2.0 * accel * room), room / dt);
 }
 
+// The share of the acceleration that braking for a limit plans with (see step()).
+constexpr double kLimitBraking = 0.75;
+
 }  // namespace
 
 void TurnLimiter::reset() {
@@ -47,21 +50,40 @@ void TurnLimiter::step(double gy, double gp, double dt, double speed, double acc
   if (e > 0.0) close = std::min(braking_speed(e, accel, dt), speed);
   double wy = gvy + (e > 0.0 ? ey / e * close : 0.0);
   double wp = gvp + (e > 0.0 ? ep / e * close : 0.0);
-  // Toward a limit, no faster than it can still brake before it.
+  // Toward a limit, no faster than it can still brake before it -- at kLimitBraking of the
+  // acceleration, so that the other component keeps a share (two thirds) of it meanwhile: a
+  // component braking at the whole acceleration while the other one also changes its speed
+  // would be short of it, overshoot the limit, and the clamp would stop the turn dead.
+  const double brake = kLimitBraking * accel;
   auto toward_limit = [&](double w, double x, double limit) {
     if ((w > 0.0) != (x >= 0.0)) return w;  // away from the nearer limit
     const double room = std::max(limit - std::abs(x), 0.0);
-    // Far enough (w^2 <= accel room and room >= accel dt^2 imply w <= braking_speed(room)):
+    // Far enough (w^2 <= brake room and room >= brake dt^2 imply w <= braking_speed(room)):
     // no need to work the cap out.
-    if (w * w <= accel * room && room >= accel * dt * dt && std::abs(w) * dt <= room) return w;
-    return std::copysign(std::min(std::abs(w), braking_speed(room, accel, dt)), w);
+    if (w * w <= brake * room && room >= brake * dt * dt && std::abs(w) * dt <= room) return w;
+    return std::copysign(std::min(std::abs(w), braking_speed(room, brake, dt)), w);
   };
   wy = toward_limit(wy, y_, ly);
   wp = toward_limit(wp, p_, lp);
-  // Accelerate toward the wanted velocity by at most accel * dt.
+  // Accelerate toward the wanted velocity by at most accel * dt. A component that slows down
+  // comes first when the two want more than that: its stop (a goal, which it closes on at the
+  // whole acceleration, or a limit) was planned with the acceleration it needs, and sharing it
+  // with the other component speeding up (a pitch starting while the yaw lands on a goal at
+  // its limit) would overshoot the stop, and the clamp at the limit would stop the turn dead.
   double dy = wy - vy_, dp = wp - vp_;
   const double dv = norm(dy, dp), max_dv = accel * dt;
-  if (dv > max_dv) dy *= max_dv / dv, dp *= max_dv / dv;
+  if (dv > max_dv) {
+    const bool slow_y = dy * vy_ < 0.0, slow_p = dp * vp_ < 0.0;
+    if (slow_y != slow_p) {
+      double& first = slow_y ? dy : dp;
+      double& other = slow_y ? dp : dy;
+      first = std::clamp(first, -max_dv, max_dv);
+      const double left = std::sqrt(std::max(max_dv * max_dv - first * first, 0.0));
+      other = std::clamp(other, -left, left);
+    } else {
+      dy *= max_dv / dv, dp *= max_dv / dv;
+    }
+  }
   vy_ += dy;
   vp_ += dp;
   const double v = norm(vy_, vp_);

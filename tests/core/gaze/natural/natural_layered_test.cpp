@@ -131,16 +131,16 @@ TEST(NaturalLayered, TheCapturedHeadSwayIsKeptAsHeadStabilizeSays) {
   check_sway_kept("12-crlf.asf", "02_01-crlf.amc");
 }
 
-// Two objects beside the clip's head path (kept at frame 0's offsets, so they travel with the
-// character) whose sizes swap at 0.5 Hz, so that attention takes turns; object 1 exists only
-// on frames [n/4, 3n/4] (its end is an object ending mid-clip); object 0 vanishes from frame
-// `vanish` on (never, when negative).
-EnvironmentTrack turns(const test::Loaded& c, double fps, int vanish) {
+// Two objects beside the clip's head path, side_deg left and right of its first heading (kept at
+// frame 0's offsets, so they travel with the character) whose sizes swap at 0.5 Hz, so that
+// attention takes turns; object 1 exists only on frames [n/4, 3n/4] (its end is an object ending
+// mid-clip); object 0 vanishes from frame `vanish` on (never, when negative).
+EnvironmentTrack turns(const test::Loaded& c, double fps, int vanish, double side_deg) {
   const test::BonePath path = test::bone_path(c.s, c.m, c.h.bone);
   const glm::dmat3 r0 = path.rotation[0];
   const int n = c.m.frame_count();
   return test::build_track(n, 2, fps, [&](int f, int o, glm::dvec3& pos, double& r) {
-    const double side = o == 0 ? 25.0 : -25.0;
+    const double side = o == 0 ? side_deg : -side_deg;
     pos = path.start[f] + 30.0 * c.h.length *
                               (std::cos(side * kDeg) * (r0 * c.h.forward) +
                                std::sin(side * kDeg) * (r0 * c.h.left));
@@ -159,7 +159,9 @@ int blink_on_object_0(const std::vector<test::Recorded>& r) {
   return -1;
 }
 
-TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
+// `side`: the objects' angle left and right of the clip's first heading, degrees.
+void check_no_jolts(double side) {
+  SCOPED_TRACE(side);
   // A walk, two dances (one re-written by the CMU mocapPlayer's tool, its bones in another
   // order), a fast spinning martial-arts clip whose torso turns with the head and whose
   // capture has one-frame glitches in the neck and thorax, and another subject.
@@ -175,10 +177,10 @@ TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
     // Find a blink on object 0 in a run where it never vanishes; the run is causal, so making
     // it vanish on that frame changes nothing before it.
     Motion m0 = c.m;
-    const auto before = test::run_natural(c.s, m0, turns(c, p.fps, -1), p);
+    const auto before = test::run_natural(c.s, m0, turns(c, p.fps, -1, side), p);
     const int vanish = blink_on_object_0(before);
     ASSERT_GT(vanish, 0);
-    const EnvironmentTrack env = turns(c, p.fps, vanish);
+    const EnvironmentTrack env = turns(c, p.fps, vanish, side);
     const test::Written w = test::run_written(c, env, p);
     ASSERT_EQ(static_cast<int>(w.rows.size()), c.m.frame_count());
 
@@ -214,13 +216,21 @@ TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
       int at = 0;
       const double peak =
           test::peak_added_acceleration(c.s, c.m, w.motion, c.s.find(bone), p.fps, &at);
-      std::printf("%s %s: peak added acceleration %.0f deg/s^2 (frame %d)\n", clip[1], bone, peak,
-                  at);
+      std::printf(
+          "%s, objects at +-%.0f deg, %s: peak added acceleration %.0f deg/s^2 (frame %d)\n",
+          clip[1], side, bone, peak, at);
       if (std::string(bone) != "lowerneck" && std::string(bone) != "upperneck") {
         EXPECT_LE(peak, 4000.0) << bone << " at frame " << at;
       }
     }
   }
+}
+
+// Objects 25 degrees aside, and 70 degrees aside, where the torso joins each shift and the
+// whole turn lands on its limit while its pitch still moves.
+TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
+  check_no_jolts(25.0);
+  check_no_jolts(70.0);
 }
 
 TEST(NaturalLayered, ShiftTimingFromTheWrittenMotionAndEyeFile) {
@@ -229,7 +239,7 @@ TEST(NaturalLayered, ShiftTimingFromTheWrittenMotionAndEyeFile) {
   // the head latency and arrives after the eyes.
   const GazeParams p = natural();
   const test::Loaded c = test::load_clip("07-walk.asf", "07_05-walk.amc", p);
-  const EnvironmentTrack env = turns(c, p.fps, -1);
+  const EnvironmentTrack env = turns(c, p.fps, -1, 25.0);
   const test::Written w = test::run_written(c, env, p);
   const test::BonePath a = test::bone_path(c.s, c.m, c.h.bone);
   const test::BonePath r = test::bone_path(c.s, w.motion, c.h.bone);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <set>
@@ -16,6 +17,7 @@
 #include "core/gaze/natural/neck_chain.h"
 #include "core/gaze/natural/occlusion.h"
 #include "core/gaze/natural/saccade.h"
+#include "core/gaze/natural/turn_limiter.h"
 #include "core/gaze/thesis_model.h"
 #include "tests/core/gaze/natural/natural_test_support.h"
 
@@ -342,6 +344,39 @@ TEST(NaturalNeck, ChainFoundByNameWithFallbacksAndTheTurnLandsExactly) {
     ASSERT_EQ(c.count, 1);
     EXPECT_EQ(c.bone[0], h->bone);
     EXPECT_EQ(c.share[0], 1.0);
+  }
+}
+
+// The head's last stage on its own: a yaw goal sweeping onto the whole-turn limit (where the
+// model clamps its goal) while the pitch goal keeps moving. The yaw lands on the limit without
+// crossing it, so the limit's clamp never stops the turn dead, and the turn's acceleration
+// stays within the bound on every frame (the pitch's change does not take the acceleration the
+// yaw's braking needs).
+TEST(NaturalHead, TheTurnLimiterBrakesOntoItsLimitWhileTheOtherAxisMoves) {
+  const double dt = 1.0 / 120.0, speed = 300.0 * kDeg, accel = 2500.0 * kDeg;
+  const double ly = 120.0 * kDeg, lp = 50.0 * kDeg;
+  for (double pitch_speed : {-60.0, 60.0, -150.0}) {
+    SCOPED_TRACE(pitch_speed);
+    TurnLimiter turn;
+    turn.reset();
+    double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
+    double peak_accel = 0.0, highest = 0.0;
+    for (int f = 0; f < 240; ++f) {
+      const double t = f * dt;
+      const double gy = std::min(240.0 * kDeg * t, ly);
+      const double gp = std::clamp(6.0 * kDeg + pitch_speed * kDeg * t, -lp, lp);
+      turn.step(gy, gp, dt, speed, accel, ly, lp);
+      highest = std::max(highest, turn.yaw());
+      turn.clamp(ly, lp);
+      y[0] = y[1], y[1] = y[2], y[2] = turn.yaw();
+      p[0] = p[1], p[1] = p[2], p[2] = turn.pitch();
+      if (f >= 2)
+        peak_accel = std::max(
+            peak_accel, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+    }
+    EXPECT_LE(highest, ly + 1e-9);
+    EXPECT_NEAR(turn.yaw(), ly, 1e-9);
+    EXPECT_LE(peak_accel, accel * 1.001) << peak_accel / kDeg << " deg/s^2";
   }
 }
 
