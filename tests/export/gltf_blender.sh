@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Blender opens glance-cli's glTF files of two real clips (07_05 walk, 135_06 martial arts;
-# natural model): at a few frames every joint sits where Glance's forward kinematics of the
-# gazed clip puts it and the eyes look along the eye file's gaze (gltf_blender_check.py).
+# Blender opens glance-cli's glTF files of three real clips (07_05 walk, 135_06 martial arts,
+# and a skeleton of another make: tabs, units as words, children listed before parents; natural
+# model): at a few frames every joint sits where Glance's forward kinematics of the gazed clip
+# puts it and the eyes look along the eye file's gaze (gltf_blender_check.py).
 #   gltf_blender.sh GLANCE_CLI SOURCE_DIR SHARED_DIR BLENDER
 set -euo pipefail
 cli=$1 src=$2 shared=$3 blender=$4
@@ -9,9 +10,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mocap=$shared/mocap
 failed=0
-check() {  # name asf amc env frames
-  local name=$1 asf=$mocap/$2 amc=$mocap/$3 env=$src/$4 frames=$5
-  "$cli" augment --asf "$asf" --amc "$amc" --env "$env" --model natural \
+check() {  # name asf amc env frames (env "-": none)
+  local name=$1 asf=$mocap/$2 amc=$mocap/$3 frames=$5
+  local env=()
+  [ "$4" = - ] || env=(--env "$src/$4")
+  "$cli" augment --asf "$asf" --amc "$amc" "${env[@]}" --model natural \
     --out-amc "$work/$name.amc" --out-eyes "$work/$name-eyes.csv" --out-gltf "$work/$name.glb"
   "$cli" fk --asf "$asf" --amc "$work/$name.amc" --frames "$frames" >"$work/$name-fk.csv"
   local rc=0
@@ -28,4 +31,5 @@ check() {  # name asf amc env frames
 check 07_05 07-walk.asf 07_05-walk.amc tests/pinned/walk-objects.environment 1,130,260,517
 check 135_06 135-martialArts.asf 135_06-martialArts.amc \
   tests/bench/data/five-moving-objects.environment 1,1100,2200,3261
+check noncmu nonCMU-tabs.asf nonCMU-tabs.amc - 1,100,200,300
 exit $failed

@@ -18,15 +18,25 @@ from mathutils import Vector  # noqa: E402
 glb, asf, fk_csv, eyes_csv, fps = sys.argv[sys.argv.index("--") + 1:]
 
 
+# Metres per unit named by a ':units length' word (any other word: inches).
+UNIT_WORDS = {"m": 1.0, "meter": 1.0, "metre": 1.0, "cm": 0.01, "mm": 0.001, "ft": 0.3048,
+              "foot": 0.3048}
+
+
 def metres_per_unit(path):
-    # The CMU convention the exporter follows: 0.0254 / the ASF's ':units length'.
+    # What the exporter follows: for a number, the CMU convention 0.0254 / the ASF's
+    # ':units length'; for a word, the unit it names.
     in_units = False
     for line in open(path):
         words = line.split()
         if words and words[0].startswith(":"):
             in_units = words[0] == ":units"
         elif in_units and len(words) == 2 and words[0] == "length":
-            return 0.0254 / float(words[1])
+            try:
+                length = float(words[1])
+            except ValueError:
+                return UNIT_WORDS.get(words[1], 0.0254)
+            return 0.0254 / length if length > 0 else 0.0254
     return 0.0254
 
 
