@@ -95,19 +95,26 @@ NaturalSolver::NaturalSolver(const Skeleton& skeleton, const HeadFrame& head,
   torso_thr_ = np_.torso_threshold * kRad;
   torso_ramp_ = std::min(10.0 * kRad, torso_thr_);
   torso_share_ = chain_.torso_count > 0 ? np_.torso_share : 0.0;
-  // The largest whole turn whose neck part (the whole less the torso's) fits the neck's limit.
-  auto reach = [&](double limit) {
+  torso_reach_ = torso_reach(skeleton, head, chain_, np_.joint_limits != 0.0, angle_scale);
+  // The largest whole turn whose neck part (the whole less the torso's) fits the neck's limit,
+  // on the side (of the two signs) that reaches less.
+  auto reach = [&](double limit, const double torso[2]) {
     constexpr double kMax = 170.0 * kRad;
-    if (kMax - torso_part(kMax) <= limit) return kMax;
-    double lo = limit, hi = kMax;
-    for (int i = 0; i < 60; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (mid - torso_part(mid) <= limit ? lo : hi) = mid;
+    double whole = kMax;
+    for (double sign : {1.0, -1.0}) {
+      auto neck = [&](double x) { return std::abs(sign * x - torso_part(sign * x, torso)); };
+      if (neck(kMax) <= limit) continue;
+      double lo = std::min(limit, kMax), hi = kMax;
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (neck(mid) <= limit ? lo : hi) = mid;
+      }
+      whole = std::min(whole, lo);
     }
-    return lo;
+    return whole;
   };
-  whole_yaw_limit_ = reach(yaw_limit_);
-  whole_pitch_limit_ = std::min(reach(pitch_limit_), 89.0 * kRad);
+  whole_yaw_limit_ = reach(yaw_limit_, torso_reach_.yaw);
+  whole_pitch_limit_ = std::min(reach(pitch_limit_, torso_reach_.pitch), 89.0 * kRad);
   // The body: the captured parent of the neck chain's first joint (thorax on CMU skeletons).
   const int first = chain_.count > 0 ? chain_.bone[0] : head.bone;
   body_bone_ = skeleton.parent(first);
@@ -150,7 +157,7 @@ void NaturalSolver::reset() {
   for (int e = 0; e < 2; ++e) eye_yaw_[e] = eye_pitch_[e] = 0.0;
 }
 
-double NaturalSolver::torso_part(double x) const {
+double NaturalSolver::torso_part(double x, const double reach[2]) const {
   if (!(torso_share_ > 0.0)) return 0.0;
   const double a = std::abs(x);
   double excess;
@@ -160,7 +167,16 @@ double NaturalSolver::torso_part(double x) const {
     excess = a - torso_thr_;
   else  // a quadratic blend, so the torso starts moving without a jump in speed
     excess = (a - torso_thr_ + torso_ramp_) * (a - torso_thr_ + torso_ramp_) / (4.0 * torso_ramp_);
-  return std::copysign(torso_share_ * excess, x);
+  double t = torso_share_ * excess;
+  // At most the torso's reach, bent onto it the same way (its speed goes to the neck joints
+  // smoothly, with no jump).
+  const double cap = reach[x >= 0.0 ? 0 : 1];
+  const double w = std::min(torso_ramp_, 0.5 * cap);
+  if (t >= cap + w)
+    t = cap;
+  else if (t > cap - w)
+    t -= (t - cap + w) * (t - cap + w) / (4.0 * w);
+  return std::copysign(t, x);
 }
 
 void NaturalSolver::alignment(const glm::dmat3& at, const glm::dvec3& pivot, const glm::dvec3& p,
@@ -443,8 +459,8 @@ void NaturalSolver::advance_head(const Captured& c) {
 }
 
 void NaturalSolver::split_torso() {
-  torso_yaw_ = torso_part(head_yaw_);
-  torso_pitch_ = torso_part(head_pitch_);
+  torso_yaw_ = torso_part(head_yaw_, torso_reach_.yaw);
+  torso_pitch_ = torso_part(head_pitch_, torso_reach_.pitch);
 }
 
 NaturalSolver::TurnedHead NaturalSolver::turn_neck(const Captured& c, double* channels,

@@ -125,8 +125,9 @@ class NaturalSolver final : public GazeSolver {
   // own movement and lands on the range's edge; the rest waits for the captured head.
   void clamp_eye_goal(double& yaw, double& pitch) const;
   // The torso's share of a whole-turn angle `x` (radians): torso_share of the part beyond
-  // torso_threshold, on a ramp that is smooth across the threshold.
-  double torso_part(double x) const;
+  // torso_threshold, on a ramp that is smooth across the threshold, and at most what the torso
+  // joints can take (`reach`: toward positive, negative angles), reached on a smooth bend.
+  double torso_part(double x, const double reach[2]) const;
   // The head alignment angles (thesis eq. 3.2, full turn) toward world point `p`, the yaw
   // unwrapped next to `near_yaw`.
   void alignment(const glm::dmat3& at, const glm::dvec3& pivot, const glm::dvec3& p,
@@ -202,6 +203,7 @@ class NaturalSolver final : public GazeSolver {
   EyeRange range_;
   double reach_side_, reach_up_, reach_down_;  // the eye range less omr_margin, for the head
   double torso_thr_, torso_ramp_, torso_share_;
+  TorsoReach torso_reach_;  // how far the torso joints can turn together
   double whole_yaw_limit_, whole_pitch_limit_;  // neck and torso together
   int body_bone_ = -1;                          // the captured body the head moves against
   Pose pose_;

@@ -237,6 +237,50 @@ NeckChain find_neck_chain(const Skeleton& s, const HeadFrame& head, const Natura
   return c;
 }
 
+TorsoReach torso_reach(const Skeleton& s, const HeadFrame& head, const NeckChain& c, bool limits,
+                       double angle_scale) {
+  TorsoReach out;
+  if (c.torso_count == 0) return out;
+  const double joint_max = kTorsoJointMax * M_PI / 180.0;
+  for (int side = 0; side < 2; ++side) out.yaw[side] = out.pitch[side] = 1e300;
+  double below = 0.0;
+  for (int j = 0; j < c.torso_count; ++j) {
+    const double part = c.torso_share[j] - below;  // of the torso's turn, this joint's own
+    below = c.torso_share[j];
+    if (!(part > 0.0)) continue;
+    const int b = c.torso_bone[j];
+    const BoneChannels& bc = s.channels(b);
+    // The rotation dof whose axis (at rest, in the world) lies nearest `dir`, and its sign.
+    auto carrier = [&](const glm::dvec3& dir, double& sign) {
+      int best = -1;
+      double most = 0.7;  // a dof further from the direction than ~45 degrees carries none
+      for (int r = 0; r < bc.rot_count; ++r) {
+        const double d = glm::dot(s.axis(b)[bc.rot_axis[r]], dir);
+        if (std::abs(d) > most) most = std::abs(d), best = r, sign = d > 0.0 ? 1.0 : -1.0;
+      }
+      return best;
+    };
+    // The room of dof r toward its value growing (up) or falling, radians from neutral.
+    auto room = [&](int r, bool up) {
+      double m = joint_max;
+      if (limits && r >= 0) {
+        const double edge = (up ? c.torso_hi[j][r] : -c.torso_lo[j][r]) * angle_scale;
+        m = std::min(m, std::max(edge, 0.0));
+      }
+      return m / part;
+    };
+    double sy = 1.0, sp = 1.0;
+    const int ry = carrier(head.up, sy), rp = carrier(head.left, sp);
+    for (int side = 0; side < 2; ++side) {
+      const double dir = side == 0 ? 1.0 : -1.0;
+      // A yaw about up turns the dof by sign * yaw; a pitch is a turn about left by -pitch.
+      out.yaw[side] = std::min(out.yaw[side], room(ry, sy * dir > 0.0));
+      out.pitch[side] = std::min(out.pitch[side], room(rp, -sp * dir > 0.0));
+    }
+  }
+  return out;
+}
+
 bool apply_neck_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& c, double yaw,
                      double pitch, bool limits, double angle_scale, double* channels, Pose& pose) {
   return apply_body_turn(s, head, c, 0.0, 0.0, yaw, pitch, limits, angle_scale, channels, pose);

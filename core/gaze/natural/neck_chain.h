@@ -60,6 +60,19 @@ struct NeckChain {
 NeckChain find_neck_chain(const Skeleton& skeleton, const HeadFrame& head, const NaturalParams& p,
                           double angle_scale);
 
+// How far the torso joints can turn together (radians, [0] toward positive angles, [1] toward
+// negative ones): the largest torso turn whose shares keep, on every torso joint, the rotation
+// dof that carries the yaw (about the head's up axis) or the pitch (about its left axis) within
+// its ASF limit range from neutral (with `limits`), and never more than kTorsoJointMax per
+// joint: beyond its range the joint's Euler solve loses its meaning (toward 90 degrees on the
+// middle axis the other two angles swing wildly from frame to frame). 0 without a torso.
+inline constexpr double kTorsoJointMax = 80.0;  // degrees
+struct TorsoReach {
+  double yaw[2] = {0, 0}, pitch[2] = {0, 0};
+};
+TorsoReach torso_reach(const Skeleton& skeleton, const HeadFrame& head, const NeckChain& chain,
+                       bool limits, double angle_scale);
+
 // Turns the chain by the whole turn Q = head_turn(head, yaw, pitch) (thesis_model.h; joint j
 // gets head_turn(head, s_j yaw, s_j pitch)) on top of the
 // captured pose in `pose` (head chain posed; A = pose.rotation[head.bone] on entry), writes the

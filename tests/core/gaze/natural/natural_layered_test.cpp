@@ -233,6 +233,56 @@ TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
   check_no_jolts(70.0);
 }
 
+// The largest frame-to-frame change (degrees) of what the written AMC adds to a channel of
+// `bone` (written value less captured), over the clip.
+double largest_added_step(const test::Loaded& c, const Motion& written, const char* bone) {
+  const BoneChannels& bc = c.s.channels(c.s.find(bone));
+  double most = 0.0;
+  for (int f = 1; f < c.m.frame_count(); ++f)
+    for (int r = 0; r < bc.rot_count; ++r) {
+      const int ch = bc.rot_channel[r];
+      const double now = written.frame(f)[ch] - c.m.frame(f)[ch];
+      const double before = written.frame(f - 1)[ch] - c.m.frame(f - 1)[ch];
+      most = std::max(most, std::abs(now - before));
+    }
+  return most;
+}
+
+TEST(NaturalTorso, AWholeShareStaysWithinTheTorsosReach) {
+  // The torso taking all of every turn beyond 20 degrees: its part is bent onto what its joints
+  // can take (torso_reach), so no torso joint is asked for a turn past its ASF range, where
+  // its Euler solve would swing the other two angles by tens of degrees in one frame (a turn
+  // of 117 degrees asked of the dance's thorax and upperback once flipped the thorax's rz by
+  // 50 degrees from one frame to the next). Each added channel moves less than 5 degrees a
+  // frame (the head's 250 deg/s is 2.1 a frame; the martial arts' one-frame glitches in the
+  // neck, carried by the neck joints' world turn, reach 3.1), and the torso's turn stays
+  // within its reach.
+  GazeParams p = natural();
+  p.natural.torso_share = 1.0;
+  p.natural.torso_threshold = 20.0;
+  const char* clips[][2] = {{"131-dance.asf", "131_04-dance.amc"},
+                            {"135-martialArts.asf", "135_06-martialArts.amc"}};
+  for (const auto& clip : clips) {
+    SCOPED_TRACE(clip[1]);
+    const test::Loaded c = test::load_clip(clip[0], clip[1], p);
+    const EnvironmentTrack env = turns(c, p.fps, -1, 30.0);
+    const test::Written w = test::run_written(c, env, p);
+    Motion m = c.m;
+    const auto r = test::run_natural(c.s, m, env, p);
+    double torso = 0.0;
+    for (const auto& x : r) torso = std::max(torso, std::abs(x.torso_yaw) / kDeg);
+    std::printf("%s, torso share 1: torso turn up to %.1f deg", clip[1], torso);
+    EXPECT_GT(torso, 40.0);         // the torso did take large turns
+    EXPECT_LE(torso, 60.0 + 1e-9);  // CMU's torso reach (30 / 0.5 each way)
+    for (const char* bone : {"upperback", "thorax", "lowerneck", "upperneck", "head"}) {
+      const double step = largest_added_step(c, w.motion, bone);
+      std::printf(", %s %.2f", bone, step);
+      EXPECT_LT(step, 5.0) << bone;
+    }
+    std::printf(" deg a frame at most\n");
+  }
+}
+
 TEST(NaturalLayered, ShiftTimingFromTheWrittenMotionAndEyeFile) {
   // For each switch between the two objects on the walk: the eyes start on the switch frame and
   // land first; the rotation the AMC adds to the head starts toward the new object only after

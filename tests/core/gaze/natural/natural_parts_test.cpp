@@ -19,7 +19,9 @@
 #include "core/gaze/natural/saccade.h"
 #include "core/gaze/natural/turn_limiter.h"
 #include "core/gaze/thesis_model.h"
+#include "core/io/asf_reader.h"
 #include "tests/core/gaze/natural/natural_test_support.h"
+#include "tests/core/support/shared_data.h"
 
 namespace glance {
 namespace {
@@ -345,6 +347,35 @@ TEST(NaturalNeck, ChainFoundByNameWithFallbacksAndTheTurnLandsExactly) {
     EXPECT_EQ(c.bone[0], h->bone);
     EXPECT_EQ(c.share[0], 1.0);
   }
+}
+
+TEST(NaturalTorso, TheTorsoReachComesFromItsJointsLimitsAndShares) {
+  // CMU's upperback and thorax: ry (-30, 30) about the head's up axis, rx (-20, 45) about its
+  // left axis, half the torso's turn each: a yaw of 60 degrees either way (30 / 0.5); a pitch up
+  // (a turn about left by -pitch, rx falling) of 40 (20 / 0.5), down of 90 (45 / 0.5).
+  const Skeleton s = *load_asf(test::shared_path("mocap/135-martialArts.asf"));
+  auto h = build_head_frame(s, GazeParams{});
+  ASSERT_TRUE(h);
+  NaturalParams p;
+  const double scale = M_PI / 180.0;
+  const NeckChain c = find_neck_chain(s, *h, p, scale);
+  ASSERT_EQ(c.torso_count, 2);
+  TorsoReach r = torso_reach(s, *h, c, true, scale);
+  EXPECT_NEAR(r.yaw[0] / kDeg, 60.0, 1e-9);
+  EXPECT_NEAR(r.yaw[1] / kDeg, 60.0, 1e-9);
+  EXPECT_NEAR(r.pitch[0] / kDeg, 40.0, 1e-9);
+  EXPECT_NEAR(r.pitch[1] / kDeg, 90.0, 1e-9);
+  // Without the limits, kTorsoJointMax per joint: 80 / 0.5.
+  r = torso_reach(s, *h, c, false, scale);
+  EXPECT_NEAR(r.yaw[0] / kDeg, 160.0, 1e-9);
+  EXPECT_NEAR(r.pitch[1] / kDeg, 160.0, 1e-9);
+  // All of it on the upperback: its own limits, once.
+  p.weight_upperback = 1.0;
+  p.weight_thorax = 0.0;
+  r = torso_reach(s, *h, find_neck_chain(s, *h, p, scale), true, scale);
+  EXPECT_NEAR(r.yaw[0] / kDeg, 30.0, 1e-9);
+  EXPECT_NEAR(r.pitch[0] / kDeg, 20.0, 1e-9);
+  EXPECT_NEAR(r.pitch[1] / kDeg, 45.0, 1e-9);
 }
 
 // The head's last stage on its own: a yaw goal sweeping onto the whole-turn limit (where the
