@@ -203,7 +203,7 @@ class NaturalSolver final : public GazeSolver {
   EyeRange range_;
   double reach_side_, reach_up_, reach_down_;  // the eye range less omr_margin, for the head
   double torso_thr_, torso_ramp_, torso_share_;
-  TorsoReach torso_reach_;  // how far the torso joints can turn together
+  TorsoReach torso_reach_;                      // how far the torso joints can turn together
   double whole_yaw_limit_, whole_pitch_limit_;  // neck and torso together
   int body_bone_ = -1;                          // the captured body the head moves against
   Pose pose_;
