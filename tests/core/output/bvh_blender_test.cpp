@@ -38,7 +38,8 @@ void check_in_blender(const std::string& asf, const std::string& amc, const std:
                                    "configure time): the BVH export cannot be checked";
   GazeParams p;
   p.model = GazeModel::natural;
-  auto scene = load_scene(SceneFiles{kMocap + asf, kMocap + amc, kSource + env}, {p});
+  auto scene =
+      load_scene(SceneFiles{kMocap + asf, kMocap + amc, env.empty() ? "" : kSource + env}, {p});
   ASSERT_TRUE(scene) << scene.error().str();
   auto results = augment_scene(*scene);
   ASSERT_TRUE(results) << results.error().str();
@@ -105,6 +106,12 @@ TEST(BvhInBlender, WalkJointsAndEyesMatchGlance) {
 TEST(BvhInBlender, MartialArtsJointsAndEyesMatchGlance) {
   check_in_blender("135-martialArts.asf", "135_06-martialArts.amc",
                    "tests/bench/data/five-moving-objects.environment", {0, 800, 2000, 3260});
+}
+
+// A skeleton of another make: tabs, units as words, children listed before parents, the root
+// line not first in each frame; no environment (idle gaze).
+TEST(BvhInBlender, AnotherMakesSkeletonJointsAndEyesMatchGlance) {
+  check_in_blender("nonCMU-tabs.asf", "nonCMU-tabs.amc", "", {0, 99, 199, 299});
 }
 
 }  // namespace
