@@ -29,6 +29,11 @@ struct SaccadePlan {
 // Plans a saccade of `amplitude_deg` (>= 0).
 SaccadePlan plan_saccade(const NaturalParams& p, double amplitude_deg);
 
+// The profile exponent b in [lo, hi] at which the peak ratio k(b) meets `need` (k(lo) < need <
+// k(hi)): the lower end of the interval that 40 halvings of [lo, hi] leave, comparing k(mid)
+// with need at each (so k(b) <= need), with the bits of that bisection.
+double profile_exponent(double need, double lo, double hi);
+
 // The fraction of the amplitude covered at normalised time tau (clamped to [0, 1]):
 // s = 1 - (b + 2) u^(b+1) + (b + 1) u^(b+2) with u = 1 - tau. Monotone, s(0) = 0, s(1) = 1.
 double saccade_progress(const SaccadePlan& plan, double tau);

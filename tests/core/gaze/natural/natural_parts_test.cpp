@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <iomanip>
 #include <set>
 #include <string>
 
@@ -20,6 +22,7 @@
 #include "core/gaze/natural/turn_limiter.h"
 #include "core/gaze/thesis_model.h"
 #include "core/io/asf_reader.h"
+#include "core/util/portable_math.h"
 #include "tests/core/gaze/natural/natural_test_support.h"
 #include "tests/core/support/shared_data.h"
 
@@ -132,6 +135,40 @@ TEST(NaturalSaccade, MainSequenceAndProfile) {
   EXPECT_EQ(plan_saccade(p, 0.0).duration, 0.0);
   EXPECT_EQ(saccade_progress(plan_saccade(p, 10.0), -1.0), 0.0);
   EXPECT_EQ(saccade_progress(plan_saccade(p, 10.0), 2.0), 1.0);
+}
+
+TEST(NaturalSaccade, TheProfileExponentHasTheBitsOfTheWholeBisection) {
+  // The 40 halvings of [1.5, 3], each comparing the peak ratio at its midpoint: profile_exponent()
+  // compares only the midpoints near the root and must land on the same double, for every need
+  // in the range (a dense sweep, its ends, and needs placed on the peak ratios of doubles).
+  auto ratio = [](double b) { return (b + 2.0) * pmath::pow(b / (b + 1.0), b); };
+  auto bisect = [&](double need) {
+    double lo = 1.5, hi = 3.0;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (ratio(mid) < need ? lo : hi) = mid;
+    }
+    return lo;
+  };
+  const double r_lo = ratio(1.5), r_hi = ratio(3.0);
+  int compared = 0;
+  auto check = [&](double need) {
+    if (!(need > r_lo && need < r_hi)) return;
+    const double want = bisect(need), got = profile_exponent(need, 1.5, 3.0);
+    ++compared;
+    ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << std::setprecision(17) << need;
+  };
+  for (int i = 1; i < 200000; ++i) check(r_lo + (r_hi - r_lo) * i / 200000.0);
+  // Needs equal to (or a rounding away from) the peak ratio of a bisection midpoint itself.
+  for (int i = 1; i < 2000; ++i) {
+    const double r = ratio(1.5 + 1.5 * i / 2048.0);
+    check(r);
+    check(std::nextafter(r, 0.0));
+    check(std::nextafter(r, 10.0));
+  }
+  check(std::nextafter(r_lo, 10.0));
+  check(std::nextafter(r_hi, 0.0));
+  EXPECT_GT(compared, 200000);
 }
 
 TEST(NaturalHead, AndristGoalAndProfile) {
