@@ -283,12 +283,10 @@ TEST(NaturalTorso, AWholeShareStaysWithinTheTorsosReach) {
   }
 }
 
-TEST(NaturalLayered, ShiftTimingFromTheWrittenMotionAndEyeFile) {
-  // For each switch between the two objects on the walk: the eyes start on the switch frame and
-  // land first; the rotation the AMC adds to the head starts toward the new object only after
-  // the head latency and arrives after the eyes.
+void shift_timing(const char* asf, const char* amc) {
+  SCOPED_TRACE(amc);
   const GazeParams p = natural();
-  const test::Loaded c = test::load_clip("07-walk.asf", "07_05-walk.amc", p);
+  const test::Loaded c = test::load_clip(asf, amc, p);
   const EnvironmentTrack env = turns(c, p.fps, -1, 25.0);
   const test::Written w = test::run_written(c, env, p);
   const test::BonePath a = test::bone_path(c.s, c.m, c.h.bone);
@@ -335,12 +333,25 @@ TEST(NaturalLayered, ShiftTimingFromTheWrittenMotionAndEyeFile) {
     }
     ASSERT_GE(start, 0);
     ASSERT_GE(arrive, 0);
-    EXPECT_GE((start - f0) / p.fps, p.natural.head_latency - 1.0 / p.fps);
-    EXPECT_GT(start, f0);     // the eyes first
-    EXPECT_GT(arrive, land);  // the head last
+    EXPECT_GE(start - f0, std::lround(p.natural.head_latency * p.fps) - 1);  // frames
+    EXPECT_GT(start, f0);                                                    // the eyes first
+    EXPECT_GT(arrive, land);                                                 // the head last
     ++checked;
   }
+  std::printf("%s: %d shifts timed\n", amc, checked);
   EXPECT_GE(checked, 2);
+}
+
+// On clips whose captured head stays fairly still between shifts: on the spinning dance and
+// martial arts the rotation the AMC adds keeps moving, as the model cancels a quarter of the
+// captured head's own fast motion, so a shift's own onset cannot be read from it, and the body's
+// spin can bring the new object near where the eyes already look (no saccade then).
+TEST(NaturalLayered, ShiftTimingFromTheWrittenMotionAndEyeFile) {
+  // For each switch between the two objects: the eyes start on the switch frame and land first;
+  // the rotation the AMC adds to the head starts toward the new object only after the head
+  // latency and arrives after the eyes.
+  shift_timing("07-walk.asf", "07_05-walk.amc");
+  shift_timing("08.asf", "08_04.amc");
 }
 
 }  // namespace
