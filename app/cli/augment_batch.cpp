@@ -16,7 +16,9 @@
 #include "clip_loader.h"
 #include "core/evaluate/augment.h"
 #include "core/output/output_files.h"
+#include "core/output/output_formats.h"
 #include "core/scene/clip_folder.h"
+#include "core/scene/figure_size.h"
 #include "core/scene/scene_loader.h"
 #include "core/util/parallel_for.h"
 #include "heap_warmup.h"
@@ -86,6 +88,11 @@ std::string run_clip(const BatchClip& c, const BatchOptions& o, ProgressBar& bar
   if (!scene) return about(c, scene.error());
   for (const std::string& w : scene->characters.front().motion.warnings)
     bar.print(c.clip.amc + ": warning: " + w);
+  if (!(o.metres_per_unit > 0.0) &&
+      std::any_of(c.outputs.begin(), c.outputs.end(),
+                  [](const OutputFile& f) { return writes_metric_lengths(*f.format); }))
+    for (const Error& w : figure_size_warnings(*scene))
+      bar.print(w.file + ": warning: " + w.message);
   // The scene was loaded for this clip only: its motion is rewritten in place.
   auto results = augment_scene_in_place(*scene);
   if (!results) return about(c, results.error());

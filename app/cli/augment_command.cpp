@@ -23,6 +23,7 @@
 #include "core/io/file_io.h"
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
+#include "core/scene/figure_size.h"
 #include "gaze_flags.h"
 #include "inference_flags.h"
 #include "scene_args.h"
@@ -201,6 +202,18 @@ std::string inference_header(const Scene& scene, const GazeParams& p) {
   return out;
 }
 
+// Where a metric export (BVH, glTF, eye bones) takes each skeleton's own unit: says so for a
+// skeleton that unit makes no person's size.
+void warn_figure_sizes(const Scene& scene, const std::vector<OutputFile>& outputs,
+                       double metres_per_unit) {
+  if (metres_per_unit > 0.0) return;  // the scale was given
+  bool metric = false;
+  for (const OutputFile& o : outputs) metric = metric || writes_metric_lengths(*o.format);
+  if (!metric) return;
+  for (const Error& w : figure_size_warnings(scene))
+    std::fprintf(stderr, "glance-cli: %s: warning: %s\n", w.file.c_str(), w.message.c_str());
+}
+
 }  // namespace
 
 int run_augment(int argc, char** argv) {
@@ -299,6 +312,7 @@ int run_augment(int argc, char** argv) {
     if (auto guard = guard_outputs(outputs, scene->input_paths()); !guard)
       return usage_error(guard.error().str());
   }
+  warn_figure_sizes(*scene, outputs, metres_per_unit);
   std::vector<FileWrite> extra;
   if (out_env) {
     for (const std::string& input : scene->input_paths())

@@ -77,4 +77,10 @@ const OutputFormat* find_output_format(std::string_view name) {
   return nullptr;
 }
 
+bool writes_metric_lengths(const OutputFormat& format) {
+  for (const char* name : {"bvh", "gltf", "scene-gltf", "asf"})
+    if (std::string_view(format.name) == name) return true;
+  return false;
+}
+
 }  // namespace glance

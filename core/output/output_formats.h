@@ -80,4 +80,8 @@ std::span<const OutputFormat> output_formats();
 // The row called `name`, or nullptr.
 const OutputFormat* find_output_format(std::string_view name);
 
+// Whether the format writes lengths in metres (or centimetres), scaled by the skeleton's metres
+// per ASF unit: BVH, glTF, and the ASF with eye bones (24 mm eyes).
+bool writes_metric_lengths(const OutputFormat& format);
+
 }  // namespace glance

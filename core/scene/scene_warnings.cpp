@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "core/scene/figure_size.h"
+
 namespace glance {
 
 std::vector<Error> scene_warnings(const Scene& scene) {
@@ -12,6 +14,7 @@ std::vector<Error> scene_warnings(const Scene& scene) {
       const int line = i < c.motion.warning_lines.size() ? c.motion.warning_lines[i] : 0;
       out.push_back({c.amc_path, line, c.motion.warnings[i]});
     }
+  for (Error& w : figure_size_warnings(scene)) out.push_back(std::move(w));
   const std::vector<int> numbers = scene.frame_numbers();
   if (numbers.empty()) return out;
   const auto [lo, hi] = std::minmax_element(numbers.begin(), numbers.end());
