@@ -54,12 +54,18 @@ void rotation_limits(const Skeleton& s, int b, double angle_scale, double lo[3],
 // (smoothstep) to 0 at it. Continuous in value and slope in d and r, so a joint nearing its
 // limit slows down instead of stopping dead (a dead stop would jolt the head by the share the
 // joint can no longer take); it ends half a margin short of the limit.
-double eased_change(double d, double room, double margin) {
+// `held`, when given, gets how far the change is held back there: 1 - its slope (0 before the
+// margin, 1 at the end of it), continuous in d and r.
+double eased_change(double d, double room, double margin, double* held = nullptr) {
   const double m = std::min(margin, room);
   const double knee = room - m;
   if (d <= knee) return d;
-  if (!(m > 0.0)) return knee;
+  if (!(m > 0.0)) {
+    if (held) *held = 1.0;
+    return knee;
+  }
   const double t = std::min((d - knee) / m, 1.0);
+  if (held) *held = t * t * (3.0 - 2.0 * t);
   return knee + m * (t - t * t * t + 0.5 * t * t * t * t);  // of 1 - 3t^2 + 2t^3
 }
 
@@ -93,7 +99,8 @@ void write_joint_rotation(const Skeleton& s, int b, const glm::dmat3& parent_fra
 // stored units), each channel's change is eased by it (eased_change); true when that took
 // some of the turn.
 bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* room,
-                double angle_scale, const std::vector<int>& single, double* channels, Pose& pose) {
+                double angle_scale, const std::vector<int>& single, double* channels, Pose& pose,
+                double* held = nullptr) {
   // R' = R_parent' C M' C^-1, so M' = C^-1 R_parent'^T R' C = (R_parent' C)^T (t R C), with
   // R C the bone's axis frame W and R_parent' C = W_parent' (C_parent^-1 C) (the parent
   // already re-posed): two or three products instead of five.
@@ -113,8 +120,10 @@ bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* 
     for (int r = 0; r < bc.rot_count; ++r) {
       double& v = channels[bc.rot_channel[r]];
       const double d = v - old[r];
-      const double e = d >= 0.0 ? eased_change(d, room->up[r], margin)
-                                : -eased_change(-d, room->down[r], margin);
+      double h = 0.0;
+      const double e = d >= 0.0 ? eased_change(d, room->up[r], margin, &h)
+                                : -eased_change(-d, room->down[r], margin, &h);
+      if (held) *held = std::max(*held, h);
       if (std::abs(e - d) > 1e-9 * (1.0 + std::abs(v))) clamped = true;
       v = old[r] + e;
     }
@@ -289,7 +298,24 @@ bool apply_neck_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& 
 void NeckRoom::reset(double dt) {
   started = false;
   gain = 1.0 - pmath::exp(-dt / kRoomTime);
+  axes_gain = 1.0 - pmath::exp(-dt / kAxesTime);
+  held_gain = 1.0 - pmath::exp(-dt / kHeldTime);
+  head_held[0] = head_held[1] = 0.0;
 }
+
+namespace {
+
+// The world axis frame (a x, a y, a x cross a y) of the followed axes `f` of a joint of world
+// rotation `a`: x the left axis normalised, y the up axis made orthogonal to it (Gram-Schmidt).
+glm::dmat3 followed_frame(const glm::dmat3& a, const NeckRoom::Axes& f) {
+  const glm::dvec3 x = f.left * (1.0 / std::sqrt(glm::dot(f.left, f.left)));
+  glm::dvec3 y = f.up - x * glm::dot(x, f.up);
+  y *= 1.0 / std::sqrt(glm::dot(y, y));
+  const glm::dvec3 wx = a * x, wy = a * y;
+  return glm::dmat3(wx, wy, glm::cross(wx, wy));
+}
+
+}  // namespace
 
 bool apply_body_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& c, double torso_yaw,
                      double torso_pitch, double yaw, double pitch, bool limits, double angle_scale,
@@ -325,10 +351,44 @@ bool apply_body_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& 
   for (int j = 0; j < c.count; ++j) {
     const double sh = c.share[j];
     // Joint j's world rotation: the whole turn down to it, applied to its captured rotation
-    // (the parents' turns reach it through the pose, so the same world target is kept).
-    const glm::dmat3 t = head_turn_in(frame, torso_yaw + sh * ny, torso_pitch + sh * np);
+    // (the parents' turns reach it through the pose, so the same world target is kept). Its
+    // turn is about the head's axes; for a joint below the head, about the head's captured
+    // axes as seen from the joint, followed over time (NeckRoom::axes_stage): what the joint
+    // adds, seen from it, is the turn conjugated by those axes, which the capture's
+    // frame-to-frame jitter of the neck and its one-frame glitches would otherwise swing (a
+    // 1 degree step under a 60 degree turn jolts the joint by about 30,000 deg/s^2). The head
+    // still ends at A Q, its own channels taking the difference; but as far as its limits hold
+    // it back, that difference -- the jitter -- would reach the head itself, so by as much the
+    // joints below take the head's captured axes of the frame instead (NeckRoom::head_held).
+    glm::dmat3 joint_frame = frame;
+    if (room && j + 1 < c.count) {
+      const glm::dmat3& a = pose.rotation[c.bone[j]];
+      const glm::dmat3 to_joint = glm::transpose(a);
+      const NeckRoom::Axes now{to_joint * frame[0], to_joint * frame[1]};
+      NeckRoom::Axes* stage = room->axes_stage[j];
+      if (room->started) {
+        const double g = room->axes_gain;
+        stage[0].left += (now.left - stage[0].left) * g;
+        stage[0].up += (now.up - stage[0].up) * g;
+        stage[1].left += (stage[0].left - stage[1].left) * g;
+        stage[1].up += (stage[0].up - stage[1].up) * g;
+      } else {
+        stage[0] = stage[1] = now;
+      }
+      const double w = room->head_held[1];
+      joint_frame = w > 0.0 ? followed_frame(a, {stage[1].left + (now.left - stage[1].left) * w,
+                                                 stage[1].up + (now.up - stage[1].up) * w})
+                            : followed_frame(a, stage[1]);
+    }
+    const glm::dmat3 t = head_turn_in(joint_frame, torso_yaw + sh * ny, torso_pitch + sh * np);
     const JointRoom* jr = room_of(c.bone[j], c.lo[j], c.hi[j], 2 + j);
-    clamped |= turn_joint(s, c.bone[j], t, jr, angle_scale, c.single[j], channels, pose);
+    double held = 0.0;
+    clamped |= turn_joint(s, c.bone[j], t, jr, angle_scale, c.single[j], channels, pose, &held);
+    if (room && j + 1 == c.count) {
+      const double g = room->held_gain;
+      room->head_held[0] += (held - room->head_held[0]) * g;
+      room->head_held[1] += (room->head_held[0] - room->head_held[1]) * g;
+    }
   }
   if (room) room->started = true;
   if (!c.rest_of_chain.empty()) compute_chain_pose(s, c.rest_of_chain, channels, angle_scale, pose);

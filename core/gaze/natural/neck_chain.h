@@ -6,7 +6,13 @@
 // axis, then pitch about its turned left axis): joint j's world rotation becomes
 // T_j R_j with T_j = A Q(s_j yaw, s_j pitch) A^T, where A is the head's captured world rotation
 // and s_j the cumulative share down to j (1 at the last joint), so the head ends exactly at A Q
-// (when its dofs can take it).
+// (when its dofs can take it). Over a clip (NeckRoom), a joint below the head takes for A its
+// captured rotation R_j times the head's rotation seen from it (R_j^T A) followed over time:
+// what it adds, R_j^T T_j R_j, is then the turn conjugated by a rotation that moves smoothly,
+// where the capture's frame-to-frame jitter of the neck (and its one-frame glitches) would
+// swing it; the head still ends at A Q. Only as far as the head is held back by its limits do
+// they go back to A of the frame, since the head then passes on part of what its channels
+// take, and the jitter would reach it.
 // Each joint's new channels can be kept within the ASF limits (never pushed farther outside
 // than the captured value already was), softly: within kSoftLimitMargin of the room a channel
 // has to its limit, its change slows down smoothly to nothing, so a joint reaching its limit
@@ -93,9 +99,27 @@ struct JointRoom {
 };
 struct NeckRoom {
   static constexpr double kRoomTime = 0.5;  // s, time constant of the room following
-  JointRoom joint[5];                       // torso joints 0..1, neck joints 2..4
+  // s, the time constant of each of the two stages that follow, for a neck joint below the
+  // head, the head's captured axes as seen from the joint (see apply_body_turn).
+  static constexpr double kAxesTime = 0.04;
+  JointRoom joint[5];  // torso joints 0..1, neck joints 2..4
+  // For the neck joints but the last: the head's captured left and up axes seen from the
+  // joint (A_j^T A B's first two columns; A_j the joint's captured world rotation, A the
+  // head's, B the head's basis), followed by two first-order stages in turn (critically
+  // damped: a step of the capture moves them without a jump in their rate), unnormalised.
+  struct Axes {
+    glm::dvec3 left{0.0}, up{0.0};
+  };
+  Axes axes_stage[2][2];
+  // How far the head has been held back by its limits of late (0 free, 1 at a limit: one less
+  // the slope of its most eased channel), followed by two stages of kHeldTime the same way: by
+  // that share the joints below take the head's captured axes of the frame instead of the
+  // followed ones (see apply_body_turn).
+  static constexpr double kHeldTime = 0.05;
+  double head_held[2] = {0.0, 0.0};
+  double held_gain = 1.0;
   bool started = false;
-  double gain = 1.0;
+  double gain = 1.0, axes_gain = 1.0;
   // Forgets the room; `dt` is the clip's frame time.
   void reset(double dt);
 };

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -71,9 +72,10 @@ inline glm::dvec3 rotation_vector(const glm::dmat3& r) {
 // The largest angular acceleration (deg/s^2, frames 2..) of the rotation added to bone `b`
 // between the captured motion and the written one: D_f = A_f^T R_f, its angular velocity
 // from consecutive frames at `fps`, and the change of that velocity per second. `at` gets the
-// frame.
+// frame. Over frames [from, to] only when given.
 inline double peak_added_acceleration(const Skeleton& s, const Motion& captured,
-                                      const Motion& written, int b, double fps, int* at = nullptr) {
+                                      const Motion& written, int b, double fps, int* at = nullptr,
+                                      int from = 2, int to = -1) {
   const BonePath a = bone_path(s, captured, b), r = bone_path(s, written, b);
   const int n = captured.frame_count();
   std::vector<glm::dvec3> w(n, glm::dvec3(0.0));
@@ -84,7 +86,7 @@ inline double peak_added_acceleration(const Skeleton& s, const Motion& captured,
     prev = d;
   }
   double peak = 0.0;
-  for (int f = 2; f < n; ++f) {
+  for (int f = std::max(from, 2); f < n && (to < 0 || f <= to); ++f) {
     const double acc = glm::length(w[f] - w[f - 1]) * fps / kDeg;
     if (acc > peak) {
       peak = acc;

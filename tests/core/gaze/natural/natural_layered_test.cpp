@@ -208,10 +208,14 @@ void check_no_jolts(double side) {
                           kDeg);
     EXPECT_GT(away, 5.0);
 
-    // The rotation added to the head -- and to the torso's bones -- accelerates at most
-    // 4000 deg/s^2, on every frame. (The neck joints between carry their share of the turn
-    // about the head's axes, which the captured head's own motion on them swings; their
-    // figures are printed, see README.)
+    // The rotation added to the head and to the torso's bones accelerates at most 4000 deg/s^2,
+    // on every frame; so does the neck joints' on the walk and subject 08, whose heads stay
+    // clear of their ASF limits. (Where the head is held at its limits -- the dances, the
+    // martial arts -- the joints below it turn about its captured axes of the frame, so that
+    // the capture's neck jitter does not reach the head through its held-back share, and that
+    // jitter swings what they add: their figures are printed, see README.)
+    const bool clear =
+        std::string(clip[1]) == "07_05-walk.amc" || std::string(clip[1]) == "08_04.amc";
     for (const char* bone : {"upperback", "thorax", "lowerneck", "upperneck", "head"}) {
       int at = 0;
       const double peak =
@@ -219,7 +223,8 @@ void check_no_jolts(double side) {
       std::printf(
           "%s, objects at +-%.0f deg, %s: peak added acceleration %.0f deg/s^2 (frame %d)\n",
           clip[1], side, bone, peak, at);
-      if (std::string(bone) != "lowerneck" && std::string(bone) != "upperneck") {
+      const bool neck = std::string(bone) == "lowerneck" || std::string(bone) == "upperneck";
+      if (clear || !neck) {
         EXPECT_LE(peak, 4000.0) << bone << " at frame " << at;
       }
     }
@@ -231,6 +236,66 @@ void check_no_jolts(double side) {
 TEST(NaturalLayered, NoJoltsVanishedTargetsLeftAtOnceAndNeverNamed) {
   check_no_jolts(25.0);
   check_no_jolts(70.0);
+}
+
+// The capture's neck jitters from frame to frame, and CMU captures have one-frame glitches
+// (a joint off by a degree for a frame). Under a held 50 degree turn neither may jolt the
+// neck joints: they turn about the head's axes as seen from each of them, followed over time.
+// About the head's captured axes of each frame, the walk's own jitter jolted them by
+// 6,800-8,200 deg/s^2 and each glitch by more. The head is still the captured head times its
+// offset.
+TEST(NaturalLayered, TheCapturedNecksJitterAndGlitchesDoNotJoltTheNeckJoints) {
+  const GazeParams p = natural();
+  test::Loaded c = test::load_clip("07-walk.asf", "07_05-walk.amc", p);
+  const test::BonePath path = test::bone_path(c.s, c.m, c.h.bone);
+  const glm::dmat3 r0 = path.rotation[0];
+  const EnvironmentTrack env =
+      test::build_track(c.m.frame_count(), 1, p.fps, [&](int f, int, glm::dvec3& pos, double& r) {
+        pos = path.start[f] + 30.0 * c.h.length *
+                                  (std::cos(50 * kDeg) * (r0 * c.h.forward) +
+                                   std::sin(50 * kDeg) * (r0 * c.h.left));
+        r = c.h.length;
+        return true;
+      });
+  const test::Written plain = test::run_written(c, env, p);
+  // The glitches: each neck joint's first two angles 1 degree off for one frame, once the head
+  // holds its turn.
+  const Motion captured = c.m;
+  const int n = c.m.frame_count();
+  const int glitch[] = {n / 3, n / 2, 2 * n / 3};
+  for (const char* bone : {"lowerneck", "upperneck"}) {
+    const BoneChannels& bc = c.s.channels(c.s.find(bone));
+    for (int f : glitch)
+      for (int r = 0; r < 2; ++r) c.m.frame(f)[bc.rot_channel[r]] += 1.0 * kDeg / c.m.angle_scale();
+  }
+  const test::Written glitched = test::run_written(c, env, p);
+  for (const char* bone : {"lowerneck", "upperneck", "head"}) {
+    const int b = c.s.find(bone);
+    int at = 0;
+    const double jitter = test::peak_added_acceleration(c.s, captured, plain.motion, b, p.fps, &at);
+    std::printf("%s: peak added acceleration %.0f deg/s^2 (frame %d)", bone, jitter, at);
+    EXPECT_LE(jitter, 4000.0) << bone << " at frame " << at;
+    for (int f : glitch) {
+      const double peak =
+          test::peak_added_acceleration(c.s, c.m, glitched.motion, b, p.fps, &at, f - 3, f + 3);
+      std::printf(", %.0f at the glitch of frame %d", peak, f);
+      EXPECT_LE(peak, 4000.0) << bone << " at frame " << at;
+    }
+    std::printf("\n");
+  }
+  // The head held its turn through them: its added rotation is as without them (within the
+  // little the glitched head moves the target in its view).
+  const int hb = c.h.bone;
+  const test::BonePath a0 = test::bone_path(c.s, captured, hb);
+  const test::BonePath w0 = test::bone_path(c.s, plain.motion, hb);
+  const test::BonePath a1 = test::bone_path(c.s, c.m, hb);
+  const test::BonePath w1 = test::bone_path(c.s, glitched.motion, hb);
+  for (int f : glitch) {
+    const glm::dmat3 d0 = glm::transpose(a0.rotation[f]) * w0.rotation[f];
+    const glm::dmat3 d1 = glm::transpose(a1.rotation[f]) * w1.rotation[f];
+    EXPECT_GT(glm::length(test::rotation_vector(d0)) / kDeg, 20.0) << f;  // a turn is held
+    EXPECT_LT(glm::length(test::rotation_vector(glm::transpose(d0) * d1)) / kDeg, 0.5) << f;
+  }
 }
 
 // The largest frame-to-frame change (degrees) of what the written AMC adds to a channel of
