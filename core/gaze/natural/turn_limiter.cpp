@@ -55,14 +55,24 @@ void TurnLimiter::step(double gy, double gp, double dt, double speed, double acc
   // component braking at the whole acceleration while the other one also changes its speed
   // would be short of it, overshoot the limit, and the clamp would stop the turn dead.
   const double brake = kLimitBraking * accel;
-  auto toward_limit = [&](double w, double x, double limit) {
-    if ((w > 0.0) != (x >= 0.0)) return w;  // away from the nearer limit
+  // Whether speed v (its sign the direction) toward the nearer limit from x can still brake
+  // before it at `brake` (true away from it).
+  auto can_brake = [&](double v, double x, double limit) {
+    if ((v > 0.0) != (x >= 0.0)) return true;  // away from the nearer limit
     const double room = std::max(limit - std::abs(x), 0.0);
-    // Far enough (w^2 <= brake room and room >= brake dt^2 imply w <= braking_speed(room)):
+    // Far enough (v^2 <= brake room and room >= brake dt^2 imply v <= braking_speed(room)):
     // no need to work the cap out.
-    if (w * w <= brake * room && room >= brake * dt * dt && std::abs(w) * dt <= room) return w;
-    return std::copysign(std::min(std::abs(w), braking_speed(room, brake, dt)), w);
+    if (v * v <= brake * room && room >= brake * dt * dt && std::abs(v) * dt <= room) return true;
+    return std::abs(v) <= braking_speed(room, brake, dt);
   };
+  auto toward_limit = [&](double w, double x, double limit) {
+    if (can_brake(w, x, limit)) return w;
+    const double room = std::max(limit - std::abs(x), 0.0);
+    return std::copysign(braking_speed(room, brake, dt), w);
+  };
+  // A component whose speed toward its limit is already more than it can brake from there
+  // (a new goal, behind it, wanted the other one's acceleration) must brake first.
+  const bool limit_y = !can_brake(vy_, y_, ly), limit_p = !can_brake(vp_, p_, lp);
   wy = toward_limit(wy, y_, ly);
   wp = toward_limit(wp, p_, lp);
   // Accelerate toward the wanted velocity by at most accel * dt. A component that slows down
@@ -73,7 +83,11 @@ void TurnLimiter::step(double gy, double gp, double dt, double speed, double acc
   double dy = wy - vy_, dp = wp - vp_;
   const double dv = norm(dy, dp), max_dv = accel * dt;
   if (dv > max_dv) {
-    const bool slow_y = dy * vy_ < 0.0, slow_p = dp * vp_ < 0.0;
+    bool slow_y = dy * vy_ < 0.0, slow_p = dp * vp_ < 0.0;
+    // One that must brake for its limit comes first: a goal overshot is only returned from, a
+    // limit overshot is a dead stop (its acceleration shared with the other one turning
+    // toward a new goal would leave it short).
+    if (limit_y != limit_p) slow_y = limit_y, slow_p = limit_p;
     if (slow_y != slow_p) {
       double& first = slow_y ? dy : dp;
       double& other = slow_y ? dp : dy;

@@ -164,12 +164,16 @@ void check_no_jolts(double side) {
   SCOPED_TRACE(side);
   // A walk, two dances (one re-written by the CMU mocapPlayer's tool, its bones in another
   // order), a fast spinning martial-arts clip whose torso turns with the head and whose
-  // capture has one-frame glitches in the neck and thorax, and another subject.
+  // capture has one-frame glitches in the neck and thorax, two more subjects (one with CRLF
+  // lines), and a non-CMU skeleton (Neck and Head without limits or torso joints, a capture
+  // that moves in steps), whose pitch once ran onto its limit there.
   const char* clips[][2] = {{"07-walk.asf", "07_05-walk.amc"},
                             {"131-dance.asf", "131_04-dance.amc"},
                             {"131-dance.asf", "Dance_LinearEuler_15.amc"},
                             {"135-martialArts.asf", "135_06-martialArts.amc"},
-                            {"08.asf", "08_04.amc"}};
+                            {"08.asf", "08_04.amc"},
+                            {"12-crlf.asf", "02_01-crlf.amc"},
+                            {"nonCMU-tabs.asf", "nonCMU-tabs.amc"}};
   for (const auto& clip : clips) {
     SCOPED_TRACE(clip[1]);
     const GazeParams p = natural();
@@ -197,7 +201,7 @@ void check_no_jolts(double side) {
       }
       switches += f > 0 && t != w.rows[f - 1].target();
     }
-    EXPECT_GE(switches, 4);
+    EXPECT_GE(switches, c.m.frame_count() >= 4 * p.fps ? 4 : 3);  // 3 on a clip under 4 s
     // The gaze leaves the vanished object within one saccade (0.15 s): 5 degrees or more away.
     const glm::dvec3 gone = env.frame(vanish - 1).position[0];
     double away = 0.0;
@@ -209,21 +213,25 @@ void check_no_jolts(double side) {
     EXPECT_GT(away, 5.0);
 
     // The rotation added to the head and to the torso's bones accelerates at most 4000 deg/s^2,
-    // on every frame; so does the neck joints' on the walk and subject 08, whose heads stay
-    // clear of their ASF limits. (Where the head is held at its limits -- the dances, the
-    // martial arts -- the joints below it turn about its captured axes of the frame, so that
-    // the capture's neck jitter does not reach the head through its held-back share, and that
-    // jitter swings what they add: their figures are printed, see README.)
-    const bool clear =
-        std::string(clip[1]) == "07_05-walk.amc" || std::string(clip[1]) == "08_04.amc";
-    for (const char* bone : {"upperback", "thorax", "lowerneck", "upperneck", "head"}) {
+    // on every frame; so does the neck joints' where the head stays clear of its ASF limits
+    // (the walk, subjects 08 and 02, the non-CMU clip). (Where the head is held at its limits
+    // -- the dances, the martial arts -- the joints below it turn about its captured axes of the
+    // frame, so that the capture's neck jitter does not reach the head through its held-back
+    // share, and that jitter swings what they add: their figures are printed, see README.)
+    const std::string name = clip[1];
+    const bool clear = name != "131_04-dance.amc" && name != "Dance_LinearEuler_15.amc" &&
+                       name != "135_06-martialArts.amc";
+    for (const char* bone :
+         {"upperback", "thorax", "lowerneck", "upperneck", "head", "Neck", "Head"}) {
+      if (c.s.find(bone) < 0) continue;  // the non-CMU skeleton's names
       int at = 0;
       const double peak =
           test::peak_added_acceleration(c.s, c.m, w.motion, c.s.find(bone), p.fps, &at);
       std::printf(
           "%s, objects at +-%.0f deg, %s: peak added acceleration %.0f deg/s^2 (frame %d)\n",
           clip[1], side, bone, peak, at);
-      const bool neck = std::string(bone) == "lowerneck" || std::string(bone) == "upperneck";
+      const bool neck = std::string(bone) == "lowerneck" || std::string(bone) == "upperneck" ||
+                        std::string(bone) == "Neck";
       if (clear || !neck) {
         EXPECT_LE(peak, 4000.0) << bone << " at frame " << at;
       }

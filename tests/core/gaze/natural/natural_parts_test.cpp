@@ -448,5 +448,42 @@ TEST(NaturalHead, TheTurnLimiterBrakesOntoItsLimitWhileTheOtherAxisMoves) {
   }
 }
 
+// A pitch heading fast for a goal near its limit when a new goal sends the yaw back the other
+// way at full speed (a shift while the head still turns, as on the non-CMU clip): the pitch,
+// left with only its share of the acceleration while both slow down, overshot its goal, ran
+// onto the limit and was stopped dead there by the clamp (10,000-14,000 deg/s^2). Its speed
+// toward the limit is now more than it can brake from when that happens, so its braking comes
+// first: it never reaches the limit, and the turn's acceleration stays within the bound.
+TEST(NaturalHead, TheTurnLimiterBrakesForItsLimitWhenANewGoalTurnsTheOtherAxis) {
+  const double dt = 1.0 / 120.0, speed = 300.0 * kDeg, accel = 2500.0 * kDeg;
+  const double ly = 120.0 * kDeg, lp = 40.0 * kDeg;
+  // The yaw's goal reverses at frame `back`, from before the pitch brakes for its goal to
+  // after it has landed (the old limiter overshot onto the limit for frames 20-28).
+  for (double goal_pitch : {-36.0, -38.0, 36.0})
+    for (int back = 6; back <= 40; back += 2) {
+      SCOPED_TRACE(goal_pitch);
+      SCOPED_TRACE(back);
+      TurnLimiter turn;
+      turn.reset();
+      double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
+      double peak_accel = 0.0, farthest = 0.0;
+      for (int f = 0; f < 240; ++f) {
+        // Yaw and pitch to (40, goal) at once; then the yaw back to -40.
+        const double gy = (f < back ? 40.0 : -40.0) * kDeg;
+        turn.step(gy, goal_pitch * kDeg, dt, speed, accel, ly, lp);
+        turn.clamp(ly, lp);
+        farthest = std::max(farthest, std::abs(turn.pitch()));
+        y[0] = y[1], y[1] = y[2], y[2] = turn.yaw();
+        p[0] = p[1], p[1] = p[2], p[2] = turn.pitch();
+        if (f >= 2)
+          peak_accel = std::max(
+              peak_accel, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+      }
+      EXPECT_LT(farthest, lp) << farthest / kDeg << " deg";
+      EXPECT_NEAR(turn.pitch(), goal_pitch * kDeg, 1e-9);
+      EXPECT_LE(peak_accel, accel * 1.001) << peak_accel / kDeg << " deg/s^2";
+    }
+}
+
 }  // namespace
 }  // namespace glance
