@@ -18,8 +18,9 @@ double braking_speed(double room, double accel, double dt) {
   return std::min(-h + std::sqrt(h * h + 2.0 * accel * room), room / dt);
 }
 
-// The share of the acceleration that braking for a limit plans with (see step()).
-constexpr double kLimitBraking = 0.75;
+// The share of the acceleration that braking for a limit plans with (see step()): under
+// 1 / sqrt(2), so that yaw and pitch braking for their limits at once fit the bound together.
+constexpr double kLimitBraking = 0.7;
 
 }  // namespace
 
@@ -51,8 +52,8 @@ void TurnLimiter::step(double gy, double gp, double dt, double speed, double acc
   double wy = gvy + (e > 0.0 ? ey / e * close : 0.0);
   double wp = gvp + (e > 0.0 ? ep / e * close : 0.0);
   // Toward a limit, no faster than it can still brake before it -- at kLimitBraking of the
-  // acceleration, so that the other component keeps a share (two thirds) of it meanwhile: a
-  // component braking at the whole acceleration while the other one also changes its speed
+  // acceleration, so that the other component keeps a share (seven tenths) of it meanwhile:
+  // a component braking at the whole acceleration while the other one also changes its speed
   // would be short of it, overshoot the limit, and the clamp would stop the turn dead.
   const double brake = kLimitBraking * accel;
   // Whether speed v (its sign the direction) toward the nearer limit from x can still brake
@@ -70,32 +71,47 @@ void TurnLimiter::step(double gy, double gp, double dt, double speed, double acc
     const double room = std::max(limit - std::abs(x), 0.0);
     return std::copysign(braking_speed(room, brake, dt), w);
   };
-  // A component whose speed toward its limit is already more than it can brake from there
-  // (a new goal, behind it, wanted the other one's acceleration) must brake first.
-  const bool limit_y = !can_brake(vy_, y_, ly), limit_p = !can_brake(vp_, p_, lp);
+  // The change of speed a component needs this frame to be able to brake before its limit
+  // again (0 when it can): a new goal behind it, or the other component, took the
+  // acceleration it had planned with.
+  auto needed = [&](double v, double x, double limit) {
+    if (can_brake(v, x, limit)) return 0.0;
+    const double room = std::max(limit - std::abs(x), 0.0);
+    return std::copysign(std::abs(v) - braking_speed(room, brake, dt), -v);
+  };
+  const double ny = needed(vy_, y_, ly), np = needed(vp_, p_, lp);
   wy = toward_limit(wy, y_, ly);
   wp = toward_limit(wp, p_, lp);
-  // Accelerate toward the wanted velocity by at most accel * dt. A component that slows down
-  // comes first when the two want more than that: its stop (a goal, which it closes on at the
-  // whole acceleration, or a limit) was planned with the acceleration it needs, and sharing it
-  // with the other component speeding up (a pitch starting while the yaw lands on a goal at
-  // its limit) would overshoot the stop, and the clamp at the limit would stop the turn dead.
+  // Accelerate toward the wanted velocity by at most accel * dt. When the two want more than
+  // that, what each needs to brake before its limit comes first (a goal overshot is only
+  // returned from, a limit overshot is a dead stop at its clamp); then a component that slows
+  // down: its stop (a goal, which it closes on at the whole acceleration, or a limit) was
+  // planned with the acceleration it needs, and sharing it with the other component speeding
+  // up (a pitch starting while the yaw lands on a goal at its limit) would overshoot the stop;
+  // else the two share it in proportion to what they want beyond those needs.
   double dy = wy - vy_, dp = wp - vp_;
   const double dv = norm(dy, dp), max_dv = accel * dt;
   if (dv > max_dv) {
-    bool slow_y = dy * vy_ < 0.0, slow_p = dp * vp_ < 0.0;
-    // One that must brake for its limit comes first: a goal overshot is only returned from, a
-    // limit overshot is a dead stop (its acceleration shared with the other one turning
-    // toward a new goal would leave it short).
-    if (limit_y != limit_p) slow_y = limit_y, slow_p = limit_p;
-    if (slow_y != slow_p) {
+    const double nn = norm(ny, np);
+    const bool slow_y = dy * vy_ < 0.0, slow_p = dp * vp_ < 0.0;
+    if (nn >= max_dv) {
+      dy = ny * max_dv / nn, dp = np * max_dv / nn;
+    } else if (slow_y != slow_p) {
       double& first = slow_y ? dy : dp;
       double& other = slow_y ? dp : dy;
-      first = std::clamp(first, -max_dv, max_dv);
+      const double kept = std::abs(slow_y ? np : ny);  // the other's need
+      const double most = std::sqrt(max_dv * max_dv - kept * kept);
+      first = std::clamp(first, -most, most);
       const double left = std::sqrt(std::max(max_dv * max_dv - first * first, 0.0));
       other = std::clamp(other, -left, left);
     } else {
-      dy *= max_dv / dv, dp *= max_dv / dv;
+      // The largest t with |n + t (d - n)| = max_dv (n its needs, inside the bound).
+      const double ey = dy - ny, ep = dp - np;
+      const double qa = ey * ey + ep * ep, qb = 2.0 * (ny * ey + np * ep);
+      const double qc = nn * nn - max_dv * max_dv;
+      const double t =
+          qa > 0.0 ? (-qb + std::sqrt(std::max(qb * qb - 4.0 * qa * qc, 0.0))) / (2.0 * qa) : 0.0;
+      dy = ny + t * ey, dp = np + t * ep;
     }
   }
   vy_ += dy;

@@ -485,5 +485,35 @@ TEST(NaturalHead, TheTurnLimiterBrakesForItsLimitWhenANewGoalTurnsTheOtherAxis) 
     }
 }
 
+// Yaw and pitch both heading for their limits (a goal in the corner, as a stabilised head
+// following its captured motion gets), the yaw's goal then drawn back while the pitch's stays
+// on its limit: each needs its planned braking at once, and they shared the acceleration in
+// proportion to what they wanted, the yaw's reversal most of it, so the pitch ran onto its
+// limit's clamp (6,700-7,800 deg/s^2 on the non-CMU clip). What each needs to brake before its
+// limit now comes first; planned at 0.7 of the acceleration, both needs fit the bound.
+TEST(NaturalHead, TheTurnLimiterBrakesForBothLimitsAtOnce) {
+  const double dt = 1.0 / 120.0, speed = 250.0 * kDeg, accel = 2500.0 * kDeg;
+  const double ly = 75.0 * kDeg, lp = 40.0 * kDeg;
+  for (int back = 10; back <= 40; back += 2) {
+    SCOPED_TRACE(back);
+    TurnLimiter turn;
+    turn.reset();
+    double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
+    double peak_accel = 0.0;
+    for (int f = 0; f < 240; ++f) {
+      const double gy = (f < back ? 75.0 : 75.0 - 2.5 * (f - back)) * kDeg;
+      turn.step(std::max(gy, 20.0 * kDeg), -lp, dt, speed, accel, ly, lp);
+      turn.clamp(ly, lp);
+      y[0] = y[1], y[1] = y[2], y[2] = turn.yaw();
+      p[0] = p[1], p[1] = p[2], p[2] = turn.pitch();
+      if (f >= 2)
+        peak_accel = std::max(
+            peak_accel, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+    }
+    EXPECT_NEAR(turn.pitch(), -lp, 1e-9);
+    EXPECT_LE(peak_accel, accel * 1.001) << peak_accel / kDeg << " deg/s^2";
+  }
+}
+
 }  // namespace
 }  // namespace glance
