@@ -51,8 +51,6 @@ void thesis_head_angles(const HeadFrame& h, const glm::dvec3& t, double& theta_h
   }
 }
 
-namespace {
-
 // Rot(up, yaw) * Rot(left, -pitch) in (left, up, forward) coordinates, columns.
 glm::dmat3 turn_in_head_axes(double yaw, double pitch) {
   double sy, cy, sp, cp;
@@ -60,8 +58,6 @@ glm::dmat3 turn_in_head_axes(double yaw, double pitch) {
   return glm::dmat3(glm::dvec3(cy, 0.0, -sy), glm::dvec3(-sy * sp, cp, -cy * sp),
                     glm::dvec3(sy * cp, sp, cy * cp));
 }
-
-}  // namespace
 
 glm::dmat3 head_turn(const HeadFrame& h, double yaw, double pitch) {
   const glm::dmat3 basis(h.left, h.up, h.forward);  // columns

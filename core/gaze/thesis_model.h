@@ -40,6 +40,8 @@ void thesis_head_angles(const HeadFrame& head, const glm::dvec3& target_local, d
 // Q = Rot(up, yaw) * Rot(left, -pitch) in the head's local frame: yaw toward the left, then
 // pitch upward about the turned left axis.
 glm::dmat3 head_turn(const HeadFrame& head, double yaw, double pitch);
+// The same in the head's own axes, (left, up, forward) as (x, y, z).
+glm::dmat3 turn_in_head_axes(double yaw, double pitch);
 
 // The same turn seen through `frame` = F * basis (F any rotation, basis the head's (left, up,
 // forward) columns): F * head_turn(head, yaw, pitch) * F^T, in two matrix products instead of

@@ -94,17 +94,20 @@ void write_joint_rotation(const Skeleton& s, int b, const glm::dmat3& parent_fra
   write_bone_rotation(s, b, glm::transpose(parent_frame) * turned, angle_scale, channels);
 }
 
-// Turns joint b to world rotation t * R_b (R_b its pose on entry), writes its channels and
-// re-poses it. With `room` (per rotation dof, the room down and up to its ASF limits, in
-// stored units), each channel's change is eased by it (eased_change); true when that took
-// some of the turn.
-bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* room,
+// Turns joint b by `d`, a rotation in its own frame: its world rotation R_b (its pose on
+// entry) becomes R_b d. Writes its channels and re-poses it. With `room` (per rotation dof, the
+// room down and up to its ASF limits, in stored units), each channel's change is eased by it
+// (eased_change); true when that took some of the turn.
+bool turn_joint(const Skeleton& s, int b, const glm::dmat3& d, const JointRoom* room,
                 double angle_scale, const std::vector<int>& single, double* channels, Pose& pose,
                 double* held = nullptr) {
-  // R' = R_parent' C M' C^-1, so M' = C^-1 R_parent'^T R' C = (R_parent' C)^T (t R C), with
-  // R C the bone's axis frame W and R_parent' C = W_parent' (C_parent^-1 C) (the parent
-  // already re-posed): two or three products instead of five.
-  const glm::dmat3 turned_frame = t * pose.frame[b];
+  // R' = R_parent' C M' C^-1, so M' = C^-1 R_parent'^T R' C = (R_parent' C)^T (R d C), with
+  // R C the bone's axis frame W (R d C = W C^T d C) and R_parent' C = W_parent' (C_parent^-1 C)
+  // (the parent already re-posed).
+  const bool identity_axis = s.axis_is_identity(b);
+  const glm::dmat3 turned_frame = identity_axis
+                                      ? pose.frame[b] * d
+                                      : pose.frame[b] * (glm::transpose(s.axis(b)) * d * s.axis(b));
   const int p = s.parent(b);
   const glm::dmat3 parent_frame = p < 0 ? s.axis(b)  // R_parent = I
                                   : s.parent_to_axis_is_identity(b)
@@ -133,7 +136,7 @@ bool turn_joint(const Skeleton& s, int b, const glm::dmat3& t, const JointRoom* 
   } else {
     // The channels give the target rotation (to rounding): pose it without re-evaluating them.
     // With the identity axis (CMU's neck and torso) the rotation is the axis frame, bit for bit.
-    pose.rotation[b] = s.axis_is_identity(b) ? turned_frame : t * pose.rotation[b];
+    pose.rotation[b] = identity_axis ? turned_frame : pose.rotation[b] * d;
     pose.frame[b] = turned_frame;
     pose.start[b] = pose.end[p];  // p >= 0 here
     pose.end[b] = pose.start[b] + pose.rotation[b] * s.bone_vector(b);
@@ -243,6 +246,7 @@ NeckChain find_neck_chain(const Skeleton& s, const HeadFrame& head, const Natura
     if (b == last) below = true;
   }
   for (int j = 0; j < c.count; ++j) rotation_limits(s, c.bone[j], angle_scale, c.lo[j], c.hi[j]);
+  c.basis_is_identity = glm::dmat3(head.left, head.up, head.forward) == glm::dmat3(1.0);
   return c;
 }
 
@@ -305,14 +309,13 @@ void NeckRoom::reset(double dt) {
 
 namespace {
 
-// The world axis frame (a x, a y, a x cross a y) of the followed axes `f` of a joint of world
-// rotation `a`: x the left axis normalised, y the up axis made orthogonal to it (Gram-Schmidt).
-glm::dmat3 followed_frame(const glm::dmat3& a, const NeckRoom::Axes& f) {
+// The axis frame (x, y, x cross y) of the followed axes `f`: x the left axis normalised, y the
+// up axis made orthogonal to it (Gram-Schmidt).
+glm::dmat3 followed_frame(const NeckRoom::Axes& f) {
   const glm::dvec3 x = f.left * (1.0 / std::sqrt(glm::dot(f.left, f.left)));
   glm::dvec3 y = f.up - x * glm::dot(x, f.up);
   y *= 1.0 / std::sqrt(glm::dot(y, y));
-  const glm::dvec3 wx = a * x, wy = a * y;
-  return glm::dmat3(wx, wy, glm::cross(wx, wy));
+  return glm::dmat3(x, y, glm::cross(x, y));
 }
 
 }  // namespace
@@ -325,65 +328,75 @@ bool apply_body_turn(const Skeleton& s, const HeadFrame& head, const NeckChain& 
     if (!limits) return nullptr;
     return joint_room(s, b, lo, hi, channels, room, j, room ? room->gain : 1.0, scratch);
   };
-  // The neck's turns are about the captured head's axes: a * head_turn * a^T, through
-  // a * basis.
+  // Each joint's turn in its own frame: the turn Q about the head's axes B (its (left, up,
+  // forward) columns) as seen from the joint, F Q F^T with F those axes in the joint's frame.
   const glm::dmat3 basis(head.left, head.up, head.forward);
-  const glm::dmat3 frame = pose.rotation[head.bone] * basis;
+  auto turn_in_basis = [&](double y, double p) {
+    return c.basis_is_identity ? turn_in_head_axes(y, p) : head_turn_in(basis, y, p);
+  };
   bool clamped = false;
   const bool torso = c.torso_count > 0 && (torso_yaw != 0.0 || torso_pitch != 0.0);
   if (torso) {
     for (int j = 0; j < c.torso_count; ++j) {
       const double sh = c.torso_share[j];
       // A torso joint twists about its own axes (the head's directions carried by the joint's
-      // captured rotation), so that what it adds, seen from the joint, is the turn itself:
-      // about the head's axes, the captured neck's and head's motion above it would swing it
-      // (a fast head, a one-frame glitch in the capture) and jolt the torso.
-      const glm::dmat3 t =
-          head_turn_in(pose.rotation[c.torso_bone[j]] * basis, sh * torso_yaw, sh * torso_pitch);
+      // captured rotation, F = B), so that what it adds, seen from the joint, is the turn
+      // itself: about the head's axes, the captured neck's and head's motion above it would
+      // swing it (a fast head, a one-frame glitch in the capture) and jolt the torso.
+      const glm::dmat3 d = turn_in_basis(sh * torso_yaw, sh * torso_pitch);
       const JointRoom* jr = room_of(c.torso_bone[j], c.torso_lo[j], c.torso_hi[j], j);
       clamped |=
-          turn_joint(s, c.torso_bone[j], t, jr, angle_scale, c.torso_single[j], channels, pose);
+          turn_joint(s, c.torso_bone[j], d, jr, angle_scale, c.torso_single[j], channels, pose);
     }
   } else {
     torso_yaw = torso_pitch = 0.0;
   }
   const double ny = yaw - torso_yaw, np = pitch - torso_pitch;
+  // The head's captured left and up axes in the world.
+  const glm::dmat3& a_head = pose.rotation[head.bone];
+  const glm::dvec3 head_left = a_head * head.left, head_up = a_head * head.up;
   for (int j = 0; j < c.count; ++j) {
     const double sh = c.share[j];
+    const double ty = torso_yaw + sh * ny, tp = torso_pitch + sh * np;
     // Joint j's world rotation: the whole turn down to it, applied to its captured rotation
-    // (the parents' turns reach it through the pose, so the same world target is kept). Its
-    // turn is about the head's axes; for a joint below the head, about the head's captured
-    // axes as seen from the joint, followed over time (NeckRoom::axes_stage): what the joint
-    // adds, seen from it, is the turn conjugated by those axes, which the capture's
-    // frame-to-frame jitter of the neck and its one-frame glitches would otherwise swing (a
-    // 1 degree step under a 60 degree turn jolts the joint by about 30,000 deg/s^2). The head
-    // still ends at A Q, its own channels taking the difference; but as far as its limits hold
-    // it back, that difference -- the jitter -- would reach the head itself, so by as much the
-    // joints below take the head's captured axes of the frame instead (NeckRoom::head_held).
-    glm::dmat3 joint_frame = frame;
-    if (room && j + 1 < c.count) {
-      const glm::dmat3& a = pose.rotation[c.bone[j]];
-      const glm::dmat3 to_joint = glm::transpose(a);
-      const NeckRoom::Axes now{to_joint * frame[0], to_joint * frame[1]};
-      NeckRoom::Axes* stage = room->axes_stage[j];
-      if (room->started) {
-        const double g = room->axes_gain;
-        stage[0].left += (now.left - stage[0].left) * g;
-        stage[0].up += (now.up - stage[0].up) * g;
-        stage[1].left += (stage[0].left - stage[1].left) * g;
-        stage[1].up += (stage[0].up - stage[1].up) * g;
+    // (the parents' turns reach it through the pose, so the same world target is kept), about
+    // the head's axes. The head itself (F = B) ends at A Q. A joint below it sees the head's
+    // captured axes through the captured neck between them (F = A_j^T A B); over a clip it
+    // takes them followed over time (NeckRoom::axes_stage): what it adds, seen from it, is the
+    // turn conjugated by those axes, which the capture's frame-to-frame jitter of the neck and
+    // its one-frame glitches would otherwise swing (a 1 degree step under a 60 degree turn
+    // jolts the joint by about 30,000 deg/s^2). The head's own channels take the difference;
+    // but as far as its limits hold it back, that difference -- the jitter -- would reach the
+    // head itself, so by as much the joints below take the head's captured axes of the frame
+    // instead (NeckRoom::head_held).
+    glm::dmat3 d;
+    if (j + 1 == c.count) {
+      d = turn_in_basis(ty, tp);
+    } else {
+      const glm::dmat3 to_joint = glm::transpose(pose.rotation[c.bone[j]]);
+      const NeckRoom::Axes now{to_joint * head_left, to_joint * head_up};
+      if (!room) {
+        d = head_turn_in(followed_frame(now), ty, tp);
       } else {
-        stage[0] = stage[1] = now;
+        NeckRoom::Axes* stage = room->axes_stage[j];
+        if (room->started) {
+          const double g = room->axes_gain;
+          stage[0].left += (now.left - stage[0].left) * g;
+          stage[0].up += (now.up - stage[0].up) * g;
+          stage[1].left += (stage[0].left - stage[1].left) * g;
+          stage[1].up += (stage[0].up - stage[1].up) * g;
+        } else {
+          stage[0] = stage[1] = now;
+        }
+        const double w = room->head_held[1];
+        d = head_turn_in(followed_frame({stage[1].left + (now.left - stage[1].left) * w,
+                                         stage[1].up + (now.up - stage[1].up) * w}),
+                         ty, tp);
       }
-      const double w = room->head_held[1];
-      joint_frame = w > 0.0 ? followed_frame(a, {stage[1].left + (now.left - stage[1].left) * w,
-                                                 stage[1].up + (now.up - stage[1].up) * w})
-                            : followed_frame(a, stage[1]);
     }
-    const glm::dmat3 t = head_turn_in(joint_frame, torso_yaw + sh * ny, torso_pitch + sh * np);
     const JointRoom* jr = room_of(c.bone[j], c.lo[j], c.hi[j], 2 + j);
     double held = 0.0;
-    clamped |= turn_joint(s, c.bone[j], t, jr, angle_scale, c.single[j], channels, pose, &held);
+    clamped |= turn_joint(s, c.bone[j], d, jr, angle_scale, c.single[j], channels, pose, &held);
     if (room && j + 1 == c.count) {
       const double g = room->held_gain;
       room->head_held[0] += (held - room->head_held[0]) * g;

@@ -58,6 +58,9 @@ struct NeckChain {
   double torso_share[2] = {0, 0};
   std::vector<int> torso_single[2];
   double torso_lo[2][3] = {}, torso_hi[2][3] = {};
+  // The head's (left, up, forward) are its local x, y, z (CMU's, snapped): a turn in the
+  // head's axes is then the same matrix in its frame.
+  bool basis_is_identity = false;
 };
 
 // Finds the chain for `head` and normalises the weights of `p` over the joints found (a joint
