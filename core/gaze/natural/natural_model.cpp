@@ -321,7 +321,9 @@ bool NaturalSolver::attend(const Captured& c, const EnvironmentFrame& objects, b
   // The field of view turns with the torso.
   AttentionView view{&head_, c.at, c.mid};
   if (torso_yaw_ != 0.0 || torso_pitch_ != 0.0)
-    view.to_local = glm::transpose(c.a * head_turn(head_, torso_yaw_, torso_pitch_));
+    view.to_local = glm::transpose(c.a * (chain_.basis_is_identity
+                                              ? turn_in_head_axes(torso_yaw_, torso_pitch_)
+                                              : head_turn(head_, torso_yaw_, torso_pitch_)));
   const double cur_w = track_target(view, objects);
   return switch_target(choose_target(view, objects, cur_w, blinking), objects);
 }
