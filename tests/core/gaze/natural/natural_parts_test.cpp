@@ -415,6 +415,20 @@ TEST(NaturalTorso, TheTorsoReachComesFromItsJointsLimitsAndShares) {
   EXPECT_NEAR(r.pitch[1] / kDeg, 45.0, 1e-9);
 }
 
+// The largest angular acceleration (rad/s^2) of a turn's path, from its positions frame by
+// frame (the second difference of yaw and pitch).
+struct PeakTurnAcceleration {
+  double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
+  double peak = 0.0;
+  int frames = 0;
+  void add(const TurnLimiter& t, double dt) {
+    y[0] = y[1], y[1] = y[2], y[2] = t.yaw();
+    p[0] = p[1], p[1] = p[2], p[2] = t.pitch();
+    if (++frames >= 3)
+      peak = std::max(peak, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+  }
+};
+
 // The head's last stage on its own: a yaw goal sweeping onto the whole-turn limit (where the
 // model clamps its goal) while the pitch goal keeps moving. The yaw lands on the limit without
 // crossing it, so the limit's clamp never stops the turn dead, and the turn's acceleration
@@ -427,8 +441,8 @@ TEST(NaturalHead, TheTurnLimiterBrakesOntoItsLimitWhileTheOtherAxisMoves) {
     SCOPED_TRACE(pitch_speed);
     TurnLimiter turn;
     turn.reset();
-    double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
-    double peak_accel = 0.0, highest = 0.0;
+    PeakTurnAcceleration acc;
+    double highest = 0.0;
     for (int f = 0; f < 240; ++f) {
       const double t = f * dt;
       const double gy = std::min(240.0 * kDeg * t, ly);
@@ -436,15 +450,11 @@ TEST(NaturalHead, TheTurnLimiterBrakesOntoItsLimitWhileTheOtherAxisMoves) {
       turn.step(gy, gp, dt, speed, accel, ly, lp);
       highest = std::max(highest, turn.yaw());
       turn.clamp(ly, lp);
-      y[0] = y[1], y[1] = y[2], y[2] = turn.yaw();
-      p[0] = p[1], p[1] = p[2], p[2] = turn.pitch();
-      if (f >= 2)
-        peak_accel = std::max(
-            peak_accel, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+      acc.add(turn, dt);
     }
     EXPECT_LE(highest, ly + 1e-9);
     EXPECT_NEAR(turn.yaw(), ly, 1e-9);
-    EXPECT_LE(peak_accel, accel * 1.001) << peak_accel / kDeg << " deg/s^2";
+    EXPECT_LE(acc.peak, accel * 1.001) << acc.peak / kDeg << " deg/s^2";
   }
 }
 
@@ -465,23 +475,19 @@ TEST(NaturalHead, TheTurnLimiterBrakesForItsLimitWhenANewGoalTurnsTheOtherAxis) 
       SCOPED_TRACE(back);
       TurnLimiter turn;
       turn.reset();
-      double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
-      double peak_accel = 0.0, farthest = 0.0;
+      PeakTurnAcceleration acc;
+      double farthest = 0.0;
       for (int f = 0; f < 240; ++f) {
         // Yaw and pitch to (40, goal) at once; then the yaw back to -40.
         const double gy = (f < back ? 40.0 : -40.0) * kDeg;
         turn.step(gy, goal_pitch * kDeg, dt, speed, accel, ly, lp);
         turn.clamp(ly, lp);
         farthest = std::max(farthest, std::abs(turn.pitch()));
-        y[0] = y[1], y[1] = y[2], y[2] = turn.yaw();
-        p[0] = p[1], p[1] = p[2], p[2] = turn.pitch();
-        if (f >= 2)
-          peak_accel = std::max(
-              peak_accel, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+        acc.add(turn, dt);
       }
       EXPECT_LT(farthest, lp) << farthest / kDeg << " deg";
       EXPECT_NEAR(turn.pitch(), goal_pitch * kDeg, 1e-9);
-      EXPECT_LE(peak_accel, accel * 1.001) << peak_accel / kDeg << " deg/s^2";
+      EXPECT_LE(acc.peak, accel * 1.001) << acc.peak / kDeg << " deg/s^2";
     }
 }
 
@@ -498,20 +504,15 @@ TEST(NaturalHead, TheTurnLimiterBrakesForBothLimitsAtOnce) {
     SCOPED_TRACE(back);
     TurnLimiter turn;
     turn.reset();
-    double y[3] = {0, 0, 0}, p[3] = {0, 0, 0};
-    double peak_accel = 0.0;
+    PeakTurnAcceleration acc;
     for (int f = 0; f < 240; ++f) {
       const double gy = (f < back ? 75.0 : 75.0 - 2.5 * (f - back)) * kDeg;
       turn.step(std::max(gy, 20.0 * kDeg), -lp, dt, speed, accel, ly, lp);
       turn.clamp(ly, lp);
-      y[0] = y[1], y[1] = y[2], y[2] = turn.yaw();
-      p[0] = p[1], p[1] = p[2], p[2] = turn.pitch();
-      if (f >= 2)
-        peak_accel = std::max(
-            peak_accel, std::hypot(y[2] - 2 * y[1] + y[0], p[2] - 2 * p[1] + p[0]) / (dt * dt));
+      acc.add(turn, dt);
     }
     EXPECT_NEAR(turn.pitch(), -lp, 1e-9);
-    EXPECT_LE(peak_accel, accel * 1.001) << peak_accel / kDeg << " deg/s^2";
+    EXPECT_LE(acc.peak, accel * 1.001) << acc.peak / kDeg << " deg/s^2";
   }
 }
 
