@@ -33,6 +33,7 @@ struct TruthShift {
   // against the one on which both have landed on the target (within 2 deg); -1 if they never
   // did.
   double world_amplitude = -1.0;
+  int landed = -1;  // the clip frame on which both eyes landed on the target; -1 if never
 };
 
 struct TruthClip {
@@ -206,6 +207,7 @@ inline TruthClip make_truth(const std::string& asf, const std::string& amc, int 
       if (angle_between(g.eye_dir[0], p - g.eye_centre[0]) <= 2.0 * kDeg &&
           angle_between(g.eye_dir[1], p - g.eye_centre[1]) <= 2.0 * kDeg) {
         t.shifts.back().world_amplitude = angle_between(from, mean_dir(g)) / kDeg;
+        t.shifts.back().landed = f;
         landing = false;
       }
     }

@@ -26,6 +26,9 @@ struct Figures {
   // before the peak, however early they moved.
   double eyes_first_reachable = 0.0;
   int reachable = 0;
+  // The truth's own eyes (the natural model turning the head to each target itself): the share
+  // of the matched shifts whose eyes had landed on the target by the detected head's peak.
+  double truth_eyes_first = 0.0;
 };
 
 // The eyes synthesised for the inferred targets (the natural model, the head kept): the share
@@ -100,6 +103,7 @@ Figures measure(const TruthClip& t, const InferredGaze& g) {
   pose.resize(t.skeleton.bone_count());
   std::vector<bool> used(g.fixations.size(), false);
   std::vector<double> errors;
+  int truth_first = 0;
   for (const TruthShift& s : t.shifts) {
     int best = -1;
     for (size_t j = 0; j < g.fixations.size(); ++j) {
@@ -112,6 +116,7 @@ Figures measure(const TruthClip& t, const InferredGaze& g) {
     used[best] = true;
     ++out.matched;
     const InferredFixation& f = g.fixations[best];
+    truth_first += s.landed >= 0 && s.landed <= f.shift.peak;
     compute_chain_pose(t.skeleton, head->chain, t.motion.frame(f.shift.end), t.motion.angle_scale(),
                        pose);
     const glm::dvec3 mid =
@@ -119,6 +124,7 @@ Figures measure(const TruthClip& t, const InferredGaze& g) {
     errors.push_back(angle_between(f.target.position - mid, t.target_at(s, f.shift.end) - mid) /
                      kDeg);
   }
+  out.truth_eyes_first = out.matched ? double(truth_first) / out.matched : 0.0;
   out.recall = out.truth ? double(out.matched) / out.truth : 0.0;
   out.precision = out.detected ? double(out.matched) / out.detected : 0.0;
   out.median_error = percentile(errors, 0.5);
@@ -160,16 +166,21 @@ void check_clip(const std::string& asf, const std::string& amc, int passes, doub
   std::printf(
       "%s x%d: %d true shifts, %d inferred, recall %.1f%%, precision %.1f%%, "
       "direction error median %.2f deg, p90 %.2f deg, eyes on target before the head's "
-      "peak %.1f%% (%.1f%% of the %d whose target is inside the eyes' range at the peak)\n",
+      "peak %.1f%% (%.1f%% of the %d whose target is inside the eyes' range at the peak; the "
+      "truth's own eyes %.1f%%)\n",
       amc.c_str(), passes, f.truth, f.detected, 100 * f.recall, 100 * f.precision, f.median_error,
-      f.p90_error, 100 * f.eyes_first, 100 * f.eyes_first_reachable, f.reachable);
+      f.p90_error, 100 * f.eyes_first, 100 * f.eyes_first_reachable, f.reachable,
+      100 * f.truth_eyes_first);
   EXPECT_GE(f.recall, 0.85) << amc;
   EXPECT_GE(f.precision, 0.85) << amc;
   EXPECT_LE(f.median_error, 5.0) << amc;
   EXPECT_LE(f.p90_error, 10.0) << amc;
   EXPECT_GE(f.eyes_first, eyes_first) << amc;
-  // What the synthesis decides: the eyes reach before the head's peak every target they can.
+  // What the synthesis decides: the eyes reach before the head's peak every target they can,
+  // and at least as often as the truth's own eyes did, whose head turned toward each target
+  // itself (the same model, the same eye range).
   EXPECT_GE(f.eyes_first_reachable, 0.9) << amc;
+  EXPECT_GE(f.eyes_first, f.truth_eyes_first) << amc;
 }
 
 TEST(InferredGazeTruth, MartialArts) {
