@@ -248,12 +248,27 @@ Expected<void> write_file_atomic(const std::string& path,
 }
 
 bool same_file(const std::string& a, const std::string& b) {
-  namespace fs = std::filesystem;
+  return same_file(file_identity(a), file_identity(b));
+}
+
+FileIdentity file_identity(const std::string& path) {
+  FileIdentity id;
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0) {
+    id.exists = true;
+    id.device = static_cast<std::uint64_t>(st.st_dev);
+    id.inode = static_cast<std::uint64_t>(st.st_ino);
+    return id;
+  }
   std::error_code ec;
-  const bool a_exists = fs::exists(a, ec), b_exists = fs::exists(b, ec);
-  if (a_exists && b_exists) return fs::equivalent(a, b, ec);
-  if (a_exists != b_exists) return false;  // one is there and the other not: two paths
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  id.canonical = std::filesystem::weakly_canonical(path, ec).string();
+  return id;
+}
+
+bool same_file(const FileIdentity& a, const FileIdentity& b) {
+  if (a.exists && b.exists) return a.device == b.device && a.inode == b.inode;
+  if (a.exists != b.exists) return false;  // one is there and the other not: two paths
+  return a.canonical == b.canonical;
 }
 
 }  // namespace glance

@@ -7,6 +7,7 @@
 // ".<name>.glance-tmp.<pid>.<n>", and those of runs that were killed are removed by the next
 // write into the same folder.
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
@@ -64,5 +65,17 @@ Expected<void> write_file_atomic(const std::string& path, const std::string& dat
 Expected<void> write_file_atomic(const std::string& path, std::span<const std::string_view> pieces);
 // True when `a` and `b` name the same existing file (or the same path when neither exists).
 bool same_file(const std::string& a, const std::string& b);
+
+// What same_file() compares of one path, found once (a guard that compares every output with
+// every input asks the file system once a path, not once a pair): the file's device and inode
+// when it exists, else the path made canonical as far as it exists.
+struct FileIdentity {
+  bool exists = false;
+  std::uint64_t device = 0, inode = 0;
+  std::string canonical;  // when it does not exist
+};
+FileIdentity file_identity(const std::string& path);
+// same_file() of the two paths these were found for.
+bool same_file(const FileIdentity& a, const FileIdentity& b);
 
 }  // namespace glance

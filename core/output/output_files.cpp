@@ -52,13 +52,19 @@ std::string flag_or_name(const OutputFormat& f) { return f.flag ? f.flag : f.nam
 Expected<void> guard_outputs(const std::vector<OutputFile>& outputs,
                              const std::vector<std::string>& inputs,
                              const ConfirmReplace& confirm) {
-  for (const OutputFile& out : outputs)
-    for (const std::string& in : inputs)
-      if (!in.empty() && same_file(out.path, in))
-        return Error{"", 0, "output " + out.path + " is an input (" + in + ")"};
+  std::vector<FileIdentity> out_id, in_id;
+  out_id.reserve(outputs.size());
+  in_id.reserve(inputs.size());
+  for (const OutputFile& out : outputs) out_id.push_back(file_identity(out.path));
+  for (const std::string& in : inputs)
+    in_id.push_back(in.empty() ? FileIdentity{} : file_identity(in));
+  for (std::size_t o = 0; o < outputs.size(); ++o)
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+      if (!inputs[i].empty() && same_file(out_id[o], in_id[i]))
+        return Error{"", 0, "output " + outputs[o].path + " is an input (" + inputs[i] + ")"};
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j)
-      if (same_file(outputs[i].path, outputs[j].path))
+      if (same_file(out_id[i], out_id[j]))
         return Error{"", 0,
                      "--" + flag_or_name(*outputs[i].format) + " and --" +
                          flag_or_name(*outputs[j].format) + " are the same file"};
