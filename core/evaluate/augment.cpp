@@ -1,11 +1,13 @@
 #include "core/evaluate/augment.h"
 
+#include <algorithm>
 #include <span>
 #include <utility>
 
 #include "core/evaluate/gaze_evaluator.h"
 #include "core/io/amc_source.h"
 #include "core/kinematics/batch_pose.h"
+#include "core/util/parallel_for.h"
 
 namespace glance {
 
@@ -53,8 +55,11 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene) {
     r.target_names = gaze->target_names(c);
     keep_gazed_values(*gaze, c, scene.characters[c].skeleton, r.motion);
     r.track.resize(r.motion.frame_count());
-    run_character(*gaze, c, scene.characters[c].skeleton, r.motion, r.track);
   }
+  parallel_for(out.size(), [&](std::size_t c) {
+    const int i = static_cast<int>(c);
+    run_character(*gaze, i, scene.characters[c].skeleton, out[c].motion, out[c].track);
+  });
   return out;
 }
 
@@ -93,11 +98,21 @@ std::vector<int> SceneGazeRun::frame_counts() const {
 void SceneGazeRun::run(GazeProgress* progress) {
   if (impl_->ran) return;
   impl_->ran = true;
-  for (int c = 0; c < impl_->gaze.character_count(); ++c) {
+  // Characters are independent (each has its own solver and targets, and character targets
+  // come from the captured motions): they run side by side, as many at once as there are
+  // cores, the largest first so that a long clip does not start last.
+  std::vector<int> order(static_cast<std::size_t>(impl_->gaze.character_count()));
+  for (std::size_t c = 0; c < order.size(); ++c) order[c] = static_cast<int>(c);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return impl_->scene.characters[static_cast<std::size_t>(a)].motion.frame_count() >
+           impl_->scene.characters[static_cast<std::size_t>(b)].motion.frame_count();
+  });
+  parallel_for(order.size(), [&](std::size_t i) {
+    const int c = order[i];
     SceneCharacter& who = impl_->scene.characters[static_cast<std::size_t>(c)];
     run_character(impl_->gaze, c, who.skeleton, who.motion,
                   results_[static_cast<std::size_t>(c)].track, progress);
-  }
+  });
 }
 
 Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene) {

@@ -33,8 +33,8 @@ struct SceneCharacterGaze : CharacterGaze {
 // Runs every character over every frame of its own clip (frames in order, from a reset
 // model), rewriting the rotation channels each model turns (thesis: the head bone's; natural:
 // the neck chain's) of a copy of its motion; every other channel keeps its value, so the AMC
-// writer reproduces it byte for byte. The scene is not changed. Fails as
-// GazeEvaluator::create() does.
+// writer reproduces it byte for byte. The scene is not changed; the characters run side by
+// side, as SceneGazeRun::run() does. Fails as GazeEvaluator::create() does.
 Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene);
 
 // The same, rewriting each character's motion in `scene` instead of copying it (no allocation
@@ -47,6 +47,8 @@ Expected<std::vector<CharacterGaze>> augment_scene_in_place(Scene& scene);
 // threads while the gaze runs (core/evaluate/gaze_progress.h): create() names every target,
 // sizes every track and keeps the values as read that the gaze changes; run() then steps every
 // character through its clip, publishing each character's frames as they are done.
+// Characters run side by side on the machine's cores (parallel_for(), so a thread's
+// ParallelForCap applies): a character's results are the same bits as a run of it alone.
 class SceneGazeRun {
  public:
   // Fails as GazeEvaluator::create() does, with `scene` unchanged. `scene` must outlive the

@@ -16,6 +16,7 @@
 #include "core/io/environment_track.h"
 #include "core/kinematics/batch_pose.h"
 #include "core/scene/scene_loader.h"
+#include "core/util/parallel_for.h"
 
 namespace glance {
 namespace {
@@ -98,13 +99,15 @@ void BM_NaturalGazeFrameAlone(benchmark::State& state) {
 }
 BENCHMARK(BM_NaturalGazeFrameAlone);
 
-// The whole street scene (16 characters, a car, characters as targets), batch.
-void street(benchmark::State& state, GazeModel model) {
+// The whole street scene (16 characters, a car, characters as targets), batch: the characters
+// side by side on up to `cores` cores (0: all of them), timed by the clock on the wall.
+void street(benchmark::State& state, GazeModel model, std::size_t cores) {
   GazeParams params;
   params.model = model;
   const Scene scene = *load_scene(SceneFiles{"", "", "", kDemo + "street.scene"}, {params});
   long character_frames = 0;
   for (const auto& c : scene.characters) character_frames += c.motion.frame_count();
+  const ParallelForCap cap(cores);
   for (auto _ : state) {
     state.PauseTiming();
     Scene copy = scene;  // augment_scene_in_place rewrites the motions
@@ -115,10 +118,16 @@ void street(benchmark::State& state, GazeModel model) {
   }
   state.SetItemsProcessed(state.iterations() * character_frames);  // items = character-frames
 }
-void BM_StreetSceneThesis(benchmark::State& state) { street(state, GazeModel::thesis); }
-BENCHMARK(BM_StreetSceneThesis)->Unit(benchmark::kMillisecond);
-void BM_StreetSceneNatural(benchmark::State& state) { street(state, GazeModel::natural); }
-BENCHMARK(BM_StreetSceneNatural)->Unit(benchmark::kMillisecond);
+
+void BM_StreetSceneThesis(benchmark::State& state) { street(state, GazeModel::thesis, 0); }
+BENCHMARK(BM_StreetSceneThesis)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_StreetSceneNatural(benchmark::State& state) { street(state, GazeModel::natural, 0); }
+BENCHMARK(BM_StreetSceneNatural)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The same on one core.
+void BM_StreetSceneThesisOneCore(benchmark::State& state) { street(state, GazeModel::thesis, 1); }
+BENCHMARK(BM_StreetSceneThesisOneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_StreetSceneNaturalOneCore(benchmark::State& state) { street(state, GazeModel::natural, 1); }
+BENCHMARK(BM_StreetSceneNaturalOneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace glance

@@ -15,6 +15,7 @@
 #include "core/io/environment_track.h"
 #include "core/scene/scene_environment.h"
 #include "core/scene/scene_loader.h"
+#include "core/util/parallel_for.h"
 #include "tests/core/evaluate/scene_test_support.h"
 
 namespace glance {
@@ -302,6 +303,37 @@ TEST(SceneAugment, SameInputsSameResults) {
     EXPECT_EQ((*in_place)[c].track.target, (*a)[c].track.target);
     EXPECT_EQ((*in_place)[c].track.fix, (*a)[c].track.fix);
     EXPECT_EQ((*in_place)[c].target_names, (*a)[c].target_names);
+  }
+}
+
+TEST(SceneAugment, CharactersSideBySideGiveTheBitsOfOneAtATime) {
+  // The characters run on several cores at once; each must come out as it does when they run
+  // one after the other on one thread (no state shared between them, none read half-written).
+  auto scene = load_scene_file(test::demo_dir() + "/street.scene");
+  ASSERT_TRUE(scene) << scene.error().str();
+  GazeParams natural;
+  natural.model = GazeModel::natural;
+  Scene alone = *scene, side_by_side = *scene;
+  test::configure(alone, natural);
+  test::configure(side_by_side, natural);
+  Expected<std::vector<CharacterGaze>> one{std::vector<CharacterGaze>{}}, many = one;
+  {
+    const ParallelForCap one_thread(1);
+    one = augment_scene_in_place(alone);
+  }
+  {
+    const ParallelForCap four_threads(4);
+    many = augment_scene_in_place(side_by_side);
+  }
+  ASSERT_TRUE(one && many);
+  ASSERT_EQ(one->size(), 16u);
+  for (std::size_t c = 0; c < one->size(); ++c) {
+    SCOPED_TRACE(alone.characters[c].name);
+    EXPECT_EQ(side_by_side.characters[c].motion.values, alone.characters[c].motion.values);
+    EXPECT_NE(side_by_side.characters[c].motion.values, scene->characters[c].motion.values);
+    EXPECT_EQ((*many)[c].track.target, (*one)[c].track.target);
+    EXPECT_EQ((*many)[c].track.fix, (*one)[c].track.fix);
+    EXPECT_EQ((*many)[c].track.eye_dir[1], (*one)[c].track.eye_dir[1]);
   }
 }
 
