@@ -48,17 +48,15 @@ Expected<std::vector<SceneCharacterGaze>> augment_scene(const Scene& scene) {
   auto gaze = GazeEvaluator::create(scene);
   if (!gaze) return gaze.error();
   std::vector<SceneCharacterGaze> out(scene.characters.size());
-  for (int c = 0; c < gaze->character_count(); ++c) {
+  parallel_for(out.size(), [&](std::size_t c) {
     SceneCharacterGaze& r = out[c];
+    const int i = static_cast<int>(c);
     r.name = scene.characters[c].name;
     r.motion = scene.characters[c].motion;
-    r.target_names = gaze->target_names(c);
-    keep_gazed_values(*gaze, c, scene.characters[c].skeleton, r.motion);
+    r.target_names = gaze->target_names(i);
+    keep_gazed_values(*gaze, i, scene.characters[c].skeleton, r.motion);
     r.track.resize(r.motion.frame_count());
-  }
-  parallel_for(out.size(), [&](std::size_t c) {
-    const int i = static_cast<int>(c);
-    run_character(*gaze, i, scene.characters[c].skeleton, out[c].motion, out[c].track);
+    run_character(*gaze, i, scene.characters[c].skeleton, r.motion, r.track);
   });
   return out;
 }
@@ -79,13 +77,14 @@ Expected<SceneGazeRun> SceneGazeRun::create(Scene& scene) {
   if (!gaze) return gaze.error();
   SceneGazeRun run(std::make_unique<Impl>(Impl{scene, std::move(*gaze)}));
   run.results_.resize(scene.characters.size());
-  for (int c = 0; c < run.impl_->gaze.character_count(); ++c) {
-    CharacterGaze& r = run.results_[static_cast<std::size_t>(c)];
-    SceneCharacter& who = scene.characters[static_cast<std::size_t>(c)];
-    r.target_names = run.impl_->gaze.target_names(c);
-    keep_gazed_values(run.impl_->gaze, c, who.skeleton, who.motion);
+  parallel_for(run.results_.size(), [&](std::size_t c) {
+    CharacterGaze& r = run.results_[c];
+    SceneCharacter& who = scene.characters[c];
+    const int i = static_cast<int>(c);
+    r.target_names = run.impl_->gaze.target_names(i);
+    keep_gazed_values(run.impl_->gaze, i, who.skeleton, who.motion);
     r.track.resize(who.motion.frame_count());
-  }
+  });
   return run;
 }
 

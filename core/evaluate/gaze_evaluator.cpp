@@ -7,6 +7,7 @@
 #include "core/gaze/gaze_solver.h"
 #include "core/gaze/solver_factory.h"
 #include "core/kinematics/pose.h"
+#include "core/util/parallel_for.h"
 
 namespace glance {
 
@@ -155,11 +156,15 @@ Expected<GazeEvaluator> GazeEvaluator::create(const Scene& scene) {
     g.characters_.push_back(std::move(ch));
   }
   const bool character_targets = scene.options.character_targets && count > 1;
-  if (character_targets)
-    for (int c = 0; c < count; ++c) {
-      g.head_path_.push_back(world_head_path(scene.characters[c], g.characters_[c]->head, frames));
-      g.head_step_.push_back(path_steps(g.head_path_.back()));
-    }
+  if (character_targets) {
+    // Each head's path is its own clip's forward kinematics: all of them side by side.
+    g.head_path_.resize(static_cast<std::size_t>(count));
+    g.head_step_.resize(static_cast<std::size_t>(count));
+    parallel_for(g.head_path_.size(), [&](std::size_t c) {
+      g.head_path_[c] = world_head_path(scene.characters[c], g.characters_[c]->head, frames);
+      g.head_step_[c] = path_steps(g.head_path_[c]);
+    });
+  }
 
   const std::vector<int> numbers = scene.frame_numbers();
   for (int c = 0; c < count; ++c) {
