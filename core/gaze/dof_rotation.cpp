@@ -107,11 +107,6 @@ glm::dmat3 rotation_about_axis(int axis, double angle) {
   return m;
 }
 
-bool has_distinct_euler_axes(const BoneChannels& bc) {
-  return bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
-         bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
-}
-
 bool nearest_euler_angles(int i, int j, const EulerEntries& m, const double old[3], double x[3]) {
   // M = R_k(c) R_j(b) R_i(a), i applied first; s = +1 for a cyclic (i, j, k).
   const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;

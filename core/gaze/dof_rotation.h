@@ -23,8 +23,12 @@ bool write_bone_rotation(const Skeleton& skeleton, int bone, const glm::dmat3& m
                          double angle_scale, double* channels);
 
 // Whether a bone's rotation dofs are three about distinct axes, whose Euler angles
-// write_bone_rotation() solves exactly.
-bool has_distinct_euler_axes(const BoneChannels& bc);
+// write_bone_rotation() solves exactly. Inline: the neck chain asks it for every joint it turns,
+// every frame.
+inline bool has_distinct_euler_axes(const BoneChannels& bc) {
+  return bc.rot_count == 3 && bc.rot_axis[0] != bc.rot_axis[1] &&
+         bc.rot_axis[1] != bc.rot_axis[2] && bc.rot_axis[0] != bc.rot_axis[2];
+}
 
 // The five entries (row, column) of M = R_k(c) R_j(b) R_i(a), for distinct axes i, j, k in the
 // order the dofs apply, that its Euler angles depend on.
