@@ -88,9 +88,20 @@ Expected<void> write_outputs(const Scene& scene, const std::vector<const Motion*
                              const std::vector<const CharacterGaze*>& gaze,
                              const std::vector<OutputFile>& outputs, double metres_per_unit,
                              std::vector<FileWrite> extra, const GazeProgress* progress) {
-  // The files are independent: each is made on its own core.
+  // The files are independent: each is made on its own core. The streamed ones first (they
+  // are made as they are written), then the scene's own (the largest), so that no large file
+  // is left to one core at the end.
+  std::vector<std::size_t> order;
+  order.reserve(outputs.size());
+  auto rank = [](const OutputFile& o) {
+    return o.format->streamed ? 0 : o.format->scope == OutputScope::scene ? 1 : 2;
+  };
+  for (int r = 0; r < 3; ++r)
+    for (std::size_t i = 0; i < outputs.size(); ++i)
+      if (rank(outputs[i]) == r) order.push_back(i);
   std::vector<FileWrite> files(outputs.size());
-  parallel_for(outputs.size(), [&](std::size_t i) {
+  parallel_for(order.size(), [&](std::size_t k) {
+    const std::size_t i = order[k];
     const OutputFile& out = outputs[i];
     // A format made whole needs the whole run.
     if (progress && !out.format->streamed) progress->wait_all();
