@@ -69,6 +69,7 @@ namespace fs = std::filesystem;
 struct Temporary {
   fs::path target, dir, path;  // path: its name, empty while it has none
   int fd = -1;
+  bool replaces = false;  // the target exists (a file the rename replaces)
 };
 
 // ".<target name>.glance-tmp.<pid>." : the start of every temporary's name, so that those of
@@ -107,7 +108,9 @@ Expected<void> open_temporary(const std::string& target_path, Temporary& t) {
   std::error_code ec;
   if (!fs::is_directory(t.dir, ec))
     return Error{target_path, 0, "folder does not exist: " + t.dir.string()};
-  if (fs::is_directory(t.target, ec)) return Error{target_path, 0, "is a directory"};
+  const fs::file_status target = fs::status(t.target, ec);
+  if (fs::is_directory(target)) return Error{target_path, 0, "is a directory"};
+  t.replaces = fs::is_regular_file(target);
 #ifdef O_TMPFILE
   // GLANCE_NO_TMPFILE=1 takes the named path, as on a filesystem without O_TMPFILE (tests).
   static const bool unnamed = std::getenv("GLANCE_NO_TMPFILE") == nullptr;
@@ -205,7 +208,16 @@ Expected<void> write_files_atomic(std::span<FileWrite> files) {
     if (!written) {
       errors[i] = Error{files[i].path, 0, "write failed (disk full?)"};
       failed[i] = 1;
+      return;
     }
+#ifdef SYNC_FILE_RANGE_WRITE
+    // Renamed over an existing file, a new file is first handed to writeback (ext4's
+    // auto_da_alloc, so that a crash soon after cannot leave it empty), in the rename itself:
+    // one file after another, after all are written. Starting that same writeback here, on
+    // this file's own core as soon as it is written, leaves the renames nothing to wait for.
+    // Only for a file that replaces one: a new name is written back later by the system.
+    if (temps[i].replaces) ::sync_file_range(temps[i].fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+#endif
   });
   for (std::size_t i = 0; i < files.size(); ++i)
     if (failed[i]) {
