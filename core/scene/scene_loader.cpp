@@ -121,14 +121,23 @@ Expected<Scene> load_scene(const SceneFiles& files, const SceneLoadOptions& opti
 Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& options) {
   Scene scene;
   scene.file = desc.file;
-  // Characters often share an ASF and a clip: each file is read once and copied.
+  // Characters often share an ASF and a clip: each file is read once and copied. The
+  // skeletons are read first, down the lines; then every distinct clip at once, each on a core
+  // of its own, beside the environment (one after another while a progress is reported). The
+  // error reported is still the first a reader going down the lines meets.
+  const int n = static_cast<int>(desc.characters.size());
   std::map<std::string, int> skeleton_of;  // asf path -> first character with it
-  std::map<std::pair<std::string, std::string>, int> motion_of;  // (asf, amc) -> character
+  std::map<std::pair<std::string, std::string>, int> clip_of;  // (asf, amc) -> its clip
+  std::vector<int> clip_owner;   // clip -> the first character with it
+  std::vector<int> clip_index;   // character -> its clip
+  std::optional<Error> stopped;  // the first line that fails before its clip is read
+  auto fail_at = [&](int i, const std::string& message) {
+    const SceneCharacterLine& line = desc.characters[static_cast<std::size_t>(i)];
+    return Error{desc.file, line.line, "character '" + line.name + "': " + message};
+  };
   scene.characters.reserve(desc.characters.size());
-  for (const SceneCharacterLine& line : desc.characters) {
-    auto fail = [&](const std::string& message) {
-      return Error{desc.file, line.line, "character '" + line.name + "': " + message};
-    };
+  for (int i = 0; i < n && !stopped; ++i) {
+    const SceneCharacterLine& line = desc.characters[static_cast<std::size_t>(i)];
     SceneCharacter c;
     c.name = line.name;
     c.asf_path = line.asf_path;
@@ -138,36 +147,70 @@ Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& option
     if (auto it = skeleton_of.find(line.asf_path); it != skeleton_of.end()) {
       c.skeleton = scene.characters[it->second].skeleton;
       c.metres_per_unit = scene.characters[it->second].metres_per_unit;
+    } else if (std::string m = missing("ASF", line.asf_path); !m.empty()) {
+      stopped = fail_at(i, m);
+      break;
+    } else if (auto loaded = load_skeleton(line.asf_path, c); !loaded) {
+      stopped = fail_at(i, loaded.error().str());
+      break;
     } else {
-      if (std::string m = missing("ASF", line.asf_path); !m.empty()) return fail(m);
-      if (auto loaded = load_skeleton(line.asf_path, c); !loaded) return fail(loaded.error().str());
-      skeleton_of.emplace(line.asf_path, static_cast<int>(scene.characters.size()));
+      skeleton_of.emplace(line.asf_path, i);
     }
     const auto key = std::make_pair(line.asf_path, line.amc_path);
-    if (auto it = motion_of.find(key); it != motion_of.end()) {
-      c.motion = scene.characters[it->second].motion;
+    if (auto it = clip_of.find(key); it != clip_of.end()) {
+      clip_index.push_back(it->second);
+    } else if (std::string m = missing("AMC", line.amc_path); !m.empty()) {
+      stopped = fail_at(i, m);
+      break;
     } else {
-      if (std::string m = missing("AMC", line.amc_path); !m.empty()) return fail(m);
-      if (options.progress) {
-        const double n = static_cast<double>(desc.characters.size());
-        const double i = static_cast<double>(scene.characters.size());
-        options.progress->set_part(kMotionShare * i / n, kMotionShare * (i + 1) / n);
-      }
-      auto m = load_amc(line.amc_path, c.skeleton, options.access, options.progress);
-      if (!m) return fail(m.error().str());
-      c.motion = std::move(*m);
-      motion_of.emplace(key, static_cast<int>(scene.characters.size()));
+      clip_index.push_back(static_cast<int>(clip_owner.size()));
+      clip_of.emplace(key, clip_index.back());
+      clip_owner.push_back(i);
     }
     scene.characters.push_back(std::move(c));
   }
-  if (!desc.environment_path.empty()) {
+
+  const std::size_t clips = clip_owner.size();
+  const bool env_named = !desc.environment_path.empty();
+  const std::string env_missing =
+      env_named ? missing("environment", desc.environment_path) : std::string();
+  const bool read_env = env_named && env_missing.empty() && !stopped;
+  std::vector<std::optional<Expected<Motion>>> motion(clips);
+  std::optional<Expected<Environment>> env;
+  parallel_for(
+      clips + (read_env ? 1 : 0),
+      [&](std::size_t task) {
+        if (task == clips) {
+          env.emplace(load_environment(desc.environment_path));
+          return;
+        }
+        const int owner = clip_owner[task];
+        if (options.progress)
+          options.progress->set_part(kMotionShare * owner / n, kMotionShare * (owner + 1) / n);
+        const SceneCharacter& c = scene.characters[static_cast<std::size_t>(owner)];
+        motion[task].emplace(load_amc(c.amc_path, c.skeleton, options.access, options.progress));
+      },
+      options.progress ? 1 : 0);
+  for (std::size_t k = 0; k < clips; ++k)
+    if (!*motion[k]) return fail_at(clip_owner[k], motion[k]->error().str());
+  if (stopped) return *stopped;
+  // The clip's first character takes it, the others a copy (their first comes before them).
+  for (std::size_t i = 0; i < scene.characters.size(); ++i) {
+    const int k = clip_index[i];
+    if (clip_owner[static_cast<std::size_t>(k)] == static_cast<int>(i))
+      scene.characters[i].motion = std::move(**motion[static_cast<std::size_t>(k)]);
+    else
+      scene.characters[i].motion =
+          scene.characters[static_cast<std::size_t>(clip_owner[static_cast<std::size_t>(k)])]
+              .motion;
+  }
+  if (env_named) {
     auto fail = [&](const std::string& message) {
       return Error{desc.file, desc.environment_line, message};
     };
-    if (std::string m = missing("environment", desc.environment_path); !m.empty()) return fail(m);
-    auto env = load_environment(desc.environment_path);
-    if (!env) return fail("environment: " + env.error().str());
-    for (const EnvironmentObject& o : env->objects) {
+    if (!env_missing.empty()) return fail(env_missing);
+    if (!*env) return fail("environment: " + env->error().str());
+    for (const EnvironmentObject& o : (*env)->objects) {
       const int c = scene.find(o.name);
       if (c >= 0)
         return Error{desc.file, scene.characters[c].line,
@@ -175,7 +218,7 @@ Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& option
                          desc.environment_path + " (character targets are named after characters)"};
     }
     scene.environment_path = desc.environment_path;
-    scene.environment = std::move(*env);
+    scene.environment = std::move(**env);
     if (auto bones = check_attachments(scene); !bones)
       return fail("environment: " + bones.error().str());
     if (auto names = check_directives(scene); !names)

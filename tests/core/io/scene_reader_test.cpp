@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "core/io/amc_reader.h"
 #include "core/io/file_io.h"
 #include "core/scene/scene_loader.h"
 
@@ -251,6 +252,64 @@ TEST_F(SceneLoaderFiles, CharacterNamedLikeAnObjectIsRefused) {
                        "environment bee.environment\n"),
             path("t.scene") + ":2: character 'bee' has the name of an object of " +
                 path("bee.environment") + " (character targets are named after characters)");
+}
+
+TEST_F(SceneLoaderFiles, TheFirstBrokenLineIsReportedThoughTheClipsAreReadAtOnce) {
+  // The distinct clips are read side by side after the skeletons; what is reported is still
+  // what a reader going down the lines meets first.
+  const std::string scene = path("t.scene");
+  std::string amc = read_file(path("still.amc")).value();
+  const size_t root = amc.find("\nroot ");
+  ASSERT_NE(root, std::string::npos);
+  std::string bad_value = amc, bad_bone = amc;
+  bad_value.replace(root + 6, 1, "x");
+  bad_bone.replace(root + 1, 4, "toor");
+  ASSERT_TRUE(write_file_atomic(path("bad1.amc"), bad_value));
+  ASSERT_TRUE(write_file_atomic(path("bad2.amc"), bad_bone));
+  ASSERT_TRUE(write_file_atomic(path("bad.environment"), "1 ball 0 0 0 1\n2 ball zero 0 0 1\n"));
+  fs::copy_file(kDemoDir + "/walk-in-place.amc", dir_ / "walk.amc");
+  for (int run = 0; run < 10; ++run) {
+    SCOPED_TRACE(run);
+    const std::string a = "character a body.asf still.amc 0 0 0 0\n";
+    const std::string line2 = scene + ":2: character 'b': " + path("bad1.amc") + ":";
+    // Two broken clips: the earlier line's.
+    std::string e = load_error(a + "character b body.asf bad1.amc 0 0 0 0\n" +
+                               "character c body.asf bad2.amc 0 0 0 0\n");
+    EXPECT_EQ(e.rfind(line2, 0), 0u) << e;
+    e = load_error(a + "character c body.asf bad2.amc 0 0 0 0\n" +
+                   "character b body.asf bad1.amc 0 0 0 0\n");
+    EXPECT_EQ(e.rfind(scene + ":2: character 'c': " + path("bad2.amc") + ":", 0), 0u) << e;
+    // A broken clip before a missing skeleton or clip: the clip's.
+    e = load_error(a + "character b body.asf bad1.amc 0 0 0 0\n" +
+                   "character c nobody.asf still.amc 0 0 0 0\n");
+    EXPECT_EQ(e.rfind(line2, 0), 0u) << e;
+    e = load_error(a + "character b body.asf bad1.amc 0 0 0 0\n" +
+                   "character c body.asf gone.amc 0 0 0 0\n");
+    EXPECT_EQ(e.rfind(line2, 0), 0u) << e;
+    // A missing clip before a broken one: the missing one.
+    EXPECT_EQ(load_error(a + "character c body.asf gone.amc 0 0 0 0\n" +
+                         "character b body.asf bad1.amc 0 0 0 0\n"),
+              scene + ":2: character 'c': AMC file '" + path("gone.amc") + "' not found");
+    // A broken clip and a broken environment: the clip's.
+    e = load_error(a + "character b body.asf bad1.amc 0 0 0 0\nenvironment bad.environment\n");
+    EXPECT_EQ(e.rfind(line2, 0), 0u) << e;
+  }
+  // Characters that share a clip get it each, read once; another clip stays its own.
+  ASSERT_TRUE(write_file_atomic(path("t.scene"),
+                                "character a body.asf walk.amc 0 0 0 0\n"
+                                "character b body.asf still.amc 0 0 0 0\n"
+                                "character c body.asf walk.amc 9 0 0 0\n"
+                                "environment bee.environment\n"));
+  auto s = load_scene_file(path("t.scene"));
+  ASSERT_TRUE(s) << s.error().str();
+  ASSERT_EQ(s->characters.size(), 3u);
+  auto alone = load_amc(path("walk.amc"), s->characters[0].skeleton);
+  ASSERT_TRUE(alone) << alone.error().str();
+  EXPECT_EQ(s->characters[0].motion.values, alone->values);
+  EXPECT_EQ(s->characters[2].motion.values, alone->values);
+  EXPECT_NE(s->characters[1].motion.values, alone->values);
+  EXPECT_EQ(s->characters[2].motion.frame_numbers, alone->frame_numbers);
+  EXPECT_EQ(s->environment.objects.size(), 1u);
 }
 
 }  // namespace
