@@ -10,7 +10,9 @@ if [ -n "${DISPLAY:-}" ] && [ $private = 0 ]; then exec "$@"; fi
 command -v Xvfb >/dev/null 2>&1 || { echo "with_display.sh: no DISPLAY and no Xvfb" >&2; exit 1; }
 fifo_dir=$(mktemp -d) || exit 1
 # -displayfd: Xvfb picks a free display number and writes it once it accepts connections.
-Xvfb -displayfd 1 -screen 0 1600x1000x24 -nolisten tcp >"$fifo_dir/display" 2>"$fifo_dir/log" &
+# -noreset: by default an X server resets when its last client leaves, and a test connecting
+# during that reset fails with "Can't open display" (tests run two at a time come and go).
+Xvfb -displayfd 1 -screen 0 1600x1000x24 -nolisten tcp -noreset >"$fifo_dir/display" 2>"$fifo_dir/log" &
 xvfb=$!
 i=0
 while [ ! -s "$fifo_dir/display" ] && [ $i -lt 200 ]; do
