@@ -288,7 +288,37 @@ void GazeEvaluator::seek(int frame) {
     for (auto& ch : characters_) ch->solver->reset();
     from = 0;
   }
-  for (int f = from; f < frame; ++f) advance(f);
+  // Over many frames each character steps through them on its own, side by side with the
+  // others (they are independent: step_character), keeping its part of every checkpoint the
+  // frames in order would keep; the same states, bit for bit.
+  const std::size_t n = characters_.size();
+  if (n < 2 || frame - from < kSideBySideFrames) {
+    for (int f = from; f < frame; ++f) advance(f);
+    return;
+  }
+  std::vector<int> kept;  // the frames whose checkpoints advance() would keep on the way
+  if (keep_checkpoints_ && checkpointable_)
+    for (int f = from; f < frame; ++f)
+      if (f % kCheckpointFrames == 0 &&
+          f / kCheckpointFrames == static_cast<int>(checkpoints_.size() + kept.size()))
+        kept.push_back(f);
+  const std::size_t first = checkpoints_.size();
+  checkpoints_.resize(first + kept.size());
+  for (std::size_t k = first; k < checkpoints_.size(); ++k) checkpoints_[k].resize(n);
+  parallel_for(n, [&](std::size_t c) {
+    Character& ch = *characters_[c];
+    const Motion& m = ch.source->motion;
+    std::size_t next = 0;
+    for (int f = from; f < frame; ++f) {
+      if (next < kept.size() && kept[next] == f)
+        checkpoints_[first + next++][c] = ch.solver->clone();
+      if (m.frame_count() == 0) continue;
+      const int i = static_cast<int>(c);
+      std::memcpy(ch.channels.data(), m.frame(clip_frame(i, f)),
+                  sizeof(double) * static_cast<std::size_t>(m.channel_count));
+      step_character(i, f, ch.channels.data(), ch.gaze);
+    }
+  });
 }
 
 void GazeEvaluator::evaluate(int frame) {

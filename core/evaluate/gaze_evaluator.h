@@ -71,9 +71,13 @@ class GazeEvaluator {
   // (GazeSolver::clone): a jump back, or forward over frames passed before, steps from the
   // nearest copy at most kCheckpointFrames - 1 frames; a jump beyond the frames passed steps
   // those it skips. Allocates nothing in order; a seek copies one state, passing a checkpoint
-  // frame the first time keeps one.
+  // frame the first time keeps one, and a long seek of several characters starts threads
+  // (kSideBySideFrames).
   void evaluate(int frame);
   static constexpr int kCheckpointFrames = 256;
+  // A seek that steps at least this many frames of a scene of several characters steps each
+  // character through them on its own core (the same states and checkpoints, bit for bit).
+  static constexpr int kSideBySideFrames = 16;
   // The scene frame of the last evaluate(), or -1.
   int frame() const { return last_frame_; }
 

@@ -20,8 +20,8 @@ struct Shown {
   std::vector<double> channels;
 };
 
-Shown shown(const GazeEvaluator& g, int channels) {
-  return {g.gaze(0), std::vector<double>(g.channels(0), g.channels(0) + channels)};
+Shown shown(const GazeEvaluator& g, int channels, int c = 0) {
+  return {g.gaze(c), std::vector<double>(g.channels(c), g.channels(c) + channels)};
 }
 
 void expect_same_bits(const Shown& got, const Shown& want, int frame) {
@@ -92,6 +92,55 @@ TEST(SeekCheckpoints, NaturalModelSeeksGiveTheFramesOfARunFromFrameZero) {
   seeking->evaluate(400);
   expect_same_bits(shown(*seeking, channels), want[400], 400);
   EXPECT_EQ(seeking->checkpoint_count(), 2);  // frames 0 and 256 passed again
+}
+
+TEST(SeekCheckpoints, ACrowdSeeksEachCharacterOnItsOwnCoreToTheFramesOfARunFromFrameZero) {
+  // The street scene's sixteen characters (natural model, looking at each other and the car):
+  // a long seek steps each character through the frames on its own, side by side with the
+  // others, and keeps its part of every checkpoint on the way.
+  GazeParams params;
+  params.model = GazeModel::natural;
+  auto scene = load_scene(
+      SceneFiles{"", "", "", std::string(GLANCE_SOURCE_DIR) + "/assets/demo/street.scene"},
+      SceneLoadOptions{params});
+  ASSERT_TRUE(scene) << scene.error().str();
+  const int frames = scene->frame_count();
+  ASSERT_EQ(frames, 720);
+  const int count = static_cast<int>(scene->characters.size());
+  ASSERT_EQ(count, 16);
+  auto in_order = GazeEvaluator::create(*scene);
+  ASSERT_TRUE(in_order) << in_order.error().str();
+  std::vector<std::vector<Shown>> want(static_cast<std::size_t>(frames));
+  for (int f = 0; f < frames; ++f) {
+    in_order->evaluate(f);
+    for (int c = 0; c < count; ++c)
+      want[f].push_back(shown(*in_order, scene->characters[c].motion.channel_count, c));
+  }
+  auto seeking = GazeEvaluator::create(*scene);
+  ASSERT_TRUE(seeking);
+  seeking->keep_checkpoints(true);
+  // Far forward (0, 256 and 512 kept on the way), back onto and around checkpoints, short
+  // seeks (stepped frame by frame) and long ones from a checkpoint.
+  const std::vector<int> order = {700, 10, 300, 255, 256, 600, 0, 719, 40, 512, 513, 530, 2};
+  for (int f : order) {
+    seeking->evaluate(f);
+    for (int c = 0; c < count; ++c) {
+      SCOPED_TRACE(scene->characters[c].name);
+      expect_same_bits(shown(*seeking, scene->characters[c].motion.channel_count, c), want[f][c],
+                       f);
+    }
+    if (f == 700) {
+      EXPECT_EQ(seeking->checkpoint_count(), 3);
+    }
+  }
+  EXPECT_EQ(seeking->checkpoint_count(), 3);
+  // After reset() (the car moved), a seek keeps the checkpoints again: 0 and 256.
+  seeking->reset();
+  seeking->evaluate(400);
+  EXPECT_EQ(seeking->checkpoint_count(), 2);
+  for (int c = 0; c < count; ++c)
+    expect_same_bits(shown(*seeking, scene->characters[c].motion.channel_count, c), want[400][c],
+                     400);
 }
 
 }  // namespace
