@@ -248,15 +248,17 @@ void GazeEvaluator::step_character(int c, int frame, double* channels, const Bon
   }
 }
 
+void GazeEvaluator::step_captured(int c, int frame) {
+  Character& ch = *characters_[c];
+  const Motion& m = ch.source->motion;
+  if (m.frame_count() == 0) return;
+  std::memcpy(ch.channels.data(), m.frame(clip_frame(c, frame)),
+              sizeof(double) * static_cast<std::size_t>(m.channel_count));
+  step_character(c, frame, ch.channels.data(), ch.gaze);
+}
+
 void GazeEvaluator::step_all(int frame) {
-  for (int c = 0; c < character_count(); ++c) {
-    Character& ch = *characters_[c];
-    const Motion& m = ch.source->motion;
-    if (m.frame_count() == 0) continue;
-    std::memcpy(ch.channels.data(), m.frame(clip_frame(c, frame)),
-                sizeof(double) * static_cast<std::size_t>(m.channel_count));
-    step_character(c, frame, ch.channels.data(), ch.gaze);
-  }
+  for (int c = 0; c < character_count(); ++c) step_captured(c, frame);
 }
 
 void GazeEvaluator::keep_checkpoints(bool on) {
@@ -306,17 +308,11 @@ void GazeEvaluator::seek(int frame) {
   checkpoints_.resize(first + kept.size());
   for (std::size_t k = first; k < checkpoints_.size(); ++k) checkpoints_[k].resize(n);
   parallel_for(n, [&](std::size_t c) {
-    Character& ch = *characters_[c];
-    const Motion& m = ch.source->motion;
     std::size_t next = 0;
     for (int f = from; f < frame; ++f) {
       if (next < kept.size() && kept[next] == f)
-        checkpoints_[first + next++][c] = ch.solver->clone();
-      if (m.frame_count() == 0) continue;
-      const int i = static_cast<int>(c);
-      std::memcpy(ch.channels.data(), m.frame(clip_frame(i, f)),
-                  sizeof(double) * static_cast<std::size_t>(m.channel_count));
-      step_character(i, f, ch.channels.data(), ch.gaze);
+        checkpoints_[first + next++][c] = characters_[c]->solver->clone();
+      step_captured(static_cast<int>(c), f);
     }
   });
 }

@@ -117,6 +117,8 @@ class GazeEvaluator {
  private:
   struct Character;
   GazeEvaluator() = default;
+  // Steps character c at scene frame `frame` from its captured values (none without frames).
+  void step_captured(int c, int frame);
   // Steps every character at scene frame `frame` from its captured values.
   void step_all(int frame);
   // Brings the stateful solvers to the state before scene frame `frame` from the nearest
