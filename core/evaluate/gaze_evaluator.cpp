@@ -266,9 +266,13 @@ void GazeEvaluator::keep_checkpoints(bool on) {
   if (!on) checkpoints_.clear();
 }
 
+bool GazeEvaluator::checkpoint_due(int frame, std::size_t kept) const {
+  return keep_checkpoints_ && checkpointable_ && frame % kCheckpointFrames == 0 &&
+         frame / kCheckpointFrames == static_cast<int>(kept);
+}
+
 void GazeEvaluator::advance(int frame) {
-  if (keep_checkpoints_ && checkpointable_ && frame % kCheckpointFrames == 0 &&
-      frame / kCheckpointFrames == static_cast<int>(checkpoints_.size())) {
+  if (checkpoint_due(frame, checkpoints_.size())) {
     std::vector<std::unique_ptr<GazeSolver>> states;
     for (const auto& ch : characters_) states.push_back(ch->solver->clone());
     checkpoints_.push_back(std::move(states));
@@ -299,11 +303,8 @@ void GazeEvaluator::seek(int frame) {
     return;
   }
   std::vector<int> kept;  // the frames whose checkpoints advance() would keep on the way
-  if (keep_checkpoints_ && checkpointable_)
-    for (int f = from; f < frame; ++f)
-      if (f % kCheckpointFrames == 0 &&
-          f / kCheckpointFrames == static_cast<int>(checkpoints_.size() + kept.size()))
-        kept.push_back(f);
+  for (int f = from; f < frame; ++f)
+    if (checkpoint_due(f, checkpoints_.size() + kept.size())) kept.push_back(f);
   const std::size_t first = checkpoints_.size();
   checkpoints_.resize(first + kept.size());
   for (std::size_t k = first; k < checkpoints_.size(); ++k) checkpoints_[k].resize(n);

@@ -124,6 +124,9 @@ class GazeEvaluator {
   // Brings the stateful solvers to the state before scene frame `frame` from the nearest
   // state known: the last frame evaluated, a checkpoint, or frame 0.
   void seek(int frame);
+  // Whether stepping `frame` keeps a checkpoint first, `kept` checkpoints being kept so far:
+  // when it is the next checkpoint frame.
+  bool checkpoint_due(int frame, std::size_t kept) const;
   // step_all(), first keeping a checkpoint when `frame` is the next checkpoint frame.
   void advance(int frame);
 
