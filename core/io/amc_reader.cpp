@@ -33,13 +33,41 @@ bool is_int_token(std::string_view t) {
   return true;
 }
 
+// A bone's name and the space after it as the first bytes of a line, compared as two words
+// (names of up to 15 characters, CMU's longest are 9; a longer one never matches, and its
+// lines take the general way).
+struct BoneNamePattern {
+  explicit BoneNamePattern(std::string_view name) {
+    unsigned char bytes[16] = {}, mask[16] = {};
+    if (name.size() + 1 > sizeof bytes) return;
+    size = name.size() + 1;
+    std::memcpy(bytes, name.data(), name.size());
+    bytes[name.size()] = ' ';
+    std::memset(mask, 0xff, size);
+    std::memcpy(word, bytes, sizeof word);
+    std::memcpy(word_mask, mask, sizeof word_mask);
+  }
+  // True when the 16 bytes at `line` begin with the name and a space.
+  bool starts(const char* line) const {
+    std::uint64_t w[2];
+    std::memcpy(w, line, sizeof w);
+    return size > 0 && ((w[0] ^ word[0]) & word_mask[0]) == 0 &&
+           ((w[1] ^ word[1]) & word_mask[1]) == 0;
+  }
+  std::uint64_t word[2] = {}, word_mask[2] = {};
+  std::size_t size = 0;  // the name's and the space's bytes; 0: too long to compare
+};
+
 class AmcParser {
  public:
   AmcParser(Motion& m, const Skeleton& s, LoadProgress* progress)
       : m_(m), s_(s), progress_(progress) {
     m_.channel_count = s.channel_count();
     m_.line_stride = s.bone_count();
-    for (int b = 0; b < s.bone_count(); ++b) by_name_.emplace(s.name(b), b);
+    for (int b = 0; b < s.bone_count(); ++b) {
+      by_name_.emplace(s.name(b), b);
+      name_patterns_.emplace_back(s.name(b));
+    }
     predicted_next_.assign(s.bone_count(), -1);
     seen_.assign(s.bone_count(), -1);
     missing_.assign(s.bone_count(), 0);
@@ -55,7 +83,10 @@ class AmcParser {
     std::string_view line;
     bool first_line = true;
     int prev_bone = -1;
-    while (reader.next(line)) {
+    while (true) {
+      while (predicted_bone_line(reader, text, prev_bone)) {
+      }
+      if (!reader.next(line)) break;
       if (progress_ && (reader.line_number() & (kProgressLines - 1)) == 0)
         report(reader, text.size());
       if (first_line) {
@@ -111,6 +142,43 @@ class AmcParser {
     int bone = bone_line(tok, rest, ln, prev_bone);
     m_.bone_line[static_cast<std::size_t>(frame_) * m_.line_stride + bone] = begin;
     prev_bone = bone;
+  }
+
+  // The usual bone line, read straight from the text without finding its end first: the bone
+  // the line before predicts, a space, its values as plain numbers, the line's end. The same
+  // as parse_line() gives for it; false, with nothing taken, for any other line (a frame
+  // number, another bone, padding, an unusual number, a line that reports progress), which
+  // parse_line() then reads.
+  [[gnu::always_inline]] bool predicted_bone_line(LineReader& reader, std::string_view text,
+                                                  int& prev_bone) {
+    const int bone = prev_bone >= 0 ? predicted_next_[prev_bone] : first_bone_;
+    // seen_ is -1 for every bone before the first frame (frame_ -1).
+    if (bone < 0 || seen_[bone] == frame_) return false;
+    if (progress_ && ((reader.line_number() + 1) & (kProgressLines - 1)) == 0) return false;
+    const std::size_t begin = reader.next_begin();
+    const BoneNamePattern& name = name_patterns_[bone];
+    if (text.size() - begin < sizeof name.word || !name.starts(text.data() + begin)) return false;
+    const char* p = text.data() + begin + name.size - 1;  // the space
+    const char* const limit = text.data() + text.size();
+    const BoneChannels& ch = s_.channels(bone);
+    double* out = m_.values.data() + static_cast<std::size_t>(frame_) * m_.channel_count + ch.first;
+    for (int n = 0; n < ch.count; ++n) {
+      // After the name or a number, one space or tab, as a rule; a line's end: too few values.
+      if (p == limit || *p == '\r' || *p == '\n') return false;
+      ++p;
+      while (p != limit && (*p == ' ' || *p == '\t')) ++p;
+      if (p == limit || !parse_plain_double_in_text(p, limit, out[n])) return false;
+    }
+    while (p != limit && *p != '\n' && is_space(*p)) ++p;
+    if (p == limit || *p != '\n') return false;
+    const auto nl = static_cast<std::size_t>(p - text.data());
+    reader.take_line(nl > begin && text[nl - 1] == '\r' ? nl - 1 : nl, nl + 1);
+    m_.bone_line[static_cast<std::size_t>(frame_) * m_.line_stride + bone] =
+        static_cast<std::uint32_t>(begin);
+    seen_[bone] = frame_;
+    last_line_ = reader.line_number();
+    prev_bone = bone;
+    return true;
   }
 
   // frame_number() and bone_line() run once a line in the parser's hot loop: forced inline
@@ -288,6 +356,7 @@ class AmcParser {
   const Skeleton& s_;
   LoadProgress* progress_;
   std::unordered_map<std::string_view, int> by_name_;
+  std::vector<BoneNamePattern> name_patterns_;
   std::vector<int> predicted_next_, seen_, missing_, first_missing_, first_missing_line_;
   int first_bone_ = -1;
   int frame_ = -1, number_ = 0, missing_total_ = 0, last_line_ = 0, frame_line_ = 0;

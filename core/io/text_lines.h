@@ -18,6 +18,14 @@ class LineReader {
   std::size_t line_begin() const { return begin_; }
   std::size_t line_end() const { return end_; }
   std::size_t next_begin() const { return pos_; }
+  // Moves past a line the caller has read itself: the one at next_begin(), whose text ends at
+  // `end` (before its line ending) and after which the next line begins at `next`.
+  void take_line(std::size_t end, std::size_t next) {
+    begin_ = pos_;
+    end_ = end;
+    pos_ = next;
+    ++line_;
+  }
 
  private:
   std::string_view text_;

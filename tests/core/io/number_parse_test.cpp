@@ -78,5 +78,48 @@ TEST(NumberParse, OnePassAgreesWithTheTokenParserOnRandomNumbers) {
   EXPECT_GT(plain, 100000);  // the one-pass path is the common one
 }
 
+// The eight-digits-at-a-time reading inside a text accepts exactly the tokens the one-pass
+// path accepts, ending at a space, tab, CR or LF, with the same bits, whether the text goes on
+// for a long way after the number or ends right after it (where it reads a byte at a time).
+TEST(NumberParse, InTextAgreesWithTheOnePassPathOnRandomNumbers) {
+  std::mt19937_64 rng(7);
+  const char alphabet[] = "0123456789.-+eE";
+  const char ends[] = {' ', '\t', '\r', '\n'};
+  int accepted = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::string t;
+    if (rng() % 4) {
+      if (rng() % 2) t += rng() % 4 ? "-" : "+";
+      for (int d = static_cast<int>(rng() % 10); d > 0; --d) t += char('0' + rng() % 10);
+      if (rng() % 3) t += ".";
+      for (int d = static_cast<int>(rng() % 10); d > 0; --d) t += char('0' + rng() % 10);
+      if (rng() % 5 == 0)
+        t += (rng() % 2 ? "e" : "E") + std::to_string(static_cast<int>(rng() % 60) - 30);
+    } else {
+      for (int k = 1 + static_cast<int>(rng() % 14); k > 0; --k)
+        t += alphabet[rng() % (sizeof alphabet - 1)];
+    }
+    double want = 0.0;
+    const char* w = t.data();
+    const bool plain = parse_plain_double(w, t.data() + t.size(), want) && w == t.data() + t.size();
+    const char end = ends[rng() % 4];
+    for (const std::size_t after : {std::size_t{40}, std::size_t{1}}) {
+      const std::string text = t + end + std::string(after - 1, rng() % 2 ? '7' : ' ');
+      const char* p = text.data();
+      double got = -1.0;
+      const bool ok = parse_plain_double_in_text(p, text.data() + text.size(), got);
+      ASSERT_EQ(ok, plain) << t << " followed by " << after;
+      if (ok) {
+        ++accepted;
+        ASSERT_EQ(p, text.data() + t.size()) << t;
+        ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << t;  // bit for bit, -0 too
+      } else {
+        ASSERT_EQ(p, text.data()) << t;
+      }
+    }
+  }
+  EXPECT_GT(accepted, 150000);
+}
+
 }  // namespace
 }  // namespace glance
