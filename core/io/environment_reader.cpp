@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 
 #include "core/io/file_io.h"
@@ -169,6 +170,7 @@ class HeaderBlock {
     return true;
   }
   std::string& text() { return header_; }
+  bool done() const { return done_; }
 
  private:
   std::string header_, blanks_;
@@ -204,7 +206,48 @@ Expected<Environment> parse_environment(std::string_view text, const std::string
       }
       return it->second;
     };
+    // The usual key line, `<frame> <name> <x> <y> <z> <size>` of the object after the last
+    // one's (lines usually cycle through the same objects), single spaces or tabs between
+    // plain numbers and nothing after them, read straight from the text; false, with nothing
+    // taken, for any other line, which the general way below reads with its messages.
+    auto usual_key_line = [&]() -> bool {
+      const char* const limit = text.data() + text.size();
+      const char* q = text.data() + pos;
+      int frame = 0;
+      const char* const digits = q;
+      while (q != limit && static_cast<unsigned>(*q - '0') < 10u && q - digits < 9)
+        frame = frame * 10 + (*q++ - '0');
+      if (q == digits || q == limit || *q != ' ' || frame > 100000000) return false;
+      const int object =
+          last_object + 1 < static_cast<int>(env.objects.size()) ? last_object + 1 : 0;
+      const std::string& name = env.objects[static_cast<size_t>(object)].name;
+      ++q;
+      if (static_cast<size_t>(limit - q) <= name.size() ||
+          std::memcmp(q, name.data(), name.size()) != 0 || q[name.size()] != ' ')
+        return false;
+      q += name.size();
+      double v[4];
+      for (double& value : v) {
+        if (q == limit || (*q != ' ' && *q != '\t')) return false;
+        ++q;
+        while (q != limit && (*q == ' ' || *q == '\t')) ++q;
+        if (q == limit || !parse_plain_double_in_text(q, limit, value)) return false;
+      }
+      while (q != limit && (*q == ' ' || *q == '\t' || *q == '\r')) ++q;
+      if (q == limit || *q != '\n' || v[3] < 0.0 || attach_line[static_cast<size_t>(object)] > 0)
+        return false;
+      KeyLine k;
+      k.line = ++line_no;
+      k.key.frame = frame;
+      k.key.position = {v[0], v[1], v[2]};
+      k.key.radius = v[3];
+      last_object = object;
+      lines_of[static_cast<size_t>(object)].push_back(k);
+      pos = static_cast<size_t>(q - text.data()) + 1;
+      return true;
+    };
     while (pos < text.size()) {
+      if (header.done() && !env.objects.empty() && usual_key_line()) continue;
       size_t end = text.find('\n', pos);
       if (end == std::string_view::npos) end = text.size();
       std::string_view line = text.substr(pos, end - pos);

@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <map>
 #include <random>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 
 #include "core/io/environment_reader.h"
 #include "core/io/environment_track.h"
+#include "core/io/file_io.h"
 
 namespace glance {
 namespace {
@@ -347,6 +352,149 @@ TEST(EnvironmentReader, AControlByteInTheHeaderIsKeptAsAQuestionMark) {
   auto env = parse_environment("# made by\x05 hand\x7f\t ok\n1 a 0 0 0 1\n", "e");
   ASSERT_TRUE(env) << env.error().str();
   EXPECT_EQ(env->header, "# made by? hand?\t ok\n");
+}
+
+}  // namespace
+}  // namespace glance
+
+namespace glance {
+namespace {
+
+// The key lines of an environment, read the plain way (whitespace, std::from_chars): per
+// object name, its keys in the order of the lines.
+std::map<std::string, std::vector<EnvironmentKey>> keys_read_plainly(const std::string& text) {
+  std::map<std::string, std::vector<EnvironmentKey>> out;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word[0] == '+' ? word.substr(1) : word);
+    if (w.size() != 6) continue;
+    EnvironmentKey k;
+    double v[5];
+    for (int i = 0; i < 5; ++i) {
+      const std::string& t = i == 0 ? w[0] : w[static_cast<std::size_t>(i) + 1];
+      std::from_chars(t.data(), t.data() + t.size(), v[i]);
+    }
+    k.frame = static_cast<int>(v[0]);
+    k.position = {v[1], v[2], v[3]};
+    k.radius = v[4];
+    out[w[1]].push_back(k);
+  }
+  return out;
+}
+
+void expect_keys_read_plainly(const Environment& env, const std::string& text) {
+  const auto plain = keys_read_plainly(text);
+  ASSERT_EQ(env.objects.size(), plain.size());
+  for (const EnvironmentObject& o : env.objects) {
+    auto want = plain.at(o.name);
+    std::stable_sort(
+        want.begin(), want.end(),
+        [](const EnvironmentKey& a, const EnvironmentKey& b) { return a.frame < b.frame; });
+    ASSERT_EQ(o.keys.size(), want.size()) << o.name;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      const EnvironmentKey& a = o.keys[i];
+      const EnvironmentKey& b = want[i];
+      ASSERT_EQ(a.frame, b.frame) << o.name << " key " << i;
+      const double got[] = {a.position.x, a.position.y, a.position.z, a.radius};
+      const double exp[] = {b.position.x, b.position.y, b.position.z, b.radius};
+      ASSERT_EQ(std::memcmp(got, exp, sizeof got), 0) << o.name << " frame " << a.frame;
+    }
+  }
+}
+
+// The usual key lines are read straight from the text, every other layout the general way:
+// both give what a plain reading gives, on the benchmark's environment (16,305 key lines of
+// five objects taking turns) and on the same lines laid out in every way the format allows.
+TEST(EnvironmentReader, EveryLayoutOfKeyLinesReadsTheKeysOfAPlainReading) {
+  const std::string original = *read_file(std::string(GLANCE_SOURCE_DIR) +
+                                          "/tests/bench/data/five-moving-objects.environment");
+  auto env = parse_environment(original, "five.environment");
+  ASSERT_TRUE(env) << env.error().str();
+  ASSERT_EQ(env->objects.size(), 5u);
+  expect_keys_read_plainly(*env, original);
+
+  std::mt19937 rng(11);
+  std::string relaid;
+  std::istringstream lines(original);
+  int line_no = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++line_no;
+    if (line.empty() || line[0] == '#' || rng() % 3 != 0) {
+      relaid += line + "\n";
+      continue;
+    }
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    static const char* const gaps[] = {" ", "  ", "\t", " \t", "   "};
+    std::string made = rng() % 5 == 0 ? " " : "";
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      std::string t = w[i];
+      if (i >= 2 && rng() % 4 == 0 && t[0] != '-') t = "+" + t;
+      if (i >= 2 && rng() % 5 == 0) t += "000000000";  // long fractions
+      if (i == 0 && rng() % 5 == 0) t = "00" + t;
+      made += (i == 0 ? "" : gaps[rng() % 5]) + t;
+    }
+    switch (rng() % 6) {
+      case 0:
+        made += " # a comment";
+        break;
+      case 1:
+        made += " \r";
+        break;
+      case 2:
+        made += "\t";
+        break;
+      default:
+        break;
+    }
+    relaid += made + "\n";
+  }
+  auto again = parse_environment(relaid, "relaid.environment");
+  ASSERT_TRUE(again) << again.error().str();
+  expect_keys_read_plainly(*again, relaid);
+  // No line ending after the last line.
+  relaid.pop_back();
+  auto cut = parse_environment(relaid, "relaid.environment");
+  ASSERT_TRUE(cut) << cut.error().str();
+  expect_keys_read_plainly(*cut, relaid);
+}
+
+// A usual-looking key line that the general way refuses is refused, on its own line.
+TEST(EnvironmentReader, ABadKeyLineAmongUsualOnesIsReportedOnItsLine) {
+  std::string text = "# objects\n";
+  for (int f = 1; f <= 40; ++f)
+    for (const char* name : {"a", "b", "c"})
+      text += std::to_string(f) + " " + name + " 1.5 -2.25 3 0.5\n";
+  const int line = 1 + 3 * 20 + 2;  // frame 20, object b
+  auto with = [&](const std::string& replacement) {
+    std::string t = text;
+    std::size_t at = 0;
+    for (int i = 1; i < line; ++i) at = t.find('\n', at) + 1;
+    t.replace(at, t.find('\n', at) - at, replacement);
+    return parse_environment(t, "e");
+  };
+  struct Case {
+    const char* line;
+    const char* message;
+  } cases[] = {{"20 b 1.5 -2.25 3 -0.5", "size must be >= 0"},
+               {"20 b 1.5 -2.25 3", "expected 6 fields"},
+               {"20 b 1.5 -2.25 3 0.5 7", "expected 6 fields"},
+               {"20 b 1.5 x 3 0.5", "expected a finite number for y"},
+               {"20 b 1.5 -2.25 3 1e999", "expected a finite number for size"},
+               {"123456789012 b 1 2 3 0.5", "out of range"},
+               {"2x b 1 2 3 0.5", "expected an integer frame number"},
+               {"200000000 b 1 2 3 0.5", "out of range"},
+               {"20 a 1.5 -2.25 3 0.5", "listed twice for frame 20"}};
+  for (const Case& c : cases) {
+    auto env = with(c.line);
+    ASSERT_FALSE(env) << c.line;
+    EXPECT_EQ(env.error().line, line) << c.line << ": " << env.error().str();
+    EXPECT_NE(env.error().message.find(c.message), std::string::npos) << env.error().str();
+  }
 }
 
 }  // namespace
