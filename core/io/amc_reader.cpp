@@ -1,13 +1,18 @@
 #include "core/io/amc_reader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <functional>
+#include <optional>
 #include <string_view>
+#include <thread>
 #include <unordered_map>
 
 #include "core/io/file_io.h"
 #include "core/io/number_parse.h"
 #include "core/io/text_lines.h"
+#include "core/util/parallel_for.h"
 #include "core/util/prefault.h"
 
 namespace glance {
@@ -58,10 +63,55 @@ struct BoneNamePattern {
   std::size_t size = 0;  // the name's and the space's bytes; 0: too long to compare
 };
 
+// Where a text read on two cores is split (parse_amc_beside()): the first core publishes the
+// frame it has reached, the second, once free, claims a later frame as the start of its part
+// (half of what is left), and the first stops there. One word, changed by compare-and-swap,
+// so that the claim and the first core's progress never cross.
+class SplitPoint {
+ public:
+  // The first core at the frame line starting at `begin`: false when the second core's part
+  // starts there (this part ends before it).
+  bool first_core_goes_on(std::uint64_t begin) {
+    std::uint64_t v = word_.load(std::memory_order_acquire);
+    while (!(v & kClaimed)) {
+      if (word_.compare_exchange_weak(v, begin + 1, std::memory_order_acq_rel)) return true;
+    }
+    return (v & ~kClaimed) != begin;
+  }
+  // The first core has read the whole text: nothing is left to claim.
+  void first_core_done() { word_.store(kClaimed | kNothing, std::memory_order_release); }
+  // The second core: claims the first frame line at least half-way between the first core's
+  // frame and the end of `text` (`shortest` bytes or more); npos when there is none to claim.
+  std::size_t claim(std::string_view text, std::size_t shortest);
+
+ private:
+  static constexpr std::uint64_t kClaimed = std::uint64_t{1} << 63;
+  static constexpr std::uint64_t kNothing = (std::uint64_t{1} << 62) - 1;
+  std::atomic<std::uint64_t> word_{0};
+};
+
+// Reads AMC text into a Motion: the whole text, or (with a SplitPoint) the part before where
+// the second core claims the rest, or (with an offset) that rest.
 class AmcParser {
  public:
-  AmcParser(Motion& m, const Skeleton& s, LoadProgress* progress)
-      : m_(m), s_(s), progress_(progress) {
+  AmcParser(Motion& m, const Skeleton& s, LoadProgress* progress, SplitPoint* split = nullptr)
+      : AmcParser(m, s, progress, m.source.view(), 0, split) {}
+  // Reads `part` of the text, which starts `offset` bytes into it (a frame line, the header
+  // before it read by another parser: `force_3dof` is what it said).
+  AmcParser(Motion& m, const Skeleton& s, std::string_view part, std::size_t offset,
+            bool force_3dof)
+      : AmcParser(m, s, nullptr, part, offset, nullptr) {
+    force_3dof_ = force_3dof;
+  }
+
+  AmcParser(Motion& m, const Skeleton& s, LoadProgress* progress, std::string_view text,
+            std::size_t offset, SplitPoint* split)
+      : m_(m),
+        s_(s),
+        progress_(progress),
+        text_(text),
+        offset_(static_cast<std::uint32_t>(offset)),
+        split_(split) {
     m_.channel_count = s.channel_count();
     m_.line_stride = s.bone_count();
     for (int b = 0; b < s.bone_count(); ++b) {
@@ -76,14 +126,16 @@ class AmcParser {
     m_.angle_unit = s.asf_angle_unit();
   }
 
+  // Reads the text (or part) and closes its last frame; warn_missing_bones() (or absorb())
+  // then says what the whole text lacked.
   void run() {
-    const std::string_view text = m_.source.view();
-    check_text(text);
+    const std::string_view text = text_;
+    if (offset_ == 0) check_text(m_.source.view());
     LineReader reader(text);
     std::string_view line;
-    bool first_line = true;
+    bool first_line = offset_ == 0;
     int prev_bone = -1;
-    while (true) {
+    while (!stopped_) {
       while (predicted_bone_line(reader, text, prev_bone)) {
       }
       if (!reader.next(line)) break;
@@ -95,8 +147,46 @@ class AmcParser {
       }
       parse_line(reader, line, prev_bone);
     }
-    finish(reader, text);
+    if (split_ && !stopped_) split_->first_core_done();
+    lines_ = stopped_ ? reader.line_number() - 1 : reader.line_number();
+    finish(reader, stopped_ ? text.substr(0, reader.line_begin()) : text);
   }
+
+  // After run() of the part before the split (this) and of the rest (`tail`, read into
+  // `rest`): the rest's frames appended, as if one parser had read them all, then the
+  // warnings of the whole text.
+  void absorb(const AmcParser& tail, Motion& rest) {
+    auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+    append(m_.values, rest.values);
+    append(m_.bone_line, rest.bone_line);
+    append(m_.frame_numbers, rest.frame_numbers);
+    append(m_.frame_begin, rest.frame_begin);
+    append(m_.value_print, rest.value_print);
+    for (int b = 0; b < s_.bone_count(); ++b) {
+      if (tail.missing_[b] == 0) continue;
+      if (missing_[b] == 0) {
+        first_missing_[b] = tail.first_missing_[b];
+        first_missing_line_[b] = tail.first_missing_line_[b] + lines_;
+      }
+      missing_[b] += tail.missing_[b];
+    }
+    missing_total_ += tail.missing_total_;
+    warn_missing_bones();
+  }
+
+  void warn_missing_bones() {
+    for (int b = 0; b < s_.bone_count(); ++b)
+      if (missing_[b] > 0) {
+        m_.warning_lines.push_back(first_missing_line_[b]);
+        m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " +
+                              std::to_string(missing_[b]) + " frame(s) (first: frame " +
+                              std::to_string(first_missing_[b]) +
+                              "); kept at its neutral value there");
+      }
+  }
+
+  // Whether the text had the header that lets bone lines be padded (read before any frame).
+  bool force_3dof() const { return force_3dof_; }
 
  private:
   // How often the loop reports its progress and looks for a cancel (a power of two): a few
@@ -126,7 +216,7 @@ class AmcParser {
   // (-1: none).
   void parse_line(const LineReader& reader, std::string_view line, int& prev_bone) {
     int ln = reader.line_number();
-    const auto begin = static_cast<std::uint32_t>(reader.line_begin());
+    const auto begin = static_cast<std::uint32_t>(reader.line_begin()) + offset_;
     std::string_view rest = line;
     std::string_view tok = next_token(rest);
     if (tok.empty() || tok[0] == '#') return;
@@ -135,6 +225,10 @@ class AmcParser {
       return;
     }
     if (is_int_token(tok)) {
+      if (split_ && !split_->first_core_goes_on(begin)) {
+        stopped_ = true;  // the second core reads from this frame on
+        return;
+      }
       frame_number(tok, rest, ln, begin);
       prev_bone = -1;
       return;
@@ -174,9 +268,8 @@ class AmcParser {
     const auto nl = static_cast<std::size_t>(p - text.data());
     reader.take_line(nl > begin && text[nl - 1] == '\r' ? nl - 1 : nl, nl + 1);
     m_.bone_line[static_cast<std::size_t>(frame_) * m_.line_stride + bone] =
-        static_cast<std::uint32_t>(begin);
+        static_cast<std::uint32_t>(begin) + offset_;
     seen_[bone] = frame_;
-    last_line_ = reader.line_number();
     prev_bone = bone;
     return true;
   }
@@ -205,7 +298,6 @@ class AmcParser {
       fail(ln, "bone '" + s_.name(bone) + "' listed twice in frame " + std::to_string(number_));
     seen_[bone] = frame_;
     values(bone, rest, ln);
-    last_line_ = ln;
     return bone;
   }
 
@@ -222,18 +314,6 @@ class AmcParser {
     if (ends_mid_line && missing_total_ > before)
       fail(reader.line_number(),
            "file ends in the middle of frame " + std::to_string(number_) + " (truncated?)");
-    warn_missing_bones();
-  }
-
-  void warn_missing_bones() {
-    for (int b = 0; b < s_.bone_count(); ++b)
-      if (missing_[b] > 0) {
-        m_.warning_lines.push_back(first_missing_line_[b]);
-        m_.warnings.push_back("bone '" + s_.name(b) + "' missing from " +
-                              std::to_string(missing_[b]) + " frame(s) (first: frame " +
-                              std::to_string(first_missing_[b]) +
-                              "); kept at its neutral value there");
-      }
   }
 
   void header(std::string_view tok, int ln) {
@@ -245,7 +325,7 @@ class AmcParser {
     else if (tok == ":RADIANS")
       m_.angle_unit = AngleUnit::radians;
     else if (tok == ":FORCE-ALL-JOINTS-BE-3DOF")
-      m_.force_3dof = true;
+      m_.force_3dof = force_3dof_ = true;
     else
       fail(ln, "unknown header keyword " + quoted(tok) +
                    " (expected :FULLY-SPECIFIED :DEGREES :RADIANS :FORCE-ALL-JOINTS-BE-3DOF)");
@@ -268,7 +348,7 @@ class AmcParser {
   void reserve_frames(std::size_t per_frame) {
     per_frame = per_frame > 0 ? per_frame : 1;
     // Frames vary in length (comments, number widths): a margin avoids a late regrowth.
-    std::size_t guess = m_.source.size() / per_frame + m_.source.size() / per_frame / 8 + 16;
+    std::size_t guess = text_.size() / per_frame + text_.size() / per_frame / 8 + 16;
     m_.values.reserve(guess * static_cast<std::size_t>(m_.channel_count));
     prefault(m_.values.data(), m_.values.capacity() * sizeof(double));
     m_.bone_line.reserve(guess * static_cast<std::size_t>(m_.line_stride));
@@ -330,7 +410,7 @@ class AmcParser {
                        " (expected a finite number)");
       } else {
         double pad;
-        if (!m_.force_3dof || n >= padded || !parse_double(t, pad)) {
+        if (!force_3dof_ || n >= padded || !parse_double(t, pad)) {
           // Count the rest for the message.
           int total = n + 1;
           while (!next_token(rest).empty()) ++total;
@@ -339,7 +419,7 @@ class AmcParser {
       }
       ++n;
     }
-    if (n != ch.count && !(m_.force_3dof && n == padded)) fail(ln, count_message(bone, n));
+    if (n != ch.count && !(force_3dof_ && n == padded)) fail(ln, count_message(bone, n));
   }
 
   std::string count_message(int bone, int got) const {
@@ -347,7 +427,7 @@ class AmcParser {
     std::string dofs;
     for (Dof d : s_.dofs(bone)) dofs += (dofs.empty() ? "" : " ") + std::string(dof_name(d));
     std::string expected = std::to_string(ch.count);
-    if (m_.force_3dof && ch.count < 3) expected += " or 3 (padded)";
+    if (force_3dof_ && ch.count < 3) expected += " or 3 (padded)";
     return "bone '" + s_.name(bone) + "' has " + std::to_string(got) + " value(s), expected " +
            expected + (dofs.empty() ? " (no dofs)" : " (dof " + dofs + ")");
   }
@@ -355,11 +435,17 @@ class AmcParser {
   Motion& m_;
   const Skeleton& s_;
   LoadProgress* progress_;
+  std::string_view text_;
+  std::uint32_t offset_;
+  SplitPoint* split_;
+  bool stopped_ = false;  // at the split
+  bool force_3dof_ = false;
+  int lines_ = 0;  // the lines read (before the split)
   std::unordered_map<std::string_view, int> by_name_;
   std::vector<BoneNamePattern> name_patterns_;
   std::vector<int> predicted_next_, seen_, missing_, first_missing_, first_missing_line_;
   int first_bone_ = -1;
-  int frame_ = -1, number_ = 0, missing_total_ = 0, last_line_ = 0, frame_line_ = 0;
+  int frame_ = -1, number_ = 0, missing_total_ = 0, frame_line_ = 0;
 };
 
 }  // namespace
@@ -372,9 +458,128 @@ Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std:
                            LoadProgress* progress) {
   Motion m;
   m.source = std::move(text);
-  auto parsed = parse_reporting(file, [&] { AmcParser(m, skeleton, progress).run(); });
+  auto parsed = parse_reporting(file, [&] {
+    AmcParser parser(m, skeleton, progress);
+    parser.run();
+    parser.warn_missing_bones();
+  });
   if (!parsed) return parsed.error();
   return m;
+}
+
+namespace {
+
+// Where a frame-number line starts at or after `from` (the line holding `from` excluded);
+// npos when none does.
+std::size_t frame_line_after(std::string_view text, std::size_t from) {
+  std::size_t at = text.find('\n', from);
+  while (at != std::string_view::npos) {
+    const std::size_t begin = at + 1;
+    at = text.find('\n', begin);
+    std::string_view rest =
+        text.substr(begin, (at == std::string_view::npos ? text.size() : at) - begin);
+    if (is_int_token(next_token(rest))) return begin;
+  }
+  return std::string_view::npos;
+}
+
+// A second part shorter than this costs about as much to set up and join as it saves.
+constexpr std::size_t kShortestPart = std::size_t{128} << 10;
+
+}  // namespace
+
+std::size_t SplitPoint::claim(std::string_view text, std::size_t shortest) {
+  std::uint64_t v = word_.load(std::memory_order_acquire);
+  while (!(v & kClaimed)) {
+    if (v == 0) {  // the first core has not reached a frame: the header is still being read
+      std::this_thread::yield();
+      v = word_.load(std::memory_order_acquire);
+      continue;
+    }
+    const std::size_t at = static_cast<std::size_t>(v - 1);
+    const std::size_t half = at + (text.size() - at) / 2;
+    if (text.size() - half < shortest) return std::string_view::npos;
+    const std::size_t split = frame_line_after(text, half);
+    if (split == std::string_view::npos) return split;
+    if (word_.compare_exchange_weak(v, kClaimed | split, std::memory_order_acq_rel)) return split;
+  }
+  return std::string_view::npos;
+}
+
+Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
+                                  const std::string& file, const std::function<void()>& beside,
+                                  std::size_t* second_part) {
+  if (second_part) *second_part = std::string_view::npos;
+  Motion m;
+  m.source = std::move(text);
+  const std::string_view all = m.source.view();
+  if (parallel_for_threads() >= 2 && all.size() >= 2 * kShortestPart &&
+      all.size() < (std::size_t{1} << 32)) {
+    SplitPoint split;
+    Motion rest;
+    std::optional<AmcParser> head, tail;
+    std::atomic<bool> failed{false};
+    std::size_t tail_at = std::string_view::npos;
+    parallel_for(2, [&](std::size_t task) {
+      if (task == 0) {
+        try {
+          head.emplace(m, skeleton, nullptr, &split);
+          head->run();
+        } catch (...) {
+          failed = true;
+          split.first_core_done();
+        }
+        return;
+      }
+      beside();
+      const std::size_t at = tail_at = split.claim(all, kShortestPart);
+      if (at == std::string_view::npos) return;
+      try {
+        // The claim saw the first core past the header: what it said about padding is read.
+        tail.emplace(rest, skeleton, all.substr(at), at, head->force_3dof());
+        tail->run();
+      } catch (...) {
+        failed = true;
+      }
+    });
+    if (!failed) {
+      if (second_part && tail) *second_part = tail_at;
+      if (tail)
+        head->absorb(*tail, rest);
+      else
+        head->warn_missing_bones();
+      return m;
+    }
+    // Read again at once, for the very error (or result) one parser gives.
+    Motion fresh;
+    fresh.source = std::move(m.source);
+    m = std::move(fresh);
+  } else {
+    beside();
+  }
+  auto parsed = parse_reporting(file, [&] {
+    AmcParser parser(m, skeleton, nullptr);
+    parser.run();
+    parser.warn_missing_bones();
+  });
+  if (!parsed) return parsed.error();
+  return m;
+}
+
+Expected<Motion> load_amc_beside(const std::string& path, const Skeleton& skeleton,
+                                 FileAccess access, const std::function<void()>& beside) {
+  auto read = [&]() -> Expected<TextBuffer> {
+    if (access == FileAccess::map) return TextBuffer::map_file(path);
+    auto copy = read_file(path);
+    if (!copy) return copy.error();
+    return TextBuffer(std::move(*copy));
+  };
+  Expected<TextBuffer> text = read();
+  if (!text) {
+    beside();
+    return text.error();
+  }
+  return parse_amc_beside(std::move(*text), skeleton, path, beside);
 }
 
 Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton, FileAccess access,

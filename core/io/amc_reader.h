@@ -1,7 +1,9 @@
 #pragma once
 // Reads Acclaim AMC motion for a given skeleton.
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "core/kinematics/skeleton.h"
 #include "core/motion/motion.h"
@@ -24,5 +26,19 @@ Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std:
 enum class FileAccess { copy, map };
 Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton,
                           FileAccess access = FileAccess::copy, LoadProgress* progress = nullptr);
+
+// parse_amc() of `text` with `beside` (other work) on a second core, which then reads the
+// text's last part: the part from the first frame at least half-way between where the first
+// core has got to and the end, so that both are done at about the same time. The Motion, or
+// the error, is the very one parse_amc() gives, and `beside` runs exactly once. A text under
+// 256 KiB is read on one core while `beside` runs (so is any when the calling thread's
+// ParallelForCap leaves one core, after `beside`). `second_part`, if given, is set to where
+// the second core's part began (npos: the text was read whole).
+Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
+                                  const std::string& file, const std::function<void()>& beside,
+                                  std::size_t* second_part = nullptr);
+// load_amc() the same way (`beside` runs also when the file cannot be read).
+Expected<Motion> load_amc_beside(const std::string& path, const Skeleton& skeleton,
+                                 FileAccess access, const std::function<void()>& beside);
 
 }  // namespace glance

@@ -1,10 +1,12 @@
 #include "core/scene/scene_loader.h"
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <utility>
 
+#include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/file_io.h"
@@ -61,8 +63,10 @@ void finish(Scene& scene, const SceneLoadOptions& options) {
   if (options.progress) options.progress->report(1.0);
 }
 
-// The one character of a lone clip: its skeleton and, if named, its motion.
-Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoadOptions& options) {
+// The one character of a lone clip: its skeleton and, if named, its motion. With `beside`, the
+// motion is read on two cores, the second running `beside` first (parse_amc_beside()).
+Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoadOptions& options,
+                                        const std::function<void()>& beside = {}) {
   SceneCharacter c;
   c.name = stem_of(files.amc.empty() ? files.asf : files.amc);
   c.asf_path = files.asf;
@@ -70,7 +74,8 @@ Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoad
   if (auto loaded = load_skeleton(files.asf, c); !loaded) return loaded.error();
   if (!files.amc.empty()) {
     if (options.progress) options.progress->set_part(0.0, kMotionShare);
-    auto motion = load_amc(files.amc, c.skeleton, options.access, options.progress);
+    auto motion = beside ? load_amc_beside(files.amc, c.skeleton, options.access, beside)
+                         : load_amc(files.amc, c.skeleton, options.access, options.progress);
     if (!motion) return motion.error();
     c.motion = std::move(*motion);
   } else {
@@ -84,14 +89,20 @@ Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& optio
   Scene scene;
   if (!files.amc.empty() && files.asf.empty())
     return Error{files.amc, 0, "a motion needs a skeleton: open an ASF file first"};
-  // The environment does not depend on the clip: it is read on another core meanwhile. The
+  // The environment does not depend on the clip: it is read on another core meanwhile, which
+  // then reads the motion's last part (without progress reports, which need one parser). The
   // clip's error, if any, is still the one reported.
   std::optional<Expected<SceneCharacter>> character;
   std::optional<Expected<Environment>> env;
-  parallel_for(files.environment.empty() ? 1 : 2, [&](std::size_t task) {
-    if (task == 0 && !files.asf.empty()) character.emplace(load_character(files, options));
-    if (task == 1) env.emplace(load_environment(files.environment));
-  });
+  auto read_environment = [&] { env.emplace(load_environment(files.environment)); };
+  if (!files.environment.empty() && !files.asf.empty() && !files.amc.empty() && !options.progress) {
+    character.emplace(load_character(files, options, read_environment));
+  } else {
+    parallel_for(files.environment.empty() ? 1 : 2, [&](std::size_t task) {
+      if (task == 0 && !files.asf.empty()) character.emplace(load_character(files, options));
+      if (task == 1) read_environment();
+    });
+  }
   if (character) {
     if (!*character) return character->error();
     scene.characters.push_back(std::move(**character));

@@ -35,13 +35,19 @@ class ParallelForCap {
   std::size_t saved_;
 };
 
-// `max_threads` > 0 replaces the machine's core count (this thread's cap still applies).
-template <class Task>
-void parallel_for(std::size_t count, Task&& task, std::size_t max_threads = 0) {
+// The threads a parallel_for() called here with `max_threads` would use at most: the
+// machine's cores, or `max_threads` (> 0), within this thread's cap.
+inline std::size_t parallel_for_threads(std::size_t max_threads = 0) {
   std::size_t threads =
       max_threads > 0 ? max_threads : std::max(1u, std::thread::hardware_concurrency());
   if (parallel_for_cap() > 0) threads = std::min(threads, parallel_for_cap());
-  const std::size_t workers = std::min(count, threads);
+  return threads;
+}
+
+// `max_threads` > 0 replaces the machine's core count (this thread's cap still applies).
+template <class Task>
+void parallel_for(std::size_t count, Task&& task, std::size_t max_threads = 0) {
+  const std::size_t workers = std::min(count, parallel_for_threads(max_threads));
   if (workers <= 1) {
     for (std::size_t i = 0; i < count; ++i) task(i);
     return;
