@@ -60,8 +60,10 @@ void AmcValuesAsRead::frame(int f, double* was) const {
   }
 }
 
-void keep_values_as_read(Motion& motion, const Skeleton& skeleton, std::span<const int> bones) {
-  if (!motion.has_source()) return;  // a clip made in memory is written afresh anyway
+namespace {
+
+// The channels of `bones`, increasing, each once.
+std::vector<int> channels_of(const Skeleton& skeleton, std::span<const int> bones) {
   std::vector<int> channels;
   for (int b : bones) {
     if (b < 0 || b >= skeleton.bone_count()) continue;
@@ -70,6 +72,30 @@ void keep_values_as_read(Motion& motion, const Skeleton& skeleton, std::span<con
   }
   std::sort(channels.begin(), channels.end());
   channels.erase(std::unique(channels.begin(), channels.end()), channels.end());
+  return channels;
+}
+
+}  // namespace
+
+void keep_values_as_read_just_read(Motion& motion, const Skeleton& skeleton,
+                                   std::span<const int> bones) {
+  if (!motion.has_source()) return;
+  std::vector<int> channels = channels_of(skeleton, bones);
+  const std::size_t k = channels.size(), cc = static_cast<std::size_t>(motion.channel_count);
+  std::vector<double> kept(static_cast<std::size_t>(motion.frame_count()) * k);
+  for (std::size_t f = 0; f < static_cast<std::size_t>(motion.frame_count()); ++f)
+    for (std::size_t i = 0; i < k; ++i)
+      kept[f * k + i] = motion.values[f * cc + static_cast<std::size_t>(channels[i])];
+  motion.kept_channels = std::move(channels);
+  motion.kept_values = std::move(kept);
+}
+
+void keep_values_as_read(Motion& motion, const Skeleton& skeleton, std::span<const int> bones) {
+  if (!motion.has_source()) return;  // a clip made in memory is written afresh anyway
+  std::vector<int> channels = channels_of(skeleton, bones);
+  if (std::includes(motion.kept_channels.begin(), motion.kept_channels.end(), channels.begin(),
+                    channels.end()))
+    return;
   const std::size_t k = channels.size();
   std::vector<double> kept(static_cast<std::size_t>(motion.frame_count()) * k);
   std::vector<double> was(static_cast<std::size_t>(motion.channel_count));

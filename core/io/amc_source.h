@@ -44,6 +44,12 @@ class AmcValuesAsRead {
 // back from the text when they change). Call it on a clip that was read from AMC text before
 // changing those channels many times over (a gaze run), so that writing it compares them
 // directly instead of reading their lines back. Exact whenever it is called.
+// Nothing to do when the channels of `bones` are kept already: values as read do not change.
 void keep_values_as_read(Motion& motion, const Skeleton& skeleton, std::span<const int> bones);
+// The same right after the clip is read, before any value changes: the values as read are
+// then the clip's values, copied as they are (keep_values_as_read() checks each frame's
+// fingerprint).
+void keep_values_as_read_just_read(Motion& motion, const Skeleton& skeleton,
+                                   std::span<const int> bones);
 
 }  // namespace glance

@@ -4,9 +4,12 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <utility>
 
+#include "core/gaze/head_frame.h"
 #include "core/io/amc_reader.h"
+#include "core/io/amc_source.h"
 #include "core/io/asf_reader.h"
 #include "core/io/environment_reader.h"
 #include "core/io/file_io.h"
@@ -63,6 +66,16 @@ void finish(Scene& scene, const SceneLoadOptions& options) {
   if (options.progress) options.progress->report(1.0);
 }
 
+// Keeps the values as read of the bones below the root down to the head, which the gaze
+// models turn, while the clip's values are still those read: copied as they are, where a gaze
+// run would check each frame's fingerprint (keep_values_as_read()).
+void keep_head_chain_as_read(const Skeleton& skeleton, Motion& motion) {
+  const int head = find_head_bone(skeleton);
+  if (head <= 0) return;
+  const std::vector<int> chain = skeleton.chain_to(head);
+  keep_values_as_read_just_read(motion, skeleton, std::span(chain).subspan(1));
+}
+
 // The one character of a lone clip: its skeleton and, if named, its motion. With `beside`, the
 // motion is read on two cores, the second running `beside` first (parse_amc_beside()).
 Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoadOptions& options,
@@ -78,6 +91,7 @@ Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoad
                          : load_amc(files.amc, c.skeleton, options.access, options.progress);
     if (!motion) return motion.error();
     c.motion = std::move(*motion);
+    keep_head_chain_as_read(c.skeleton, c.motion);
   } else {
     c.motion = neutral_motion(c.skeleton);
     c.has_motion = false;
@@ -94,8 +108,11 @@ Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& optio
   // clip's error, if any, is still the one reported.
   std::optional<Expected<SceneCharacter>> character;
   std::optional<Expected<Environment>> env;
-  auto read_environment = [&] { env.emplace(load_environment(files.environment)); };
-  if (!files.environment.empty() && !files.asf.empty() && !files.amc.empty() && !options.progress) {
+  auto read_environment = [&] {
+    if (!files.environment.empty()) env.emplace(load_environment(files.environment));
+  };
+  if (!files.asf.empty() && !files.amc.empty() && !options.progress) {
+    // Without an environment, the second core reads the motion's second half.
     character.emplace(load_character(files, options, read_environment));
   } else {
     parallel_for(files.environment.empty() ? 1 : 2, [&](std::size_t task) {
@@ -200,6 +217,7 @@ Expected<Scene> load_scene(const SceneDesc& desc, const SceneLoadOptions& option
           options.progress->set_part(kMotionShare * owner / n, kMotionShare * (owner + 1) / n);
         const SceneCharacter& c = scene.characters[static_cast<std::size_t>(owner)];
         motion[task].emplace(load_amc(c.amc_path, c.skeleton, options.access, options.progress));
+        if (*motion[task]) keep_head_chain_as_read(c.skeleton, **motion[task]);
       },
       options.progress ? 1 : 0);
   for (std::size_t k = 0; k < clips; ++k)

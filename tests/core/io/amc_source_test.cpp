@@ -187,6 +187,41 @@ TEST(AmcSource, KeepingAfterAChangeIsExact) {
     ASSERT_EQ(m.kept_values[static_cast<std::size_t>(f) * k + i], fresh->frame(f)[channel]) << f;
 }
 
+// Kept right after reading (as the loader does), the values are copied as they are: the very
+// values keep_values_as_read() finds, and keeping a share of them again changes nothing.
+TEST(AmcSource, KeptJustAfterReadingAreTheValuesAsRead) {
+  Clip c = martial_arts();
+  Motion& m = c.motion;
+  const std::vector<int> bones = gazed_bones(c.skeleton);
+  Motion checked = m;
+  keep_values_as_read(checked, c.skeleton, bones);
+  keep_values_as_read_just_read(m, c.skeleton, bones);
+  EXPECT_EQ(m.kept_channels, checked.kept_channels);
+  ASSERT_EQ(m.kept_values.size(), checked.kept_values.size());
+  for (std::size_t i = 0; i < m.kept_values.size(); ++i)
+    ASSERT_EQ(m.kept_values[i], checked.kept_values[i]) << i;
+  // The head's channels change; keeping the head's bone alone again keeps what was read.
+  const int head = c.skeleton.find("head");
+  ASSERT_GE(head, 0);
+  for (int f = 0; f < m.frame_count(); ++f) m.frame(f)[c.skeleton.channels(head).first] += 2.0;
+  const std::vector<double> kept = m.kept_values;
+  const int only_head[] = {head};
+  keep_values_as_read(m, c.skeleton, only_head);
+  EXPECT_EQ(m.kept_channels, checked.kept_channels);
+  EXPECT_TRUE(m.kept_values == kept);
+  // A bone not kept yet: all are kept again from the text, the head's as read.
+  const int toes[] = {c.skeleton.find("ltoes"), head};
+  keep_values_as_read(m, c.skeleton, toes);
+  ASSERT_EQ(m.kept_channels.size(), 4u);
+  auto fresh = parse_amc(c.text, c.skeleton, "clip.amc");
+  ASSERT_TRUE(fresh);
+  for (int f = 0; f < m.frame_count(); f += 97)
+    for (std::size_t i = 0; i < 4; ++i)
+      ASSERT_EQ(m.kept_values[static_cast<std::size_t>(f) * 4 + i],
+                fresh->frame(f)[m.kept_channels[i]])
+          << f;
+}
+
 // A long clip's file content, made a stretch of frames at a time, is the whole text: unchanged,
 // with changed lines, with lines added to every frame; the eye file likewise.
 TEST(AmcSource, LongFilesWrittenInStretchesAreTheWholeText) {

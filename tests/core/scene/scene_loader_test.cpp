@@ -1,5 +1,6 @@
 // The one loader: a lone clip as a one-character scene, all or nothing, errors naming the file.
 
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -32,6 +33,30 @@ TEST(LoadScene, DemoSceneLoadsEveryPart) {
   EXPECT_NEAR(s->objects.frame(0).position[0].y, 22.7398, 5e-5);
   EXPECT_NEAR(s->objects.frame(0).position[0].z, 25.4363, 5e-5);
   EXPECT_DOUBLE_EQ(s->objects.frame(0).radius[0], 1.2);
+}
+
+// The gaze models turn the bones below the root down to the head: a loaded clip keeps their
+// values as read already (its values then), alone or in a scene.
+TEST(LoadScene, AClipKeepsItsHeadChainAsRead) {
+  auto s = load_scene(SceneFiles{test::demo_asf(), test::demo_amc(), test::demo_env()});
+  ASSERT_TRUE(s) << s.error().str();
+  const Motion& m = s->characters[0].motion;
+  const Skeleton& sk = s->characters[0].skeleton;
+  std::vector<int> want;
+  const std::vector<int> chain = sk.chain_to(sk.find("head"));
+  for (std::size_t i = 1; i < chain.size(); ++i)
+    for (int d = 0; d < sk.channels(chain[i]).count; ++d)
+      want.push_back(sk.channels(chain[i]).first + d);
+  std::sort(want.begin(), want.end());
+  ASSERT_FALSE(want.empty());
+  EXPECT_EQ(m.kept_channels, want);
+  ASSERT_EQ(m.kept_values.size(), want.size() * static_cast<std::size_t>(m.frame_count()));
+  for (int f = 0; f < m.frame_count(); ++f)
+    for (std::size_t i = 0; i < want.size(); ++i)
+      ASSERT_EQ(m.kept_values[static_cast<std::size_t>(f) * want.size() + i], m.frame(f)[want[i]]);
+  auto scene = load_scene(SceneFiles{"", "", "", test::demo("street.scene")});
+  ASSERT_TRUE(scene) << scene.error().str();
+  for (const SceneCharacter& c : scene->characters) EXPECT_FALSE(c.motion.kept_channels.empty());
 }
 
 TEST(LoadScene, SkeletonAloneGetsOneNeutralFrame) {
