@@ -2,6 +2,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <string>
 
 #include "core/io/amc_reader.h"
@@ -10,6 +11,7 @@
 #include "core/io/file_io.h"
 #include "core/kinematics/batch_pose.h"
 #include "core/kinematics/pose.h"
+#include "core/util/parallel_for.h"
 
 namespace glance {
 namespace {
@@ -63,6 +65,36 @@ void BM_EnvironmentParse(benchmark::State& state) {
                           static_cast<int64_t>(text.size()));
 }
 BENCHMARK(BM_EnvironmentParse)->Unit(benchmark::kMillisecond);
+
+// A lone clip as augment reads it: 135_06 with the five moving objects beside it, the
+// environment on the second core, which then reads the motion's rest (parse_amc_beside());
+// `cores` 1: one after the other. Wall-clock time.
+void amc_beside_environment(benchmark::State& state, std::size_t cores) {
+  const Clip& c = clip();
+  const std::string env_text = *read_file(std::string(GLANCE_SOURCE_DIR) +
+                                          "/tests/bench/data/five-moving-objects.environment");
+  ParallelForCap cap(cores);
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::string text = c.text;
+    state.ResumeTiming();
+    std::optional<Expected<Environment>> env;
+    auto m = parse_amc_beside(TextBuffer(std::move(text)), c.skeleton, "135_06",
+                              [&] { env.emplace(parse_environment(env_text, "five")); });
+    benchmark::DoNotOptimize(m);
+    benchmark::DoNotOptimize(env);
+    state.PauseTiming();
+    m = Expected<Motion>(Error{"", 0, ""});
+    env.reset();
+    state.ResumeTiming();
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(c.text.size() + env_text.size()));
+}
+void BM_AmcBesideEnvironment(benchmark::State& state) { amc_beside_environment(state, 0); }
+BENCHMARK(BM_AmcBesideEnvironment)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_AmcAfterEnvironmentOneCore(benchmark::State& state) { amc_beside_environment(state, 1); }
+BENCHMARK(BM_AmcAfterEnvironmentOneCore)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_AmcCopyOnly(benchmark::State& state) {
   const Clip& c = clip();
