@@ -448,6 +448,18 @@ class AmcParser {
   int frame_ = -1, number_ = 0, missing_total_ = 0, frame_line_ = 0;
 };
 
+// m.source read whole by one parser into `m`.
+Expected<Motion> read_whole(Motion m, const Skeleton& skeleton, const std::string& file,
+                            LoadProgress* progress) {
+  auto parsed = parse_reporting(file, [&] {
+    AmcParser parser(m, skeleton, progress);
+    parser.run();
+    parser.warn_missing_bones();
+  });
+  if (!parsed) return parsed.error();
+  return m;
+}
+
 }  // namespace
 
 Expected<Motion> parse_amc(std::string text, const Skeleton& skeleton, const std::string& file) {
@@ -458,13 +470,7 @@ Expected<Motion> parse_amc(TextBuffer text, const Skeleton& skeleton, const std:
                            LoadProgress* progress) {
   Motion m;
   m.source = std::move(text);
-  auto parsed = parse_reporting(file, [&] {
-    AmcParser parser(m, skeleton, progress);
-    parser.run();
-    parser.warn_missing_bones();
-  });
-  if (!parsed) return parsed.error();
-  return m;
+  return read_whole(std::move(m), skeleton, file, progress);
 }
 
 namespace {
@@ -557,13 +563,7 @@ Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
   } else {
     beside();
   }
-  auto parsed = parse_reporting(file, [&] {
-    AmcParser parser(m, skeleton, nullptr);
-    parser.run();
-    parser.warn_missing_bones();
-  });
-  if (!parsed) return parsed.error();
-  return m;
+  return read_whole(std::move(m), skeleton, file, nullptr);
 }
 
 Expected<Motion> load_amc_beside(const std::string& path, const Skeleton& skeleton,

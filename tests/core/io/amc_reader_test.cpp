@@ -17,6 +17,7 @@
 #include "core/io/amc_reader.h"
 #include "core/io/asf_reader.h"
 #include "core/io/file_io.h"
+#include "tests/core/support/clip_text_test.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -171,19 +172,7 @@ std::string relaid(const std::string& text, unsigned seed) {
   return out;
 }
 
-class AmcReader : public ::testing::TestWithParam<test::Clip> {
- protected:
-  void SetUp() override {
-    auto skeleton = load_asf(test::shared_path("mocap/" + GetParam().asf));
-    ASSERT_TRUE(skeleton) << skeleton.error().str();
-    skeleton_ = std::move(*skeleton);
-    auto text = read_file(test::shared_path("mocap/" + GetParam().amc));
-    ASSERT_TRUE(text);
-    text_ = std::move(*text);
-  }
-  Skeleton skeleton_;
-  std::string text_;
-};
+using AmcReader = test::ClipTextTest;
 
 TEST_P(AmcReader, EveryValueAndLineIsWhereAnIndependentReadingPutsIt) {
   auto m = parse_amc(text_, skeleton_, GetParam().amc);
@@ -294,12 +283,7 @@ TEST_P(AmcReader, ABrokenValueIsReportedOnItsOwnLine) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllClips, AmcReader, ::testing::ValuesIn(test::shared_clips()),
-                         [](const auto& info) {
-                           std::string n = info.param.amc.substr(0, info.param.amc.size() - 4);
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         test::ClipTestName());
 
 }  // namespace
 }  // namespace glance

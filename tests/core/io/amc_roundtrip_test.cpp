@@ -72,12 +72,7 @@ TEST_P(AmcRoundTrip, ChangedValuesReadBackExactlyAndOnlyTheirLinesChange) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllClips, AmcRoundTrip, ::testing::ValuesIn(test::shared_clips()),
-                         [](const auto& info) {
-                           std::string n = info.param.amc.substr(0, info.param.amc.size() - 4);
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         test::ClipTestName());
 
 }  // namespace
 }  // namespace glance

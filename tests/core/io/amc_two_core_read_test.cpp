@@ -14,6 +14,7 @@
 #include "core/io/asf_reader.h"
 #include "core/io/file_io.h"
 #include "core/util/parallel_for.h"
+#include "tests/core/support/clip_text_test.h"
 #include "tests/core/support/shared_data.h"
 
 namespace glance {
@@ -54,19 +55,7 @@ bool starts_a_frame(const std::string& text, std::size_t at) {
          std::isdigit(static_cast<unsigned char>(text[at]));
 }
 
-class AmcTwoCoreRead : public ::testing::TestWithParam<test::Clip> {
- protected:
-  void SetUp() override {
-    auto skeleton = load_asf(test::shared_path("mocap/" + GetParam().asf));
-    ASSERT_TRUE(skeleton) << skeleton.error().str();
-    skeleton_ = std::move(*skeleton);
-    auto text = read_file(test::shared_path("mocap/" + GetParam().amc));
-    ASSERT_TRUE(text);
-    text_ = std::move(*text);
-  }
-  Skeleton skeleton_;
-  std::string text_;
-};
+using AmcTwoCoreRead = test::ClipTextTest;
 
 TEST_P(AmcTwoCoreRead, GivesTheMotionOfOneParserWhereverTheSecondPartBegins) {
   auto one = parse_amc(text_, skeleton_, "clip.amc");
@@ -109,12 +98,7 @@ TEST_P(AmcTwoCoreRead, OneCoreReadsTheWholeTextAfterTheOtherWork) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllClips, AmcTwoCoreRead, ::testing::ValuesIn(test::shared_clips()),
-                         [](const auto& info) {
-                           std::string n = info.param.amc.substr(0, info.param.amc.size() - 4);
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         test::ClipTestName());
 
 class AmcTwoCoreReadLong : public ::testing::Test {
  protected:

@@ -82,12 +82,7 @@ TEST_P(ReferenceFk, MatchesIndependentImplementations) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllClips, ReferenceFk, ::testing::ValuesIn(test::shared_clips()),
-                         [](const auto& info) {
-                           std::string n = info.param.amc.substr(0, info.param.amc.size() - 4);
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         test::ClipTestName());
 
 }  // namespace
 }  // namespace glance

@@ -2,6 +2,7 @@
 // Where the real motion capture and reference positions live (../shared, never copied),
 // and which skeleton each clip plays on (../shared/mocap/README.md).
 
+#include <cctype>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -20,6 +21,18 @@ struct Clip {
 
 // gtest prints parameters with this (test names and failure messages), not as raw bytes.
 inline void PrintTo(const Clip& c, std::ostream* os) { *os << c.amc << " on " << c.asf; }
+
+// A clip parameter's test name (INSTANTIATE_TEST_SUITE_P's name generator): the AMC file
+// name without ".amc", every other character than a letter or digit as '_'.
+struct ClipTestName {
+  template <class ParamInfo>
+  std::string operator()(const ParamInfo& info) const {
+    std::string n = info.param.amc.substr(0, info.param.amc.size() - 4);
+    for (char& c : n)
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return n;
+  }
+};
 
 inline const std::vector<Clip>& shared_clips() {
   static const std::vector<Clip> clips = {
