@@ -1,17 +1,14 @@
 #include "core/io/amc_writer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <cstring>
 #include <memory>
-#include <thread>
 #include <vector>
 
 #include "core/io/amc_source.h"
 #include "core/io/file_io.h"
 #include "core/io/text_lines.h"
-#include "core/util/parallel_for.h"
 #include "core/util/prefault.h"
 
 namespace glance {
@@ -86,13 +83,12 @@ void format_fresh(const Motion& m, const Skeleton& s, const AmcFrameLines& extra
 }
 
 // The pieces of a clip read from AMC text, made a stretch of frames at a time (each stretch's
-// text does not depend on how the frames were split), from frame `first` to the end; `end()`
-// may be moved earlier while it makes them (another maker then makes the rest). Allocates on
-// construction only, beyond the growth of the caller's `generated`.
+// text does not depend on how the frames were split). Allocates on construction only, beyond
+// the growth of the caller's `generated`.
 class AmcPieceMaker {
  public:
   AmcPieceMaker(const Motion& m, const Skeleton& s, AmcFrameLines extra, int frames_per_stretch,
-                FramesReady ready = {}, int first = 0)
+                FramesReady ready = {})
       : m_(m),
         s_(s),
         extra_(std::move(extra)),
@@ -101,29 +97,21 @@ class AmcPieceMaker {
         bones_(std::min(s.bone_count(), m.line_stride)),
         stretch_(frames_per_stretch),
         as_read_(m, s),
-        was_(static_cast<std::size_t>(m.channel_count)),
-        copied_(first > 0 ? m.frame_begin[static_cast<std::size_t>(first)] : 0),
-        next_frame_(first),
-        end_(m.frame_count()) {
+        was_(static_cast<std::size_t>(m.channel_count)) {
     changed_.reserve(static_cast<std::size_t>(bones_));
     // A run of the source and a stretch of generated text a frame, usually.
     parts_.reserve(2 * static_cast<std::size_t>(std::min(stretch_, m.frame_count())) + 16);
   }
 
-  bool done() const { return next_frame_ >= end_; }
-  int next_frame() const { return next_frame_; }
-  // The frame this maker stops before (the clip's end unless moved).
-  int& end() { return end_; }
-  // The frames of the next stretch: [next_frame(), returned).
-  int stretch_end() const { return std::min(end_, next_frame_ + stretch_); }
+  bool done() const { return next_frame_ >= m_.frame_count(); }
 
-  // The pieces of the next stretch of frames (the last one ends the text, or the source up to
-  // end()'s frame) in place of `pieces`; `generated` is cleared and refilled.
+  // The pieces of the next stretch of frames (the last one ends the text) in place of
+  // `pieces`; `generated` is cleared and refilled.
   void make(std::string& generated, std::vector<std::string_view>& pieces) {
     generated.clear();
     pieces.clear();
     parts_.clear();
-    const int last = stretch_end();
+    const int last = std::min(m_.frame_count(), next_frame_ + stretch_);
     if (ready_) ready_(last);
     bool reserved = false;
     for (; next_frame_ < last; ++next_frame_) {
@@ -137,9 +125,7 @@ class AmcPieceMaker {
         generated.reserve(generated.size() + generated.size() * left / 8 * 9 + 256);
       }
     }
-    if (done())
-      take_source(end_ < m_.frame_count() ? m_.frame_begin[static_cast<std::size_t>(end_)]
-                                          : src_.size());
+    if (done()) take_source(src_.size());
     pieces.reserve(parts_.size());
     for (const Piece& p : parts_)
       pieces.push_back(p.from_source
@@ -246,9 +232,8 @@ class AmcPieceMaker {
   std::vector<double> was_;  // the frame's values as read
   std::vector<Changed> changed_;
   std::vector<Piece> parts_;
-  std::size_t copied_;  // how far the source has been taken
-  int next_frame_;
-  int end_;
+  std::size_t copied_ = 0;  // how far the source has been taken
+  int next_frame_ = 0;
 };
 
 // Frames per stretch of a written file's pieces: a few MB of text, so that writing a long clip
@@ -256,101 +241,6 @@ class AmcPieceMaker {
 constexpr int kFramesPerStretch = 4096;
 // The same while the frames are still being gazed: the file follows the gaze closely.
 constexpr int kFramesPerStretchFollowing = 256;
-// The fewest frames a second core takes over (fewer cost about as much to hand over as they
-// take to make).
-constexpr int kFewestFramesForASecondCore = 512;
-
-// A clip's AMC text made on two cores while it is written: the writing thread makes stretches
-// from the start as their frames become final, and a helper, once every frame is final, claims
-// the frames from half-way between where the first has got to and the end and makes them,
-// which the writing thread then writes after its own. One word, changed by compare-and-swap,
-// holds the frame the writing thread's stretch ends before, or the frame claimed.
-class TwoCoreAmc {
- public:
-  TwoCoreAmc(const Motion& m, const Skeleton& s, FramesReady ready, int* helper_first)
-      : m_(m),
-        s_(s),
-        ready_(ready),
-        front_(m, s, {}, kFramesPerStretchFollowing, ready),
-        helper_first_(helper_first) {
-    helper_ = std::thread([this] { help(); });
-  }
-  ~TwoCoreAmc() {
-    if (helper_.joinable()) helper_.join();
-  }
-  TwoCoreAmc(const TwoCoreAmc&) = delete;
-  TwoCoreAmc& operator=(const TwoCoreAmc&) = delete;
-
-  // The next pieces of the text in place of `c`'s; false after the last.
-  bool next(FileContent& c) {
-    if (!front_done_) {
-      if (take_stretch()) {
-        front_.make(*c.storage, c.pieces);
-        return true;
-      }
-      front_done_ = true;
-      helper_.join();
-    }
-    if (chunk_ >= chunks_.size()) return false;
-    c.storage = std::move(chunks_[chunk_].storage);
-    c.pieces = std::move(chunks_[chunk_].pieces);
-    ++chunk_;
-    return true;
-  }
-
- private:
-  static constexpr std::uint64_t kClaimed = std::uint64_t{1} << 63;
-
-  // Before the writing thread's next stretch: says where it ends, or ends it at the claimed
-  // frame; false when the writing thread has no frame left.
-  bool take_stretch() {
-    std::uint64_t v = word_.load(std::memory_order_acquire);
-    while (!(v & kClaimed)) {
-      if (front_.done()) return false;
-      const auto end = static_cast<std::uint64_t>(front_.stretch_end());
-      if (word_.compare_exchange_weak(v, end, std::memory_order_acq_rel)) return true;
-    }
-    front_.end() = std::min(front_.end(), static_cast<int>(v & ~kClaimed));
-    return !front_.done();
-  }
-
-  void help() {
-    if (ready_) ready_(m_.frame_count());
-    const int n = m_.frame_count();
-    std::uint64_t v = word_.load(std::memory_order_acquire);
-    int first;
-    do {
-      const int taken = static_cast<int>(v);  // the writing thread's frames end before it
-      first = taken + (n - taken) / 2;
-      if (n - first < kFewestFramesForASecondCore) return;
-    } while (!word_.compare_exchange_weak(v, kClaimed | static_cast<std::uint64_t>(first),
-                                          std::memory_order_acq_rel));
-    if (helper_first_) *helper_first_ = first;
-    AmcPieceMaker back(m_, s_, {}, kFramesPerStretch, {}, first);
-    while (!back.done()) {
-      Chunk chunk{std::make_unique<std::string>(), {}};
-      back.make(*chunk.storage, chunk.pieces);
-      chunks_.push_back(std::move(chunk));
-    }
-  }
-
-  // Text the helper made: its own generated lines and pieces.
-  struct Chunk {
-    std::unique_ptr<std::string> storage;
-    std::vector<std::string_view> pieces;
-  };
-
-  const Motion& m_;
-  const Skeleton& s_;
-  FramesReady ready_;
-  AmcPieceMaker front_;
-  std::atomic<std::uint64_t> word_{0};
-  std::thread helper_;
-  bool front_done_ = false;
-  std::vector<Chunk> chunks_;
-  std::size_t chunk_ = 0;
-  int* helper_first_;  // where to say the helper's first frame (may be null)
-};
 
 }  // namespace
 
@@ -380,9 +270,7 @@ std::string format_amc(const Motion& m, const Skeleton& s) {
 }
 
 FileContent amc_file_content(const Motion& m, const Skeleton& s, const AmcFrameLines& extra,
-                             std::size_t reserve_per_frame, FramesReady ready,
-                             int* second_core_first) {
-  if (second_core_first) *second_core_first = -1;
+                             std::size_t reserve_per_frame, FramesReady ready) {
   FileContent c;
   c.storage = std::make_unique<std::string>();
   if (!m.has_source()) {
@@ -393,13 +281,6 @@ FileContent amc_file_content(const Motion& m, const Skeleton& s, const AmcFrameL
   const int stretch = ready ? kFramesPerStretchFollowing : kFramesPerStretch;
   c.storage->reserve(reserve_per_frame *
                      static_cast<std::size_t>(std::min(stretch, m.frame_count())));
-  if (ready && !extra && m.frame_count() >= 2 * kFewestFramesForASecondCore &&
-      parallel_for_threads() >= 2) {
-    auto two = std::make_shared<TwoCoreAmc>(m, s, std::move(ready), second_core_first);
-    two->next(c);
-    c.more = [two](FileContent& next) { return two->next(next); };
-    return c;
-  }
   auto maker = std::make_shared<AmcPieceMaker>(m, s, extra, stretch, std::move(ready));
   maker->make(*c.storage, c.pieces);
   if (!maker->done())

@@ -36,15 +36,10 @@ void format_amc_pieces(const Motion& motion, const Skeleton& skeleton, std::stri
 // text a frame are reserved up front.
 //
 // With `ready`, each stretch of frames is made once ready() says they are final, and the
-// stretches are a few hundred frames, so that writing follows a gaze run closely. Then, on a
-// machine with two cores or more (within the calling thread's ParallelForCap) and without
-// `extra`, a helper thread waits until every frame is final and makes the frames from
-// half-way between those the writing has reached and the end (at least 512 of them), which
-// are written after the others: the same text. `second_core_first`, if given, is set to the
-// first frame the helper made (-1: none) by the time the content has been read to its end.
+// stretches are a few hundred frames, so that writing follows a gaze run closely.
 FileContent amc_file_content(const Motion& motion, const Skeleton& skeleton,
                              const AmcFrameLines& extra = {}, std::size_t reserve_per_frame = 0,
-                             FramesReady ready = {}, int* second_core_first = nullptr);
+                             FramesReady ready = {});
 
 // Writes format_amc()'s text to `path` atomically, straight from the pieces. Fails like
 // write_file_atomic().

@@ -18,7 +18,6 @@
 #include "core/io/eye_csv_writer.h"
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
-#include "core/util/parallel_for.h"
 #include "tests/core/support/martial_arts_scene.h"
 #include "tests/core/support/temp_files.h"
 
@@ -89,16 +88,11 @@ TEST(OutputsDuringGaze, StreamedContentsAskForEachStretchOfFramesBeforeMakingIt)
   std::vector<int> expected;
   for (int f = 256; f < n; f += 256) expected.push_back(f);
   expected.push_back(n);
-  // The AMC: each stretch of 256 frames is asked for before its lines are made. (With two
-  // cores a helper also asks for every frame before it makes the last ones:
-  // amc_writer_two_core_test.cpp.)
+  // The AMC: each stretch of 256 frames is asked for before its lines are made.
   std::size_t made = 0;
-  {
-    ParallelForCap one_core(1);
-    FileContent amc = amc_file_content(motion, scene.characters[0].skeleton, {}, 0,
-                                       [&](int frames) { wanted.push_back(frames); });
-    amc.consume([&](std::string_view p) { made += p.size(); });
-  }
+  FileContent amc = amc_file_content(motion, scene.characters[0].skeleton, {}, 0,
+                                     [&](int frames) { wanted.push_back(frames); });
+  amc.consume([&](std::string_view p) { made += p.size(); });
   EXPECT_EQ(wanted, expected);
   EXPECT_EQ(made, format_amc(motion, scene.characters[0].skeleton).size());
   // The eye file, the same.
