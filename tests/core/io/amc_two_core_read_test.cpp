@@ -186,7 +186,12 @@ TEST_F(AmcTwoCoreReadLong, BinaryDataAndATruncatedEndGiveTheErrorsOfOneParser) {
   std::string binary = text_;
   binary[binary.size() / 2] = '\0';
   std::string truncated = text_.substr(0, text_.size() - 30);
-  for (const std::string& text : {binary, truncated}) {
+  // No frame at all in 400 KB: the second core, waiting for the first to reach one, is told
+  // there is none.
+  std::string no_frames = ":FULLY-SPECIFIED\n:DEGREES\n";
+  while (no_frames.size() < (std::size_t{400} << 10)) no_frames += "# a long comment line\n";
+  std::string bad_header = no_frames + ":UNKNOWN\n";
+  for (const std::string& text : {binary, truncated, no_frames, bad_header}) {
     auto one = parse_amc(text, skeleton_, "clip.amc");
     ASSERT_FALSE(one);
     int runs = 0;
