@@ -559,11 +559,17 @@ Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
     // Read again at once, for the very error (or result) one parser gives.
     Motion fresh;
     fresh.source = std::move(m.source);
-    m = std::move(fresh);
-  } else {
-    beside();
+    return read_whole(std::move(fresh), skeleton, file, nullptr);
   }
-  return read_whole(std::move(m), skeleton, file, nullptr);
+  // Too short to split (or one core): read whole while `beside` runs on the other core.
+  std::optional<Expected<Motion>> whole;
+  parallel_for(2, [&](std::size_t task) {
+    if (task == 0)
+      whole.emplace(read_whole(std::move(m), skeleton, file, nullptr));
+    else
+      beside();
+  });
+  return std::move(*whole);
 }
 
 Expected<Motion> load_amc_beside(const std::string& path, const Skeleton& skeleton,

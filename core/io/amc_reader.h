@@ -31,9 +31,9 @@ Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton,
 // text's last part: the part from the first frame at least half-way between where the first
 // core has got to and the end, so that both are done at about the same time. The Motion, or
 // the error, is the very one parse_amc() gives, and `beside` runs exactly once. A text under
-// 256 KiB is read on one core while `beside` runs (so is any when the calling thread's
-// ParallelForCap leaves one core, after `beside`). `second_part`, if given, is set to where
-// the second core's part began (npos: the text was read whole).
+// 256 KiB is read whole on one core while `beside` runs on the other (one after the other when
+// the calling thread's ParallelForCap leaves one core). `second_part`, if given, is set to
+// where the second core's part began (npos: the text was read whole).
 Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
                                   const std::string& file, const std::function<void()>& beside,
                                   std::size_t* second_part = nullptr);

@@ -85,7 +85,7 @@ TEST_P(AmcTwoCoreRead, GivesTheMotionOfOneParserWhereverTheSecondPartBegins) {
   }
 }
 
-TEST_P(AmcTwoCoreRead, OneCoreReadsTheWholeTextAfterTheOtherWork) {
+TEST_P(AmcTwoCoreRead, OneCoreReadsTheWholeTextAndDoesTheOtherWork) {
   ParallelForCap one_core(1);
   int runs = 0;
   std::size_t second = 0;
