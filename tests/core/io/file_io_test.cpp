@@ -116,5 +116,40 @@ TEST(WriteFileAtomic, LeavesNoTemporaryAndSweepsThoseOfKilledRuns) {
   fs::remove_all(dir);
 }
 
+// A rename that fails (here: the target became a folder while its file was written) is
+// reported; the other file, renamed beside it, is new, and no temporary is left.
+TEST(WriteFileAtomic, AFailedRenameIsReportedAndTheOthersAreReplaced) {
+  const fs::path dir = fs::temp_directory_path() / ("glance_rename_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path a = dir / "a.amc", b = dir / "b-eyes.csv";
+  std::ofstream(a) << "old a\n";
+  std::ofstream(b) << "old b\n";
+  FileWrite files[2];
+  files[0] = {a.string(), FileContent::of_text("new a\n")};
+  files[1] = {b.string(), FileContent::of_text("new b\n")};
+  files[1].content.more = [&](FileContent&) {
+    fs::remove(b);
+    fs::create_directories(b / "inside");
+    return false;
+  };
+  auto written = write_files_atomic(files);
+  ASSERT_FALSE(written);
+  EXPECT_EQ(written.error().file, b.string());
+  EXPECT_NE(written.error().message.find("cannot replace file"), std::string::npos)
+      << written.error().str();
+  std::ifstream in(a);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "new a\n");
+  EXPECT_TRUE(fs::is_directory(b / "inside"));
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_TRUE(e.path() == a || e.path() == b) << e.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, 2);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace glance
