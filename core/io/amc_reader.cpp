@@ -537,7 +537,7 @@ Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
         }
         return;
       }
-      beside();
+      if (beside) beside();
       const std::size_t at = tail_at = split.claim(all, kShortestPart);
       if (at == std::string_view::npos) return;
       try {
@@ -561,7 +561,8 @@ Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
     fresh.source = std::move(m.source);
     return read_whole(std::move(fresh), skeleton, file, nullptr);
   }
-  // Too short to split (or one core): read whole while `beside` runs on the other core.
+  // Too short to split (or one core): read whole while `beside`, if any, runs on the other core.
+  if (!beside) return read_whole(std::move(m), skeleton, file, nullptr);
   std::optional<Expected<Motion>> whole;
   parallel_for(2, [&](std::size_t task) {
     if (task == 0)
@@ -582,7 +583,7 @@ Expected<Motion> load_amc_beside(const std::string& path, const Skeleton& skelet
   };
   Expected<TextBuffer> text = read();
   if (!text) {
-    beside();
+    if (beside) beside();
     return text.error();
   }
   return parse_amc_beside(std::move(*text), skeleton, path, beside);

@@ -33,7 +33,8 @@ Expected<Motion> load_amc(const std::string& path, const Skeleton& skeleton,
 // the error, is the very one parse_amc() gives, and `beside` runs exactly once. A text under
 // 256 KiB is read whole on one core while `beside` runs on the other (one after the other when
 // the calling thread's ParallelForCap leaves one core). `second_part`, if given, is set to
-// where the second core's part began (npos: the text was read whole).
+// where the second core's part began (npos: the text was read whole). An empty `beside` is no
+// other work: the second core claims its part at once, and a short text is read on this one.
 Expected<Motion> parse_amc_beside(TextBuffer text, const Skeleton& skeleton,
                                   const std::string& file, const std::function<void()>& beside,
                                   std::size_t* second_part = nullptr);

@@ -76,9 +76,11 @@ void keep_head_chain_as_read(const Skeleton& skeleton, Motion& motion) {
   keep_values_as_read_just_read(motion, skeleton, std::span(chain).subspan(1));
 }
 
-// The one character of a lone clip: its skeleton and, if named, its motion. With `beside`, the
-// motion is read on two cores, the second running `beside` first (parse_amc_beside()).
+// The one character of a lone clip: its skeleton and, if named, its motion. `on_two_cores`:
+// the motion is read on two cores, the second running `beside` (if any) first
+// (parse_amc_beside()).
 Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoadOptions& options,
+                                        bool on_two_cores = false,
                                         const std::function<void()>& beside = {}) {
   SceneCharacter c;
   c.name = stem_of(files.amc.empty() ? files.asf : files.amc);
@@ -87,8 +89,8 @@ Expected<SceneCharacter> load_character(const SceneFiles& files, const SceneLoad
   if (auto loaded = load_skeleton(files.asf, c); !loaded) return loaded.error();
   if (!files.amc.empty()) {
     if (options.progress) options.progress->set_part(0.0, kMotionShare);
-    auto motion = beside ? load_amc_beside(files.amc, c.skeleton, options.access, beside)
-                         : load_amc(files.amc, c.skeleton, options.access, options.progress);
+    auto motion = on_two_cores ? load_amc_beside(files.amc, c.skeleton, options.access, beside)
+                               : load_amc(files.amc, c.skeleton, options.access, options.progress);
     if (!motion) return motion.error();
     c.motion = std::move(*motion);
     keep_head_chain_as_read(c.skeleton, c.motion);
@@ -108,16 +110,16 @@ Expected<Scene> load_clip(const SceneFiles& files, const SceneLoadOptions& optio
   // clip's error, if any, is still the one reported.
   std::optional<Expected<SceneCharacter>> character;
   std::optional<Expected<Environment>> env;
-  auto read_environment = [&] {
-    if (!files.environment.empty()) env.emplace(load_environment(files.environment));
-  };
+  auto read_environment = [&] { env.emplace(load_environment(files.environment)); };
   if (!files.asf.empty() && !files.amc.empty() && !options.progress) {
-    // Without an environment, the second core reads the motion's second half.
-    character.emplace(load_character(files, options, read_environment));
+    // Without an environment, the second core reads the motion's second half (a long one).
+    character.emplace(
+        load_character(files, options, true,
+                       files.environment.empty() ? std::function<void()>() : read_environment));
   } else {
     parallel_for(files.environment.empty() ? 1 : 2, [&](std::size_t task) {
       if (task == 0 && !files.asf.empty()) character.emplace(load_character(files, options));
-      if (task == 1) read_environment();
+      if (task == 1 && !files.environment.empty()) read_environment();
     });
   }
   if (character) {

@@ -157,6 +157,25 @@ TEST_F(AmcTwoCoreReadLong, BonesMissingOnEitherSideOfTheSplitAreCountedOnce) {
   }
 }
 
+// No other work (a clip without an environment): the long text is read as two halves, a short
+// one on the calling thread alone.
+TEST_F(AmcTwoCoreReadLong, NoOtherWorkReadsTheTextAsTwoHalves) {
+  auto one = parse_amc(text_, skeleton_, "clip.amc");
+  ASSERT_TRUE(one);
+  std::size_t second = 0;
+  auto two = parse_amc_beside(TextBuffer(text_), skeleton_, "clip.amc", {}, &second);
+  ASSERT_TRUE(two) << two.error().str();
+  expect_same_motion(*one, *two);
+  EXPECT_NE(second, std::string::npos);
+  const std::string short_text = text_.substr(0, text_.find("\n100\n") + 1);
+  auto short_one = parse_amc(short_text, skeleton_, "clip.amc");
+  ASSERT_TRUE(short_one);
+  auto short_two = parse_amc_beside(TextBuffer(short_text), skeleton_, "clip.amc", {}, &second);
+  ASSERT_TRUE(short_two);
+  expect_same_motion(*short_one, *short_two);
+  EXPECT_EQ(second, std::string::npos);
+}
+
 TEST_F(AmcTwoCoreReadLong, ABrokenLineOnEitherSideOfTheSplitGivesTheErrorOfOneParser) {
   const int lines = static_cast<int>(std::count(text_.begin(), text_.end(), '\n'));
   // Broken lines near the start (before any split), in the middle and near the end (in the
