@@ -1,13 +1,13 @@
 #include "core/io/amc_writer.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstring>
 #include <memory>
 #include <vector>
 
 #include "core/io/amc_source.h"
 #include "core/io/file_io.h"
+#include "core/io/number_format.h"
 #include "core/io/text_lines.h"
 #include "core/util/prefault.h"
 
@@ -17,44 +17,52 @@ namespace {
 
 // Shortest text that reads back as exactly `v`.
 void append_number(std::string& out, double v) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  char buf[kShortestDoubleChars];
+  out.append(buf, format_shortest(buf, v));
 }
 
 bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // A bone line whose values changed: the original separators and unchanged tokens are kept,
-// changed values are written in their shortest exact form.
-void rewrite_line(std::string& out, std::string_view line, const double* now, const double* was,
-                  int count) {
-  std::size_t i = 0, n = line.size();
+// changed values are written in their shortest exact form; then `ending`, the line's own
+// ending. Built in a buffer on the stack and appended once (every changed line of every frame
+// of a gaze run comes here).
+void rewrite_line(std::string& out, std::string_view line, std::string_view ending,
+                  const double* now, const double* was, int count) {
+  const std::size_t room =
+      line.size() + ending.size() + static_cast<std::size_t>(count) * (kShortestDoubleChars + 1);
+  char stack[512];
+  std::unique_ptr<char[]> heap;  // a line far longer than a bone line ever is
+  if (room > sizeof stack) heap = std::make_unique<char[]>(room);
+  char* const buf = heap ? heap.get() : stack;
+  char* o = buf;
+  const char* p = line.data();
+  const char* const e = p + line.size();
   auto copy_space = [&] {
-    std::size_t b = i;
-    while (i < n && is_space(line[i])) ++i;
-    out.append(line.substr(b, i - b));
+    while (p < e && is_space(*p)) *o++ = *p++;
   };
-  auto token = [&] {
-    std::size_t b = i;
-    while (i < n && !is_space(line[i])) ++i;
-    return line.substr(b, i - b);
+  auto copy_token = [&] {
+    while (p < e && !is_space(*p)) *o++ = *p++;
   };
   copy_space();
-  out.append(token());  // bone name
+  copy_token();  // bone name
   int v = 0;
-  while (i < n) {
-    std::size_t space_begin = i;
+  while (p < e) {
+    const char* const space_begin = p;
     copy_space();
-    if (i >= n) break;
-    std::string_view t = token();
+    if (p >= e) break;
     if (v < count && !bit_equal(now[v], was[v])) {
-      if (i - space_begin == 0) out.push_back(' ');
-      append_number(out, now[v]);
+      while (p < e && !is_space(*p)) ++p;  // the old token
+      if (p - space_begin == 0) *o++ = ' ';
+      o = format_shortest(o, now[v]);
     } else {
-      out.append(t);
+      copy_token();
     }
     ++v;
   }
+  std::memcpy(o, ending.data(), ending.size());
+  o += ending.size();
+  out.append(buf, o);
 }
 
 void generated_line(std::string& out, const Skeleton& s, int bone, const double* values, bool pad,
@@ -190,10 +198,11 @@ class AmcPieceMaker {
       const BoneChannels& ch = s_.channels(c.bone);
       take_source(l.begin);
       const std::size_t from = generated.size();
-      rewrite_line(generated, src_.substr(l.begin, l.end - l.begin), now + ch.first,
+      // The line's own ending, or the clip's for a last line that had none.
+      const std::string_view ending =
+          l.next == l.end ? std::string_view(m_.line_ending) : src_.substr(l.end, l.next - l.end);
+      rewrite_line(generated, src_.substr(l.begin, l.end - l.begin), ending, now + ch.first,
                    was_.data() + ch.first, ch.count);
-      generated.append(src_.substr(l.end, l.next - l.end));
-      if (l.next == l.end) generated.append(m_.line_ending);
       take_generated(generated, from);
       copied_ = l.next;
     }

@@ -5,16 +5,17 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/number_format.h"
+
 namespace glance {
 
 namespace {
 
 // ' ' and the shortest text that reads back as exactly `v`.
 void put_number(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  char buf[kShortestDoubleChars];
   out.push_back(' ');
-  out.append(buf, r.ptr);
+  out.append(buf, format_shortest(buf, v));
 }
 
 void put_int(std::string& out, int v) {

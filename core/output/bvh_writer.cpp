@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "core/gaze/head_frame.h"
+#include "core/io/number_format.h"
 #include "core/kinematics/pose.h"
 #include "core/util/portable_math.h"
 
@@ -56,9 +57,8 @@ Hierarchy make_hierarchy(const Skeleton& sk, int head) {
 }
 
 void put(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  char buf[kShortestDoubleChars];
+  out.append(buf, format_shortest(buf, v));
 }
 
 // Three numbers, each after a space unless it starts a line.

@@ -1,0 +1,20 @@
+#pragma once
+// The shortest text that reads back as exactly a given double: the very bytes that
+// std::to_chars(first, last, value) writes (the shortest digits, the nearest of them to the
+// value, fixed or scientific notation whichever is shorter), several times faster. The writers
+// put every changed AMC value through it: a gaze run rewrites the neck chain's values on every
+// frame, and libstdc++'s to_chars cost more there than the natural model's gaze itself.
+
+namespace glance {
+
+// Room format_shortest() may write (the longest double: "-2.2250738585072014e-308").
+inline constexpr int kShortestDoubleChars = 24;
+
+// Writes `v` at `p` (kShortestDoubleChars of room) and returns the end. Normal values of
+// magnitude from about 1e-11 to 2^52 (motion data, positions, angles) take the fast path:
+// Ryu's search for the shortest digits (Adams 2018, as libstdc++ runs it), on the exact
+// products of 128-bit integers instead of its tables; any other value (zero, subnormal, huge,
+// tiny, infinite or NaN) is written by std::to_chars itself.
+char* format_shortest(char* p, double v);
+
+}  // namespace glance
