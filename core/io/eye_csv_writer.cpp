@@ -31,7 +31,11 @@ constexpr char kDigitPairs[] =
 char* put_number(char* p, double v) {
   *p++ = ',';
   const double scaled = v * 1e6;
-  const double r = std::nearbyint(scaled);
+  // nearbyint() without the libm call (baseline x86-64 has no rounding instruction): adding and
+  // taking away 1.5 * 2^52 rounds to the nearest integer, ties to even, as nearbyint does in
+  // the default rounding mode, for |scaled| < 2^51 (and its sign, for a zero).
+  constexpr double kRound = 6755399441055744.0;
+  const double r = std::copysign((scaled + kRound) - kRound, scaled);
   if (std::abs(scaled) < 1e12 && std::abs(std::abs(scaled - r) - 0.5) > 1e-3) {
     long long n = static_cast<long long>(r);
     if (n < 0) {
