@@ -22,7 +22,31 @@ AmcLineSpan amc_line_at(std::string_view text, std::size_t begin) {
 
 AmcValuesAsRead::AmcValuesAsRead(const Motion& motion, const Skeleton& skeleton)
     : m_(motion), s_(skeleton), kept_(static_cast<std::size_t>(motion.channel_count), 0) {
-  for (int c : m_.kept_channels) kept_[static_cast<std::size_t>(c)] = 1;
+  for (int c : m_.kept_channels)
+    if (c < m_.channel_count) kept_[static_cast<std::size_t>(c)] = 1;
+  others_.reserve(static_cast<std::size_t>(std::max(m_.channel_count, 0)));
+  for (int c = 0; c < m_.channel_count; ++c)
+    if (!kept_[static_cast<std::size_t>(c)]) others_.push_back(c);
+  // A fingerprint is the XOR of its channels' terms: the kept channels' share is taken out.
+  const std::size_t k = m_.kept_channels.size();
+  const int frames = std::min(m_.frame_count(), static_cast<int>(m_.value_print.size()));
+  print_of_others_.resize(static_cast<std::size_t>(std::max(frames, 0)));
+  for (int f = 0; f < frames; ++f) {
+    std::uint64_t print = m_.value_print[static_cast<std::size_t>(f)];
+    const double* kept = m_.kept_values.data() + static_cast<std::size_t>(f) * k;
+    for (std::size_t i = 0; i < k; ++i)
+      if (const int c = m_.kept_channels[i]; c < m_.channel_count)
+        print ^= channel_print(c, kept[i]);
+    print_of_others_[static_cast<std::size_t>(f)] = print;
+  }
+}
+
+bool AmcValuesAsRead::only_kept_may_differ(int f) const {
+  if (f < 0 || static_cast<std::size_t>(f) >= print_of_others_.size()) return false;
+  const double* now = m_.frame(f);
+  std::uint64_t print = 0;
+  for (int c : others_) print ^= channel_print(c, now[c]);
+  return print == print_of_others_[static_cast<std::size_t>(f)];
 }
 
 void AmcValuesAsRead::frame(int f, double* was) const {

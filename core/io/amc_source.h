@@ -7,6 +7,7 @@
 // its values in memory.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -33,11 +34,22 @@ class AmcValuesAsRead {
   // frame's lines (0, the neutral value, for a bone the frame has no line for). Allocates
   // nothing.
   void frame(int f, double* was) const;
+  // Whether frame `f`'s channels that are not kept are all as read (by the fingerprint): only
+  // kept channels can then differ from their values as read, which are kept(f). Cheaper than
+  // frame(): it takes the fingerprint of the other channels alone, against the frame's less
+  // the kept channels' share (worked out once, on construction).
+  bool only_kept_may_differ(int f) const;
+  // Frame `f`'s kept values as read (Motion::kept_channels' order).
+  const double* kept(int f) const {
+    return m_.kept_values.data() + static_cast<std::size_t>(f) * m_.kept_channels.size();
+  }
 
  private:
   const Motion& m_;
   const Skeleton& s_;
-  std::vector<char> kept_;  // per channel: whether its value as read is kept
+  std::vector<char> kept_;                      // per channel: whether its value as read is kept
+  std::vector<int> others_;                     // the channels not kept, increasing
+  std::vector<std::uint64_t> print_of_others_;  // per frame: value_print less the kept share
 };
 
 // Keeps the values as read of `bones`' channels (replacing what was kept; the others are read

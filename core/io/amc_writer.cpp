@@ -106,7 +106,9 @@ class AmcPieceMaker {
         stretch_(frames_per_stretch),
         as_read_(m, s),
         was_(static_cast<std::size_t>(m.channel_count)) {
+    find_kept_bones();
     changed_.reserve(static_cast<std::size_t>(bones_));
+    added_.reserve(static_cast<std::size_t>(bones_));
     // A run of the source and a stretch of generated text a frame, usually.
     parts_.reserve(2 * static_cast<std::size_t>(std::min(stretch_, m.frame_count())) + 16);
   }
@@ -149,11 +151,40 @@ class AmcPieceMaker {
     bool from_source;
     std::size_t begin, end;
   };
-  // A bone of the frame whose line changes.
+  // A bone of the frame whose line changes, and its values as read.
   struct Changed {
     std::uint32_t begin;
     int bone;
+    const double* was;
   };
+  // A bone whose channels are all kept (Motion::kept_channels), and where they start there.
+  struct KeptBone {
+    int bone;
+    std::size_t at;
+  };
+
+  // The kept bones, for frames where only kept channels can differ from what was read (a
+  // gaze run's every frame): only their values are then compared. None when a bone is kept in
+  // part (every frame then takes the general way).
+  void find_kept_bones() {
+    const std::vector<int>& kept = m_.kept_channels;
+    kept_bones_.reserve(static_cast<std::size_t>(std::max(bones_, 0)));
+    for (int b = 0; b < bones_; ++b) {
+      const BoneChannels& ch = s_.channels(b);
+      if (ch.count == 0) continue;
+      const auto first = std::lower_bound(kept.begin(), kept.end(), ch.first);
+      int in = 0;
+      for (auto it = first; it != kept.end() && *it < ch.first + ch.count; ++it) ++in;
+      if (in == 0) continue;
+      if (in != ch.count) {
+        kept_bones_.clear();
+        kept_only_ = false;
+        return;
+      }
+      kept_bones_.push_back({b, static_cast<std::size_t>(first - kept.begin())});
+    }
+    kept_only_ = true;
+  }
 
   void take_source(std::size_t upto) {
     if (upto > copied_) parts_.push_back({true, copied_, upto});
@@ -173,24 +204,44 @@ class AmcPieceMaker {
     const Piece& last = parts_.back();
     return (last.from_source ? src_[last.end - 1] : generated[last.end - 1]) == '\n';
   }
-  bool differs(const double* now, const BoneChannels& ch) const {
+  static bool differs(const double* now, const double* was, int count) {
     bool d = false;
-    for (int i = 0; i < ch.count; ++i) d |= !bit_equal(now[ch.first + i], was_[ch.first + i]);
+    for (int i = 0; i < count; ++i) d |= !bit_equal(now[i], was[i]);
     return d;
+  }
+
+  // Calls fn(bone, its channels, its values as read) for each bone of frame f whose values
+  // may differ from those read: the kept bones alone while the other channels are as read,
+  // else every bone with channels (its values as read read back).
+  template <class Fn>
+  void for_each_candidate(int f, Fn&& fn) {
+    if (kept_only_ && as_read_.only_kept_may_differ(f)) {
+      const double* kept = as_read_.kept(f);
+      for (const KeptBone& k : kept_bones_) fn(k.bone, s_.channels(k.bone), kept + k.at);
+      return;
+    }
+    as_read_.frame(f, was_.data());
+    for (int b = 0; b < bones_; ++b) {
+      const BoneChannels& ch = s_.channels(b);
+      if (ch.count > 0) fn(b, ch, was_.data() + ch.first);
+    }
   }
 
   void frame(int f, std::string& generated) {
     const double* now = m_.frame(f);
-    as_read_.frame(f, was_.data());
     const std::uint32_t* lines = m_.bone_line.data() + static_cast<std::size_t>(f) *
                                                            static_cast<std::size_t>(m_.line_stride);
-    // The lines whose values changed, rewritten in the order they come in.
+    // The lines whose values changed, rewritten in the order they come in; the bones without
+    // a line in this frame whose values now differ from the neutral ones they were read with.
     changed_.clear();
-    for (int b = 0; b < bones_; ++b) {
-      const BoneChannels& ch = s_.channels(b);
-      if (ch.count > 0 && lines[b] != Motion::kNoLine && differs(now, ch))
-        changed_.push_back({lines[b], b});
-    }
+    added_.clear();
+    for_each_candidate(f, [&](int b, const BoneChannels& ch, const double* was) {
+      if (!differs(now + ch.first, was, ch.count)) return;
+      if (lines[b] != Motion::kNoLine)
+        changed_.push_back({lines[b], b, was});
+      else
+        added_.push_back(b);
+    });
     std::sort(changed_.begin(), changed_.end(),
               [](const Changed& a, const Changed& b) { return a.begin < b.begin; });
     for (const Changed& c : changed_) {
@@ -201,8 +252,8 @@ class AmcPieceMaker {
       // The line's own ending, or the clip's for a last line that had none.
       const std::string_view ending =
           l.next == l.end ? std::string_view(m_.line_ending) : src_.substr(l.end, l.next - l.end);
-      rewrite_line(generated, src_.substr(l.begin, l.end - l.begin), ending, now + ch.first,
-                   was_.data() + ch.first, ch.count);
+      rewrite_line(generated, src_.substr(l.begin, l.end - l.begin), ending, now + ch.first, c.was,
+                   ch.count);
       take_generated(generated, from);
       copied_ = l.next;
     }
@@ -211,9 +262,7 @@ class AmcPieceMaker {
     // with, then the caller's lines.
     const std::size_t at =
         f + 1 < m_.frame_count() ? m_.frame_begin[static_cast<std::size_t>(f) + 1] : src_.size();
-    for (int b = 0; b < bones_; ++b) {
-      const BoneChannels& ch = s_.channels(b);
-      if (ch.count == 0 || lines[b] != Motion::kNoLine || !differs(now, ch)) continue;
+    for (int b : added_) {  // in bone order: both ways visit the bones in order
       take_source(at);
       const std::size_t from = generated.size();
       // A source that ended without a line ending needs one before the added line.
@@ -240,6 +289,9 @@ class AmcPieceMaker {
   AmcValuesAsRead as_read_;
   std::vector<double> was_;  // the frame's values as read
   std::vector<Changed> changed_;
+  std::vector<int> added_;  // bones that get a line of their own in the frame
+  std::vector<KeptBone> kept_bones_;
+  bool kept_only_ = false;  // whether kept_bones_ holds every kept channel
   std::vector<Piece> parts_;
   std::size_t copied_ = 0;  // how far the source has been taken
   int next_frame_ = 0;

@@ -164,6 +164,53 @@ TEST(AmcSource, KeptAndOtherChannelsAreWrittenExactly) {
   for (std::size_t i = 0; i < m.values.size(); ++i) ASSERT_EQ(reread->values[i], m.values[i]) << i;
 }
 
+// A kept bone whose values did not change keeps its text as it was, however it was written
+// ("1.50", "-0.0", "+2"): the writer compares values to the kept values as read and leaves
+// such a line alone; only the lines of the changed bone are rewritten.
+TEST(AmcSource, AKeptBoneThatDidNotChangeKeepsItsOwnText) {
+  auto text = read_file(test::shared_path("mocap/135_06-martialArts.amc"));
+  ASSERT_TRUE(text);
+  // Every upperneck line (a kept bone of the gaze chain) written another way, same values.
+  std::string odd;
+  int rewritten = 0;
+  for (const std::string& line : split_lines(*text)) {
+    if (line.rfind("upperneck ", 0) == 0) {
+      std::vector<std::string> token;
+      std::size_t i = 0;
+      while (i < line.size()) {
+        const std::size_t b = line.find_first_not_of(' ', i);
+        if (b == std::string::npos) break;
+        const std::size_t e = std::min(line.find(' ', b), line.size());
+        token.push_back(line.substr(b, e - b));
+        i = e;
+      }
+      ASSERT_EQ(token.size(), 4u) << line;
+      odd += token[0];
+      for (std::size_t t = 1; t < token.size(); ++t)
+        odd += "  " + (token[t][0] == '-' ? token[t] : "+" + token[t]) +
+               (token[t].find('.') != std::string::npos ? "0" : "");  // the same value
+      odd += "\n";
+      ++rewritten;
+    } else {
+      odd += line + "\n";
+    }
+  }
+  ASSERT_EQ(rewritten, 3261);
+  Clip c = read_clip("135-martialArts.asf", odd);
+  Motion& m = c.motion;
+  const Skeleton& s = c.skeleton;
+  keep_values_as_read_just_read(m, s, gazed_bones(s));
+  const int head = s.find("head");
+  ASSERT_GE(head, 0);
+  for (int f = 0; f < m.frame_count(); ++f) m.frame(f)[s.channels(head).first] += 0.25;
+  const std::string written = format_amc(m, s);
+  EXPECT_EQ(differing_lines(odd, written), m.frame_count());  // the head lines, no other
+  int upperneck_kept = 0;
+  for (const std::string& line : split_lines(written))
+    upperneck_kept += line.rfind("upperneck  +", 0) == 0 || line.rfind("upperneck  -", 0) == 0;
+  EXPECT_EQ(upperneck_kept, 3261);
+}
+
 // Kept after the values changed, the values as read still come from the text.
 TEST(AmcSource, KeepingAfterAChangeIsExact) {
   Clip c = martial_arts();
