@@ -42,10 +42,23 @@ char* put_number(char* p, double v) {
       *p++ = '-';
       n = -n;
     }
-    // The whole part as to_chars writes an integer, then the six decimals two at a time.
-    p = std::to_chars(p, p + 20, n / 1000000).ptr;
+    // The whole part as to_chars writes an integer (below 1000, as angles and positions in
+    // a skeleton's units are, digit by digit), then the six decimals two at a time.
+    const long long whole = n / 1000000;
+    if (whole < 10) {
+      *p++ = static_cast<char>('0' + whole);
+    } else if (whole < 100) {
+      std::memcpy(p, kDigitPairs + 2 * whole, 2);
+      p += 2;
+    } else if (whole < 1000) {
+      *p++ = static_cast<char>('0' + whole / 100);
+      std::memcpy(p, kDigitPairs + 2 * (whole % 100), 2);
+      p += 2;
+    } else {
+      p = std::to_chars(p, p + 20, whole).ptr;
+    }
     *p++ = '.';
-    const auto frac = static_cast<unsigned>(n % 1000000);
+    const auto frac = static_cast<unsigned>(n - whole * 1000000);
     std::memcpy(p, kDigitPairs + 2 * (frac / 10000), 2);
     std::memcpy(p + 2, kDigitPairs + 2 * (frac / 100 % 100), 2);
     std::memcpy(p + 4, kDigitPairs + 2 * (frac % 100), 2);
