@@ -123,11 +123,20 @@ char* put_decimal(char* p, std::uint64_t digits, int exponent) {
       return p + n + exponent;
     }
     if (sci_exp >= 0) {
-      const int whole = sci_exp + 1, fraction = n - whole;
-      const std::uint64_t head = digits / kPow10[fraction];
-      put_digits(p, head, whole);
+      // The usual case (a value with a whole part and decimals): all seventeen digit places
+      // at once, then the whole part and the decimals each moved in one fixed-size copy (the
+      // bytes after the end are scratch, within kShortestDoubleChars).
+      char t[17 + 16];
+      std::memset(t + 17, '0', 16);  // read past the digits by the second copy
+      t[0] = static_cast<char>('0' + digits / 10000000000000000ull);
+      const std::uint64_t low = digits % 10000000000000000ull;
+      put_eight(t + 1, static_cast<std::uint32_t>(low / 100000000));
+      put_eight(t + 9, static_cast<std::uint32_t>(low % 100000000));
+      const char* d = t + 17 - n;
+      const int whole = sci_exp + 1;
+      std::memcpy(p, d, 16);
       p[whole] = '.';
-      put_digits(p + whole + 1, digits - head * kPow10[fraction], fraction);
+      std::memcpy(p + whole + 1, d + whole, 16);
       return p + n + 1;
     }
     p[0] = '0';

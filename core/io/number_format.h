@@ -7,8 +7,9 @@
 
 namespace glance {
 
-// Room format_shortest() may write (the longest double: "-2.2250738585072014e-308").
-inline constexpr int kShortestDoubleChars = 24;
+// Room format_shortest() may write: the longest text is 24 characters
+// ("-2.2250738585072014e-308"), and it may use up to 34 as scratch past the end of a shorter one.
+inline constexpr int kShortestDoubleChars = 40;
 
 // Writes `v` at `p` (kShortestDoubleChars of room) and returns the end. Normal values of
 // magnitude from about 1e-11 to 2^52 (motion data, positions, angles) take the fast path:
