@@ -211,6 +211,42 @@ TEST(AmcSource, AKeptBoneThatDidNotChangeKeepsItsOwnText) {
   EXPECT_EQ(upperneck_kept, 3261);
 }
 
+// A changed line far longer than a bone line usually is (wide separators, a comment-like
+// tail of extra values) is rewritten whole: its separators and extra tokens as they were.
+TEST(AmcSource, AVeryLongChangedLineKeepsItsSeparators) {
+  auto text = read_file(test::shared_path("mocap/135_06-martialArts.amc"));
+  ASSERT_TRUE(text);
+  const std::string wide(700, ' ');
+  std::string odd;
+  bool first = true;
+  for (const std::string& line : split_lines(*text)) {
+    if (first && line.rfind("head ", 0) == 0) {
+      first = false;
+      odd += "head" + wide + line.substr(5) + "\t\t" + wide + "\n";
+    } else {
+      odd += line + "\n";
+    }
+  }
+  ASSERT_FALSE(first);
+  Clip c = read_clip("135-martialArts.asf", odd);
+  const int head = c.skeleton.find("head");
+  ASSERT_GE(head, 0);
+  double* v = c.motion.frame(0) + c.skeleton.channels(head).first;
+  v[0] = 1.0 / 3.0;
+  const std::string written = format_amc(c.motion, c.skeleton);
+  const auto a = split_lines(odd), b = split_lines(written);
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t at = 0;
+  while (at < a.size() && a[at] == b[at]) ++at;
+  ASSERT_LT(at, a.size());
+  // The first value replaced by its shortest text, everything around it as it was.
+  const std::string& was = a[at];
+  const std::size_t value = was.find_first_not_of(' ', 4);
+  const std::size_t value_end = was.find(' ', value);
+  EXPECT_EQ(b[at], was.substr(0, value) + "0.3333333333333333" + was.substr(value_end));
+  for (std::size_t i = at + 1; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
+}
+
 // Kept after the values changed, the values as read still come from the text.
 TEST(AmcSource, KeepingAfterAChangeIsExact) {
   Clip c = martial_arts();
