@@ -234,25 +234,20 @@ char* format_shortest(char* p, double v) {
     // Its general loop, which also tracks whether the dropped digits were all zeros (an
     // exact tie rounds to even; an exact lower bound may be kept).
     unsigned last_removed = 0;
-    while (vp / 10 > vm / 10) {
-      vm_trailing_zeros &= vm % 10 == 0;
+    auto drop_digit = [&] {
       vr_trailing_zeros &= last_removed == 0;
       last_removed = static_cast<unsigned>(vr % 10);
       vr /= 10;
       vp /= 10;
       vm /= 10;
       ++removed;
+    };
+    while (vp / 10 > vm / 10) {
+      vm_trailing_zeros &= vm % 10 == 0;
+      drop_digit();
     }
-    if (vm_trailing_zeros) {
-      while (vm % 10 == 0) {
-        vr_trailing_zeros &= last_removed == 0;
-        last_removed = static_cast<unsigned>(vr % 10);
-        vr /= 10;
-        vp /= 10;
-        vm /= 10;
-        ++removed;
-      }
-    }
+    if (vm_trailing_zeros)
+      while (vm % 10 == 0) drop_digit();
     if (vr_trailing_zeros && last_removed == 5 && vr % 2 == 0) last_removed = 4;  // even
     digits =
         vr + (((vr == vm && (!accept_bounds || !vm_trailing_zeros)) || last_removed >= 5) ? 1 : 0);
