@@ -1,5 +1,6 @@
 #include "core/io/eye_csv_writer.h"
 
+#include "core/io/number_format.h"
 #include "core/util/prefault.h"
 
 #include <algorithm>
@@ -23,11 +24,6 @@ namespace {
 // of a tie, for larger |v| or non-finite v, the exactly rounded std::to_chars is used. Either
 // way the text equals to_chars' own (minus "-0.000000").
 constexpr std::size_t kNumberBytes = 352;  // ',' and the longest fixed text of a double
-// "00" "01" ... "99": the text of each two-digit number.
-constexpr char kDigitPairs[] =
-    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-    "8081828384858687888990919293949596979899";
 char* put_number(char* p, double v) {
   *p++ = ',';
   const double scaled = v * 1e6;

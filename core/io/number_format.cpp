@@ -39,11 +39,6 @@ inline U128 pow5_wide(int i) {
   return i <= 27 ? U128{kPow5.v[i]} : U128{kPow5.v[27]} * kPow5.v[i - 27];
 }
 
-const char kDigitPairs[201] =
-    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-    "8081828384858687888990919293949596979899";
-
 // Digits of v < 10^17 (the shortest digits of a double are at most 17), largest first: most
 // values need 15 to 17.
 int decimal_length(std::uint64_t v) {

@@ -7,6 +7,13 @@
 
 namespace glance {
 
+// "00" "01" ... "99": the text of each two-digit number, for writers that print digits two at
+// a time.
+inline constexpr char kDigitPairs[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 // Room format_shortest() may write: the longest text is 24 characters
 // ("-2.2250738585072014e-308"), and it may use up to 34 as scratch past the end of a shorter one.
 inline constexpr int kShortestDoubleChars = 40;
