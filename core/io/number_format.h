@@ -1,9 +1,10 @@
 #pragma once
 // The shortest text that reads back as exactly a given double: the very bytes that
 // std::to_chars(first, last, value) writes (the shortest digits, the nearest of them to the
-// value, fixed or scientific notation whichever is shorter), several times faster. The writers
-// put every changed AMC value through it: a gaze run rewrites the neck chain's values on every
-// frame, and libstdc++'s to_chars cost more there than the natural model's gaze itself.
+// value, fixed or scientific notation whichever is shorter) in about two thirds of the work
+// (348 instructions a number against libstdc++'s 536). The writers put every changed AMC value
+// through it: a gaze run rewrites the neck chain's values on every frame, and with to_chars the
+// natural model's AMC writer took more instructions than the model's gaze.
 
 namespace glance {
 
