@@ -78,25 +78,6 @@ void put_digits(char* p, std::uint64_t v, int n) {
   if (q > p) *p = static_cast<char>('0' + rest);
 }
 
-constexpr std::uint64_t kPow10[18] = {1ull,
-                                      10ull,
-                                      100ull,
-                                      1000ull,
-                                      10000ull,
-                                      100000ull,
-                                      1000000ull,
-                                      10000000ull,
-                                      100000000ull,
-                                      1000000000ull,
-                                      10000000000ull,
-                                      100000000000ull,
-                                      1000000000000ull,
-                                      10000000000000ull,
-                                      100000000000000ull,
-                                      1000000000000000ull,
-                                      10000000000000000ull,
-                                      100000000000000000ull};
-
 // digits * 10^exponent as to_chars writes it: the shorter of fixed and scientific notation,
 // fixed when both are as long.
 char* put_decimal(char* p, std::uint64_t digits, int exponent) {
