@@ -48,12 +48,10 @@ void rewrite_line(std::string& out, std::string_view line, std::string_view endi
   copy_token();  // bone name
   int v = 0;
   while (p < e) {
-    const char* const space_begin = p;
-    copy_space();
+    copy_space();  // a token always follows its separator: tokens end at spaces
     if (p >= e) break;
     if (v < count && !bit_equal(now[v], was[v])) {
       while (p < e && !is_space(*p)) ++p;  // the old token
-      if (p - space_begin == 0) *o++ = ' ';
       o = format_shortest(o, now[v]);
     } else {
       copy_token();

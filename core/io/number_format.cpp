@@ -185,19 +185,12 @@ char* format_shortest(char* p, double v) {
     // Ryu's common case: drop digits (two at a time while it can) while the bounds still
     // differ above them, then round to nearest.
     bool round_up = false;
-    if (vp / 100 > vm / 100) {
+    while (vp / 100 > vm / 100) {
       round_up = vr % 100 >= 50;
       vr /= 100;
       vp /= 100;
       vm /= 100;
-      removed = 2;
-      while (vp / 100 > vm / 100) {
-        round_up = vr % 100 >= 50;
-        vr /= 100;
-        vp /= 100;
-        vm /= 100;
-        removed += 2;
-      }
+      removed += 2;
     }
     if (vp / 10 > vm / 10) {  // at most one more, or the pairs would have gone on
       round_up = vr % 10 >= 5;
