@@ -15,8 +15,8 @@ constexpr int L = BatchPoser::kLanes;
 // `a` and `out` are different matrices: __restrict lets every lane loop be one vector op.
 template <class Mat>
 inline void mul_const(const Mat& __restrict a, const glm::dmat3& b, Mat& __restrict out) {
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
       const double b0 = b[c][0], b1 = b[c][1], b2 = b[c][2];
       for (int l = 0; l < L; ++l)
         out.m[c * 3 + r][l] =
@@ -38,6 +38,30 @@ inline void right_rotate(Mat& __restrict x, int axis, const double* __restrict s
     }
 }
 
+// x = src * R_axis, `src` another matrix: right_rotate() with the copy before it folded in (the
+// same products, so the same bits).
+template <class Mat>
+inline void right_rotate_from(const Mat& __restrict src, int axis, const double* __restrict s,
+                              const double* __restrict c, Mat& __restrict x) {
+  const int a = axis == 0 ? 1 : axis == 1 ? 2 : 0;
+  const int b = axis == 0 ? 2 : axis == 1 ? 0 : 1;
+  for (int r = 0; r < 3; ++r)
+    for (int l = 0; l < L; ++l) {
+      const double xa = src.m[a * 3 + r][l], xb = src.m[b * 3 + r][l];
+      x.m[a * 3 + r][l] = c[l] * xa + s[l] * xb;
+      x.m[b * 3 + r][l] = c[l] * xb - s[l] * xa;
+      x.m[axis * 3 + r][l] = src.m[axis * 3 + r][l];
+    }
+}
+
+// dst = src, in vector moves: a struct copy of this size becomes `rep movsq`, which costs
+// several times as much here.
+template <class Mat>
+inline void copy_lanes(const Mat& __restrict src, Mat& __restrict dst) {
+  for (int e = 0; e < 9; ++e)
+    for (int l = 0; l < L; ++l) dst.m[e][l] = src.m[e][l];
+}
+
 // A bone's axis frame and rotation on every lane: W = W_parent * (C_parent^-1 * C) (the root:
 // its axis C), then its rotation dofs, the last first; R = W * C^-1 (a child without rotation
 // dofs: its parent's). `parent`, `parent_rotation`: the parent's lanes (null for the root);
@@ -46,26 +70,42 @@ template <class Mat, class Row>
 inline void frame_and_rotation_lanes(const Skeleton& sk, int b, const Mat* parent,
                                      const Mat* parent_rotation, const double* sine,
                                      const double* cosine, Row row, Mat& w, Mat& rot) {
+  const BoneChannels& ch = sk.channels(b);
+  int r = ch.rot_count - 1;
   if (!parent) {
     const glm::dmat3& c = sk.axis(b);
     for (int e = 0; e < 9; ++e)
       for (int l = 0; l < L; ++l) w.m[e][l] = c[e / 3][e % 3];
-  } else if (sk.parent_to_axis_is_identity(b)) {
-    w = *parent;
-  } else {
+  } else if (!sk.parent_to_axis_is_identity(b)) {
     mul_const(*parent, sk.parent_to_axis(b), w);
+  } else if (r >= 0) {
+    const size_t at = static_cast<size_t>(row(ch.rot_channel[r])) * L;
+    right_rotate_from(*parent, ch.rot_axis[r], sine + at, cosine + at, w);
+    --r;
+  } else {
+    copy_lanes(*parent, w);
   }
-  const BoneChannels& ch = sk.channels(b);
-  for (int r = ch.rot_count - 1; r >= 0; --r) {
+  for (; r >= 0; --r) {
     const size_t at = static_cast<size_t>(row(ch.rot_channel[r])) * L;
     right_rotate(w, ch.rot_axis[r], sine + at, cosine + at);
   }
   if (parent && ch.rot_count == 0)
-    rot = *parent_rotation;
+    copy_lanes(*parent_rotation, rot);
   else if (sk.axis_is_identity(b))
-    rot = w;
+    copy_lanes(w, rot);
   else
     mul_const(w, sk.axis_inverse(b), rot);
+}
+
+// end = start + rot * d on every lane (as compute_pose associates it). The __restrict lets
+// each step be one vector op; without it the parent's end is read again after every store.
+template <class Mat, class Vec>
+inline void bone_end(const Vec& __restrict start, const Mat& __restrict rot, const glm::dvec3 d,
+                     Vec& __restrict end) {
+  for (int r = 0; r < 3; ++r)
+    for (int l = 0; l < L; ++l)
+      end.v[r][l] = start.v[r][l] + rot.m[0 * 3 + r][l] * d.x + rot.m[1 * 3 + r][l] * d.y +
+                    rot.m[2 * 3 + r][l] * d.z;
 }
 
 // Lane l of a lane matrix, as a glm matrix.
@@ -77,6 +117,55 @@ inline glm::dmat3 lane_matrix(const Mat& x, int l) {
 }
 
 typedef double Pair __attribute__((vector_size(16)));
+typedef double Quad __attribute__((vector_size(32)));
+
+// Rows 0..n-1 of `rows` (rows[k][lane]) into out[l][0..n-1] for lanes l < `lanes`: exact
+// copies, reordered. Four rows of four lanes at a time are turned by one 4x4 transpose into
+// four 32-byte stores, a quarter of the stores of one element at a time (one vector op per
+// step with AVX2; two SSE2 ones on the baseline kernel).
+inline void lanes_to_rows(const double (*rows)[L], int n, int lanes, double* const* out) {
+  int l = 0;
+  for (; l + 3 < lanes; l += 4) {
+    double* o0 = out[l];
+    double* o1 = out[l + 1];
+    double* o2 = out[l + 2];
+    double* o3 = out[l + 3];
+    int k = 0;
+    for (; k + 3 < n; k += 4) {
+      // Each register holds two lanes of rows k and k + 2 (or k + 1 and k + 3): one in-lane
+      // unpack then gives one pose's four elements, without a shuffle across halves.
+      Pair a0, a2, b0, b2, a1, a3, b1, b3;
+      std::memcpy(&a0, &rows[k][l], sizeof a0);
+      std::memcpy(&a2, &rows[k + 2][l], sizeof a2);
+      std::memcpy(&a1, &rows[k + 1][l], sizeof a1);
+      std::memcpy(&a3, &rows[k + 3][l], sizeof a3);
+      std::memcpy(&b0, &rows[k][l + 2], sizeof b0);
+      std::memcpy(&b2, &rows[k + 2][l + 2], sizeof b2);
+      std::memcpy(&b1, &rows[k + 1][l + 2], sizeof b1);
+      std::memcpy(&b3, &rows[k + 3][l + 2], sizeof b3);
+      const Quad x02 = __builtin_shufflevector(a0, a2, 0, 1, 2, 3);
+      const Quad x13 = __builtin_shufflevector(a1, a3, 0, 1, 2, 3);
+      const Quad z02 = __builtin_shufflevector(b0, b2, 0, 1, 2, 3);
+      const Quad z13 = __builtin_shufflevector(b1, b3, 0, 1, 2, 3);
+      const Quad y0 = __builtin_shufflevector(x02, x13, 0, 4, 2, 6);
+      const Quad y1 = __builtin_shufflevector(x02, x13, 1, 5, 3, 7);
+      const Quad y2 = __builtin_shufflevector(z02, z13, 0, 4, 2, 6);
+      const Quad y3 = __builtin_shufflevector(z02, z13, 1, 5, 3, 7);
+      std::memcpy(o0 + k, &y0, sizeof y0);
+      std::memcpy(o1 + k, &y1, sizeof y1);
+      std::memcpy(o2 + k, &y2, sizeof y2);
+      std::memcpy(o3 + k, &y3, sizeof y3);
+    }
+    for (; k < n; ++k) {
+      o0[k] = rows[k][l];
+      o1[k] = rows[k][l + 1];
+      o2[k] = rows[k][l + 2];
+      o3[k] = rows[k][l + 3];
+    }
+  }
+  for (; l < lanes; ++l)
+    for (int k = 0; k < n; ++k) out[l][k] = rows[k][l];
+}
 
 // Elements 0..n-1 of lanes l and l + 1 of `rows` (rows[e][lane]) into a[0..n-1] and
 // b[0..n-1]: exact copies, just reordered.
@@ -97,6 +186,42 @@ inline void transpose_pair(const double (*rows)[L], int n, int l, double* a, dou
   }
 }
 
+// The inverse: in[l][0..n-1] for every lane into rows[k][l], four by four.
+inline void rows_to_lanes(const double* const* in, int n, double (*rows)[L]) {
+  for (int l = 0; l < L; l += 4) {
+    const double* i0 = in[l];
+    const double* i1 = in[l + 1];
+    const double* i2 = in[l + 2];
+    const double* i3 = in[l + 3];
+    int k = 0;
+    for (; k + 3 < n; k += 4) {
+      Quad x0, x1, x2, x3;
+      std::memcpy(&x0, i0 + k, sizeof x0);
+      std::memcpy(&x1, i1 + k, sizeof x1);
+      std::memcpy(&x2, i2 + k, sizeof x2);
+      std::memcpy(&x3, i3 + k, sizeof x3);
+      const Quad t0 = __builtin_shufflevector(x0, x1, 0, 4, 2, 6);
+      const Quad t1 = __builtin_shufflevector(x0, x1, 1, 5, 3, 7);
+      const Quad t2 = __builtin_shufflevector(x2, x3, 0, 4, 2, 6);
+      const Quad t3 = __builtin_shufflevector(x2, x3, 1, 5, 3, 7);
+      const Quad y0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+      const Quad y1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+      const Quad y2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+      const Quad y3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+      std::memcpy(&rows[k][l], &y0, sizeof y0);
+      std::memcpy(&rows[k + 1][l], &y1, sizeof y1);
+      std::memcpy(&rows[k + 2][l], &y2, sizeof y2);
+      std::memcpy(&rows[k + 3][l], &y3, sizeof y3);
+    }
+    for (; k < n; ++k) {
+      rows[k][l] = i0[k];
+      rows[k][l + 1] = i1[k];
+      rows[k][l + 2] = i2[k];
+      rows[k][l + 3] = i3[k];
+    }
+  }
+}
+
 }  // namespace
 
 BatchPoser::BatchPoser(const Skeleton& skeleton)
@@ -108,7 +233,21 @@ BatchPoser::BatchPoser(const Skeleton& skeleton)
       angle_(static_cast<size_t>(skeleton.channel_count()) * L),
       sine_(angle_.size()),
       cosine_(angle_.size()),
-      level_(simd_level()) {}
+      level_(simd_level()) {
+  // The rotation channels as runs of consecutive channels: only their rows take sines and
+  // cosines (a CMU skeleton: one run, every channel but the root's translation).
+  std::vector<bool> rotation(skeleton.channel_count(), false);
+  for (int b = 0; b < skeleton.bone_count(); ++b)
+    for (int r = 0; r < skeleton.channels(b).rot_count; ++r)
+      rotation[skeleton.channels(b).rot_channel[r]] = true;
+  for (int ch = 0; ch < skeleton.channel_count(); ++ch) {
+    if (!rotation[ch]) continue;
+    if (rotation_rows_.empty() || rotation_rows_.back().second != ch)
+      rotation_rows_.emplace_back(ch, ch + 1);
+    else
+      ++rotation_rows_.back().second;
+  }
+}
 
 void BatchPoser::run(const Motion& motion, int first, int count, Pose* out) {
   for (int done = 0; done < count; done += L) {
@@ -158,11 +297,13 @@ inline void BatchPoser::pose_lanes(const Motion& motion, int first, int lanes, P
   const int cc = sk.channel_count();
   const double scale = motion.angle_scale();
   // Channel values lane by lane; missing lanes repeat the last frame.
-  for (int l = 0; l < L; ++l) {
-    const double* v = motion.frame(first + (l < lanes ? l : lanes - 1));
-    for (int ch = 0; ch < cc; ++ch) angle_[static_cast<size_t>(ch) * L + l] = v[ch];
-  }
-  fast_sincos_batch(angle_.data(), scale, cc * L, sine_.data(), cosine_.data());
+  const double* in[L];
+  for (int l = 0; l < L; ++l) in[l] = motion.frame(first + (l < lanes ? l : lanes - 1));
+  rows_to_lanes(in, cc, reinterpret_cast<double(*)[L]>(angle_.data()));
+  for (const auto& [begin, end] : rotation_rows_)
+    fast_sincos_batch(&angle_[static_cast<size_t>(begin) * L], scale, (end - begin) * L,
+                      &sine_[static_cast<size_t>(begin) * L],
+                      &cosine_[static_cast<size_t>(begin) * L]);
 
   for (int b = 0; b < sk.bone_count(); ++b) {
     const BoneChannels& ch = sk.channels(b);
@@ -182,6 +323,7 @@ inline void BatchPoser::pose_lanes(const Motion& motion, int first, int lanes, P
           end.v[a][l] = ch.trans_channel[a] >= 0
                             ? angle_[static_cast<size_t>(ch.trans_channel[a]) * L + l]
                             : base[a];
+      start_[b] = end;
       continue;
     }
     const bool moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 ||
@@ -207,42 +349,24 @@ inline void BatchPoser::pose_lanes(const Motion& motion, int first, int lanes, P
       }
       continue;
     }
-    const glm::dvec3 d = sk.direction(b) * sk.length(b);
-    for (int r = 0; r < 3; ++r)
-      for (int l = 0; l < L; ++l)
-        end.v[r][l] = end_[p].v[r][l] + rot.m[0 * 3 + r][l] * d.x + rot.m[1 * 3 + r][l] * d.y +
-                      rot.m[2 * 3 + r][l] * d.z;
+    start_[b] = end_[p];
+    bone_end(end_[p], rot, sk.direction(b) * sk.length(b), end);
   }
 
-  // Lanes back to one Pose per frame: two lanes at a time, each pair of neighbouring elements
-  // turned by one 2x2 transpose into a 16-byte store per pose (half the stores of one by one).
-  for (int b = 0; b < sk.bone_count(); ++b) {
-    const int p = sk.parent(b);
-    const BoneChannels& ch = sk.channels(b);
-    const bool moves = ch.length_channel >= 0 || ch.trans_channel[0] >= 0 ||
-                       ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0;
-    const Vec& src = p == kNoParent ? end_[b] : moves ? start_[b] : end_[p];
-    int l = 0;
-    for (; l + 1 < lanes; l += 2) {
-      transpose_pair(rotation_[b].m, 9, l, &out[l].rotation[b][0][0],
-                     &out[l + 1].rotation[b][0][0]);
-      transpose_pair(frame_[b].m, 9, l, &out[l].frame[b][0][0], &out[l + 1].frame[b][0][0]);
-      transpose_pair(end_[b].v, 3, l, &out[l].end[b][0], &out[l + 1].end[b][0]);
-      transpose_pair(src.v, 3, l, &out[l].start[b][0], &out[l + 1].start[b][0]);
-    }
-    for (; l < lanes; ++l) {
-      double* r = &out[l].rotation[b][0][0];
-      double* w = &out[l].frame[b][0][0];
-      for (int e = 0; e < 9; ++e) {
-        r[e] = rotation_[b].m[e][l];
-        w[e] = frame_[b].m[e][l];
-      }
-      for (int a = 0; a < 3; ++a) {
-        out[l].end[b][a] = end_[b].v[a][l];
-        out[l].start[b][a] = src.v[a][l];
-      }
-    }
-  }
+  // Lanes back to one Pose per frame. Mat and Vec hold whole rows of kLanes doubles with no
+  // padding, so each array is one block of rows (bone b's element e at row b * 9 + e); doing
+  // it four bones at a time, while their rows are in the first-level cache, measured no faster.
+  static_assert(sizeof(Mat) == 9 * sizeof(double[L]) && sizeof(Vec) == 3 * sizeof(double[L]));
+  const int n = sk.bone_count();
+  double* o[L];
+  const auto to_poses = [&](const double(*rows)[L], int row_count, auto member) {
+    for (int l = 0; l < lanes; ++l) o[l] = member(out[l]);
+    lanes_to_rows(rows, row_count, lanes, o);
+  };
+  to_poses(frame_[0].m, n * 9, [](Pose& p) { return &p.frame[0][0][0]; });
+  to_poses(rotation_[0].m, n * 9, [](Pose& p) { return &p.rotation[0][0][0]; });
+  to_poses(start_[0].v, n * 3, [](Pose& p) { return &p.start[0][0]; });
+  to_poses(end_[0].v, n * 3, [](Pose& p) { return &p.end[0][0]; });
 }
 
 ChainBatchPoser::ChainBatchPoser(const Skeleton& skeleton, std::vector<int> chain)

@@ -5,6 +5,7 @@
 // than four, README). For whole-clip
 // work (glance-cli fk, precomputing a clip); the viewer's one-frame path is compute_pose().
 
+#include <utility>
 #include <vector>
 
 #include "core/util/simd_level.h"
@@ -48,7 +49,8 @@ class BatchPoser {
   const Skeleton& skeleton_;
   std::vector<Mat> frame_, rotation_;
   std::vector<Vec> end_, start_;  // start_: only for bones with translation or length dofs
-  std::vector<double> angle_, sine_, cosine_;  // [channel * kLanes + lane]
+  std::vector<double> angle_, sine_, cosine_;       // [channel * kLanes + lane]
+  std::vector<std::pair<int, int>> rotation_rows_;  // [begin, end) runs of rotation channels
   SimdLevel level_;
 };
 

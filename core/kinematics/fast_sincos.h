@@ -3,6 +3,7 @@
 // motion files. Several times faster than two libm calls, and inlined into the FK loop.
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/util/portable_math.h"
 
@@ -38,7 +39,15 @@ inline void fast_sincos2(double a, double b, double& sa, double& ca, double& sb,
 // sin and cos of `scale * x[i]` for n values; values outside the fast range are recomputed
 // afterwards (pmath::sincos).
 inline void fast_sincos_batch(const double* x, double scale, int n, double* s, double* c) {
-  for (int i = 0; i < n; ++i) fast_sincos_small(x[i] * scale, s[i], c[i]);
+  // Whether any value is out of range is gathered in the vectorised pass (a lane mask), so
+  // the usual block takes no per-value branch.
+  std::uint64_t out_of_range = 0;
+  for (int i = 0; i < n; ++i) {
+    const double a = x[i] * scale;
+    fast_sincos_small(a, s[i], c[i]);
+    out_of_range |= std::fabs(a) < 1e5 ? 0 : 1;
+  }
+  if (out_of_range == 0) return;
   for (int i = 0; i < n; ++i) {
     double a = x[i] * scale;
     if (!(std::fabs(a) < 1e5)) pmath::sincos(a, s[i], c[i]);
