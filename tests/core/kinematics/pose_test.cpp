@@ -12,6 +12,7 @@
 #include "core/kinematics/batch_pose.h"
 #include "core/kinematics/fast_sincos.h"
 #include "core/kinematics/pose.h"
+#include "core/util/portable_math.h"
 
 namespace glance {
 namespace {
@@ -162,11 +163,13 @@ TEST(FastSincos, MatchesLibmAcrossMotionAngles) {
   }
   EXPECT_LT(worst, 4e-16 * 4000);
   double s[4], c[4];
-  double x[4] = {0.0, 90.0, 1e7, -180.0};
+  double x[4] = {0.0, 90.0, 1e10, -180.0};  // 1e10 degrees: beyond the reduction's range
   fast_sincos_batch(x, M_PI / 180, 4, s, c);
   EXPECT_NEAR(s[1], 1.0, 1e-15);
   EXPECT_NEAR(c[3], -1.0, 1e-15);
-  EXPECT_NEAR(s[2], std::sin(1e7 * M_PI / 180), 1e-15);  // the portable fallback
+  // The portable fallback, which the branch-free core would miss by far this far out.
+  EXPECT_EQ(s[2], pmath::sin(1e10 * (M_PI / 180)));
+  EXPECT_EQ(c[2], pmath::cos(1e10 * (M_PI / 180)));
 }
 
 }  // namespace
