@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace glance::pmath {
 
@@ -81,15 +82,17 @@ constexpr double kAtanEighth[9][2] = {
     {0.7853981633974483, 3.061616997868383e-17},
 };
 
-// atan(a) for a in [0, 1]: atan(a) = atan(c) + atan(t), c = k/8 the nearest eighth and
-// t = (a - c) / (1 + a c), |t| <= 1/16, by the series of atan(t) to t^17.
-// atan(t) - t = -t^3 p(t^2) for |t| <= 1/16: p by Horner to t^17, for a double or a vector of
-// them (atan2_pair), with the same operations in the same order (T{} + c is c exactly).
+// atan(n / d) for 0 <= n <= d, d finite and positive, with d + n finite: atan(n/d) = atan(c) +
+// atan(t), c = k/8 the nearest eighth of n/d and t = (n - c d) / (d + c n), |t| <= 1/16, by the
+// series of atan(t) to t^13. t comes straight from n and d: one division fewer than t = (u - c)
+// / (1 + u c) from u = n/d (and for a ratio above one, from u = 1/a). For k = 0, t is n / d
+// exactly.
+// atan(t) - t = -t^3 p(t^2) for |t| <= 1/16: p by Horner to t^13, for a double or a vector of
+// them (atan2_pair), with the same operations in the same order (T{} + c is c exactly). The
+// first term left out, t^15 / 15, is below 1e-18 of t (0.01 ulp).
 template <class T>
 inline T atan_series(T t2) {
-  T p = T{} + 1.0 / 17.0;
-  p = 1.0 / 15.0 - t2 * p;
-  p = 1.0 / 13.0 - t2 * p;
+  T p = T{} + 1.0 / 13.0;
   p = 1.0 / 11.0 - t2 * p;
   p = 1.0 / 9.0 - t2 * p;
   p = 1.0 / 7.0 - t2 * p;
@@ -97,10 +100,10 @@ inline T atan_series(T t2) {
   return 1.0 / 3.0 - t2 * p;
 }
 
-inline double atan_unit(double a) {
-  const int k = static_cast<int>(a * 8.0 + 0.5);
+inline double atan_ratio(double n, double d) {
+  const int k = static_cast<int>((n / d) * 8.0 + 0.5);
   const double c = k * 0.125;
-  const double t = k == 0 ? a : (a - c) / (1.0 + a * c);
+  const double t = (n - c * d) / (d + c * n);
   const double t2 = t * t;
   const double p = atan_series(t2);
   return kAtanEighth[k][0] + (kAtanEighth[k][1] + (t - t * t2 * p));
@@ -108,8 +111,9 @@ inline double atan_unit(double a) {
 
 // atan(a) for a >= 0 (+inf included).
 inline double atan_positive(double a) {
-  if (a <= 1.0) return atan_unit(a);
-  return (kPio2Hi - atan_unit(1.0 / a)) + kPio2Lo;  // atan(a) = pi/2 - atan(1/a)
+  if (a <= 1.0) return atan_ratio(a, 1.0);
+  if (std::isinf(a)) return kPio2Hi + kPio2Lo;
+  return (kPio2Hi - atan_ratio(1.0, a)) + kPio2Lo;  // atan(a) = pi/2 - atan(1/a)
 }
 
 }  // namespace detail
@@ -159,7 +163,12 @@ inline double atan2(double y, double x) {
     return std::signbit(x) ? std::copysign(kPiHi, y) : std::copysign(0.0, y);
   }
   if (std::isinf(y)) return std::copysign(kPio2Hi, y);
-  double t = atan_positive(std::fabs(y) / std::fabs(x));
+  double n = std::fabs(y), d = std::fabs(x);
+  const bool steep = n > d;  // atan(n/d) = pi/2 - atan(d/n)
+  if (steep) std::swap(n, d);
+  if (d > 0x1p1000) n *= 0x1p-8, d *= 0x1p-8;  // exact, and keeps d + c n finite
+  double t = atan_ratio(n, d);
+  if (steep) t = (kPio2Hi - t) + kPio2Lo;
   if (std::signbit(x)) t = (kPiHi - t) + kPiLo;
   return std::copysign(t, y);
 }
@@ -167,14 +176,14 @@ inline double atan2(double y, double x) {
 // atan2 of two pairs at once, with the bits of two atan2() calls: every lane goes through the
 // same operations in the same order (GCC vector extensions: one SSE2 instruction for both
 // lanes, even on baseline x86-64), so independent angles (a yaw and a pitch, two Euler angles)
-// cost about one. Special inputs (a NaN, an infinity, a zero) take the scalar path. atan_unit's
-// k == 0 case needs no select: (a - 0) / (1 + a * 0) is a exactly.
+// cost about one. Special inputs (a NaN, an infinity, a zero, a value beyond 2^1000) take the
+// scalar path.
 inline void atan2_pair(double y0, double x0, double y1, double x1, double& r0, double& r1) {
   using namespace detail;
   using V = double __attribute__((vector_size(16)));
   using M = long long __attribute__((vector_size(16)));
   const auto ordinary = [](double y, double x) {
-    return std::isfinite(x) && std::isfinite(y) && x != 0.0 && y != 0.0;
+    return std::fabs(x) <= 0x1p1000 && std::fabs(y) <= 0x1p1000 && x != 0.0 && y != 0.0;
   };
   if (!ordinary(y0, x0) || !ordinary(y1, x1)) {
     r0 = atan2(y0, x0);
@@ -183,20 +192,18 @@ inline void atan2_pair(double y0, double x0, double y1, double x1, double& r0, d
   }
   const V y = {y0, y1}, x = {x0, x1};
   const V ay = {std::fabs(y0), std::fabs(y1)}, ax = {std::fabs(x0), std::fabs(x1)};
-  const V a = ay / ax;
-  const M big = a > 1.0;  // atan(a) = pi/2 - atan(1/a)
-  const V one = {1.0, 1.0};
-  const V u = big ? one / a : a;
-  const V k8 = u * 8.0 + 0.5;
+  const M steep = ay > ax;  // atan(n/d) = pi/2 - atan(d/n)
+  const V n = steep ? ax : ay, d = steep ? ay : ax;
+  const V k8 = (n / d) * 8.0 + 0.5;
   const int k[2] = {static_cast<int>(k8[0]), static_cast<int>(k8[1])};
   const V c = {k[0] * 0.125, k[1] * 0.125};
-  const V t = (u - c) / (1.0 + u * c);
+  const V t = (n - c * d) / (d + c * n);
   const V t2 = t * t;
   const V p = atan_series(t2);
   const V hi = {kAtanEighth[k[0]][0], kAtanEighth[k[1]][0]};
   const V lo = {kAtanEighth[k[0]][1], kAtanEighth[k[1]][1]};
   V r = hi + (lo + (t - t * t2 * p));
-  r = big ? (kPio2Hi - r) + kPio2Lo : r;
+  r = steep ? (kPio2Hi - r) + kPio2Lo : r;
   r = x < 0.0 ? (kPiHi - r) + kPiLo : r;
   r = y < 0.0 ? -r : r;  // copysign: r >= 0 here
   r0 = r[0];
