@@ -87,6 +87,12 @@ TEST(PortableMath, Atan2InEveryQuadrantAndAtTheAxes) {
     worst = std::max(worst, ulps(pmath::atan2(y, x), std::atan2(y, x)));
   }
   EXPECT_LE(worst, 3.0);
+  // Near the largest doubles, where d + c n of the reduction would overflow unscaled.
+  const double big = std::numeric_limits<double>::max();
+  for (double y : {big, -big / 3, 0x1p1001, 1e300})
+    for (double x : {big / 2, -big, 0x1p1002, -3e300})
+      EXPECT_LE(ulps(pmath::atan2(y, x), std::atan2(y, x)), 3.0)
+          << "atan2(" << y << ", " << x << ")";
   const double inf = std::numeric_limits<double>::infinity();
   for (double y : {0.0, -0.0, 1.0, -1.0, inf, -inf})
     for (double x : {0.0, -0.0, 1.0, -1.0, inf, -inf}) {
@@ -98,15 +104,16 @@ TEST(PortableMath, Atan2InEveryQuadrantAndAtTheAxes) {
 }
 
 // The paired atan2 is a speed-up only: it must give atan2()'s bits in both lanes, for every
-// magnitude (ratios below and above 1, at the eighths where atan_unit switches, tiny and
+// magnitude (ratios below and above 1, at the eighths where atan_ratio switches, tiny and
 // huge), every sign, and the special inputs that take the scalar path.
 TEST(PortableMath, Atan2PairHasTheBitsOfTwoAtan2Calls) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0), exponent(-30.0, 30.0);
   auto draw = [&] { return mantissa(rng) * std::exp2(std::floor(exponent(rng))); };
   const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
-  std::vector<double> specials = {0.0, -0.0, 1.0, -1.0, inf, -inf, nan, 0.0625, 0.1875, 1e-310};
-  for (int k = 0; k <= 8; ++k) specials.push_back((k - 0.5) / 8.0);  // atan_unit's switch points
+  std::vector<double> specials = {0.0,    -0.0,   1.0,    -1.0,  inf,      -inf,    nan,
+                                  0.0625, 0.1875, 1e-310, 1e308, 0x1p1000, 0x1p1001};
+  for (int k = 0; k <= 8; ++k) specials.push_back((k - 0.5) / 8.0);  // atan_ratio's switch points
   auto same = [](double a, double b) {
     return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
            (std::isnan(a) && std::isnan(b));
