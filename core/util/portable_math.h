@@ -83,17 +83,15 @@ constexpr double kAtanEighth[9][2] = {
 // series of atan(t) to t^13. t comes straight from n and d: one division fewer than t = (u - c)
 // / (1 + u c) from u = n/d (and for a ratio above one, from u = 1/a). For k = 0, t is n / d
 // exactly.
-// atan(t) - t = -t^3 p(t^2) for |t| <= 1/16: p by Horner to t^13, for a double or a vector of
-// them (atan2_pair), with the same operations in the same order (T{} + c is c exactly). The
-// first term left out, t^15 / 15, is below 1e-18 of t (0.01 ulp).
+// atan(t) - t = -t^3 p(t^2) for |t| <= 1/16: p to t^13 by Estrin's scheme (three dependent
+// steps, Horner's five), for a double or a vector of them (atan2_pair), with the same
+// operations in the same order. The first term left out, t^15 / 15, is below 1e-18 of t
+// (0.01 ulp).
 template <class T>
 inline T atan_series(T t2) {
-  T p = T{} + 1.0 / 13.0;
-  p = 1.0 / 11.0 - t2 * p;
-  p = 1.0 / 9.0 - t2 * p;
-  p = 1.0 / 7.0 - t2 * p;
-  p = 1.0 / 5.0 - t2 * p;
-  return 1.0 / 3.0 - t2 * p;
+  const T t4 = t2 * t2;
+  return (1.0 / 3.0 - t2 * (1.0 / 5.0)) +
+         t4 * ((1.0 / 7.0 - t2 * (1.0 / 9.0)) + t4 * (1.0 / 11.0 - t2 * (1.0 / 13.0)));
 }
 
 inline double atan_ratio(double n, double d) {
