@@ -123,45 +123,53 @@ typedef double Quad __attribute__((vector_size(32)));
 // copies, reordered. Four rows of four lanes at a time are turned by one 4x4 transpose into
 // four 32-byte stores, a quarter of the stores of one element at a time (one vector op per
 // step with AVX2; two SSE2 ones on the baseline kernel).
+// One 4x4 block: rows k..k+3 of lanes l..l+3 into o[l..l+3] + k.
+inline void transpose_block(const double (*rows)[L], int k, int l, double* const* o) {
+  // Each register holds two lanes of rows k and k + 2 (or k + 1 and k + 3): one in-lane
+  // unpack then gives one pose's four elements, without a shuffle across halves.
+  Pair a0, a2, b0, b2, a1, a3, b1, b3;
+  std::memcpy(&a0, &rows[k][l], sizeof a0);
+  std::memcpy(&a2, &rows[k + 2][l], sizeof a2);
+  std::memcpy(&a1, &rows[k + 1][l], sizeof a1);
+  std::memcpy(&a3, &rows[k + 3][l], sizeof a3);
+  std::memcpy(&b0, &rows[k][l + 2], sizeof b0);
+  std::memcpy(&b2, &rows[k + 2][l + 2], sizeof b2);
+  std::memcpy(&b1, &rows[k + 1][l + 2], sizeof b1);
+  std::memcpy(&b3, &rows[k + 3][l + 2], sizeof b3);
+  const Quad x02 = __builtin_shufflevector(a0, a2, 0, 1, 2, 3);
+  const Quad x13 = __builtin_shufflevector(a1, a3, 0, 1, 2, 3);
+  const Quad z02 = __builtin_shufflevector(b0, b2, 0, 1, 2, 3);
+  const Quad z13 = __builtin_shufflevector(b1, b3, 0, 1, 2, 3);
+  const Quad y0 = __builtin_shufflevector(x02, x13, 0, 4, 2, 6);
+  const Quad y1 = __builtin_shufflevector(x02, x13, 1, 5, 3, 7);
+  const Quad y2 = __builtin_shufflevector(z02, z13, 0, 4, 2, 6);
+  const Quad y3 = __builtin_shufflevector(z02, z13, 1, 5, 3, 7);
+  std::memcpy(o[l] + k, &y0, sizeof y0);
+  std::memcpy(o[l + 1] + k, &y1, sizeof y1);
+  std::memcpy(o[l + 2] + k, &y2, sizeof y2);
+  std::memcpy(o[l + 3] + k, &y3, sizeof y3);
+}
+
+// Rows 0..n-1 of `rows` (rows[k][lane]) into out[l][0..n-1] for lanes l < `lanes`: exact
+// copies, reordered. Four rows of four lanes at a time are turned by one 4x4 transpose into
+// four 32-byte stores, a quarter of the stores of one element at a time (one vector op per
+// step with AVX2; two SSE2 ones on the baseline kernel); with all eight lanes, each block of
+// rows is read once, whole cache lines.
 inline void lanes_to_rows(const double (*rows)[L], int n, int lanes, double* const* out) {
+  if (lanes == L) {
+    int k = 0;
+    for (; k + 3 < n; k += 4)
+      for (int l = 0; l < L; l += 4) transpose_block(rows, k, l, out);
+    for (; k < n; ++k)
+      for (int l = 0; l < L; ++l) out[l][k] = rows[k][l];
+    return;
+  }
   int l = 0;
   for (; l + 3 < lanes; l += 4) {
-    double* o0 = out[l];
-    double* o1 = out[l + 1];
-    double* o2 = out[l + 2];
-    double* o3 = out[l + 3];
     int k = 0;
-    for (; k + 3 < n; k += 4) {
-      // Each register holds two lanes of rows k and k + 2 (or k + 1 and k + 3): one in-lane
-      // unpack then gives one pose's four elements, without a shuffle across halves.
-      Pair a0, a2, b0, b2, a1, a3, b1, b3;
-      std::memcpy(&a0, &rows[k][l], sizeof a0);
-      std::memcpy(&a2, &rows[k + 2][l], sizeof a2);
-      std::memcpy(&a1, &rows[k + 1][l], sizeof a1);
-      std::memcpy(&a3, &rows[k + 3][l], sizeof a3);
-      std::memcpy(&b0, &rows[k][l + 2], sizeof b0);
-      std::memcpy(&b2, &rows[k + 2][l + 2], sizeof b2);
-      std::memcpy(&b1, &rows[k + 1][l + 2], sizeof b1);
-      std::memcpy(&b3, &rows[k + 3][l + 2], sizeof b3);
-      const Quad x02 = __builtin_shufflevector(a0, a2, 0, 1, 2, 3);
-      const Quad x13 = __builtin_shufflevector(a1, a3, 0, 1, 2, 3);
-      const Quad z02 = __builtin_shufflevector(b0, b2, 0, 1, 2, 3);
-      const Quad z13 = __builtin_shufflevector(b1, b3, 0, 1, 2, 3);
-      const Quad y0 = __builtin_shufflevector(x02, x13, 0, 4, 2, 6);
-      const Quad y1 = __builtin_shufflevector(x02, x13, 1, 5, 3, 7);
-      const Quad y2 = __builtin_shufflevector(z02, z13, 0, 4, 2, 6);
-      const Quad y3 = __builtin_shufflevector(z02, z13, 1, 5, 3, 7);
-      std::memcpy(o0 + k, &y0, sizeof y0);
-      std::memcpy(o1 + k, &y1, sizeof y1);
-      std::memcpy(o2 + k, &y2, sizeof y2);
-      std::memcpy(o3 + k, &y3, sizeof y3);
-    }
-    for (; k < n; ++k) {
-      o0[k] = rows[k][l];
-      o1[k] = rows[k][l + 1];
-      o2[k] = rows[k][l + 2];
-      o3[k] = rows[k][l + 3];
-    }
+    for (; k + 3 < n; k += 4) transpose_block(rows, k, l, out);
+    for (; k < n; ++k)
+      for (int i = 0; i < 4; ++i) out[l + i][k] = rows[k][l + i];
   }
   for (; l < lanes; ++l)
     for (int k = 0; k < n; ++k) out[l][k] = rows[k][l];
