@@ -11,6 +11,7 @@
 
 #include "core/gaze/head_frame.h"
 #include "core/gaze/natural/natural_params.h"
+#include "core/kinematics/batch_pose.h"
 #include "core/kinematics/pose.h"
 #include "core/kinematics/skeleton.h"
 #include "core/motion/motion.h"
@@ -56,6 +57,10 @@ class HeadSignalPass {
   int torso_;
   double fps_, angle_scale_, torso_weight_;
   std::vector<double> kernel_;  // Gaussian taps, centre first (symmetric)
+  // The chain posed eight frames at a time (compute_chain_pose's bits); the torso's and the
+  // head's places in it. pose_ poses a frame when the chain cannot be batched.
+  ChainBatchPoser chain_poser_;
+  int torso_slot_ = -1, head_slot_ = -1;
   Pose pose_;
 };
 
