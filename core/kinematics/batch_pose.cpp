@@ -38,22 +38,6 @@ inline void right_rotate(Mat& __restrict x, int axis, const double* __restrict s
     }
 }
 
-// x = src * R_axis, `src` another matrix: right_rotate() with the copy before it folded in (the
-// same products, so the same bits).
-template <class Mat>
-inline void right_rotate_from(const Mat& __restrict src, int axis, const double* __restrict s,
-                              const double* __restrict c, Mat& __restrict x) {
-  const int a = axis == 0 ? 1 : axis == 1 ? 2 : 0;
-  const int b = axis == 0 ? 2 : axis == 1 ? 0 : 1;
-  for (int r = 0; r < 3; ++r)
-    for (int l = 0; l < L; ++l) {
-      const double xa = src.m[a * 3 + r][l], xb = src.m[b * 3 + r][l];
-      x.m[a * 3 + r][l] = c[l] * xa + s[l] * xb;
-      x.m[b * 3 + r][l] = c[l] * xb - s[l] * xa;
-      x.m[axis * 3 + r][l] = src.m[axis * 3 + r][l];
-    }
-}
-
 // dst = src, in vector moves: a struct copy of this size becomes `rep movsq`, which costs
 // several times as much here.
 template <class Mat>
@@ -71,21 +55,16 @@ inline void frame_and_rotation_lanes(const Skeleton& sk, int b, const Mat* paren
                                      const Mat* parent_rotation, const double* sine,
                                      const double* cosine, Row row, Mat& w, Mat& rot) {
   const BoneChannels& ch = sk.channels(b);
-  int r = ch.rot_count - 1;
   if (!parent) {
     const glm::dmat3& c = sk.axis(b);
     for (int e = 0; e < 9; ++e)
       for (int l = 0; l < L; ++l) w.m[e][l] = c[e / 3][e % 3];
   } else if (!sk.parent_to_axis_is_identity(b)) {
     mul_const(*parent, sk.parent_to_axis(b), w);
-  } else if (r >= 0) {
-    const size_t at = static_cast<size_t>(row(ch.rot_channel[r])) * L;
-    right_rotate_from(*parent, ch.rot_axis[r], sine + at, cosine + at, w);
-    --r;
   } else {
     copy_lanes(*parent, w);
   }
-  for (; r >= 0; --r) {
+  for (int r = ch.rot_count - 1; r >= 0; --r) {
     const size_t at = static_cast<size_t>(row(ch.rot_channel[r])) * L;
     right_rotate(w, ch.rot_axis[r], sine + at, cosine + at);
   }
