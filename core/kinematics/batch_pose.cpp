@@ -98,23 +98,20 @@ inline glm::dmat3 lane_matrix(const Mat& x, int l) {
 typedef double Pair __attribute__((vector_size(16)));
 typedef double Quad __attribute__((vector_size(32)));
 
-// Rows 0..n-1 of `rows` (rows[k][lane]) into out[l][0..n-1] for lanes l < `lanes`: exact
-// copies, reordered. Four rows of four lanes at a time are turned by one 4x4 transpose into
-// four 32-byte stores, a quarter of the stores of one element at a time (one vector op per
-// step with AVX2; two SSE2 ones on the baseline kernel).
-// One 4x4 block: rows k..k+3 of lanes l..l+3 into o[l..l+3] + k.
-inline void transpose_block(const double (*rows)[L], int k, int l, double* const* o) {
-  // Each register holds two lanes of rows k and k + 2 (or k + 1 and k + 3): one in-lane
-  // unpack then gives one pose's four elements, without a shuffle across halves.
-  Pair a0, a2, b0, b2, a1, a3, b1, b3;
-  std::memcpy(&a0, &rows[k][l], sizeof a0);
-  std::memcpy(&a2, &rows[k + 2][l], sizeof a2);
-  std::memcpy(&a1, &rows[k + 1][l], sizeof a1);
-  std::memcpy(&a3, &rows[k + 3][l], sizeof a3);
-  std::memcpy(&b0, &rows[k][l + 2], sizeof b0);
-  std::memcpy(&b2, &rows[k + 2][l + 2], sizeof b2);
-  std::memcpy(&b1, &rows[k + 1][l + 2], sizeof b1);
-  std::memcpy(&b3, &rows[k + 3][l + 2], sizeof b3);
+// A 4x4 transpose: d[j][i] = s[i][j] for four rows s[0..3] of four doubles each. Each register
+// holds two elements of rows 0 and 2 (or 1 and 3): one in-lane unpack then gives a whole
+// output row, without a shuffle across halves.
+inline void transpose4(const double* s0, const double* s1, const double* s2, const double* s3,
+                       double* d0, double* d1, double* d2, double* d3) {
+  Pair a0, a1, a2, a3, b0, b1, b2, b3;
+  std::memcpy(&a0, s0, sizeof a0);
+  std::memcpy(&a2, s2, sizeof a2);
+  std::memcpy(&a1, s1, sizeof a1);
+  std::memcpy(&a3, s3, sizeof a3);
+  std::memcpy(&b0, s0 + 2, sizeof b0);
+  std::memcpy(&b2, s2 + 2, sizeof b2);
+  std::memcpy(&b1, s1 + 2, sizeof b1);
+  std::memcpy(&b3, s3 + 2, sizeof b3);
   const Quad x02 = __builtin_shufflevector(a0, a2, 0, 1, 2, 3);
   const Quad x13 = __builtin_shufflevector(a1, a3, 0, 1, 2, 3);
   const Quad z02 = __builtin_shufflevector(b0, b2, 0, 1, 2, 3);
@@ -123,10 +120,16 @@ inline void transpose_block(const double (*rows)[L], int k, int l, double* const
   const Quad y1 = __builtin_shufflevector(x02, x13, 1, 5, 3, 7);
   const Quad y2 = __builtin_shufflevector(z02, z13, 0, 4, 2, 6);
   const Quad y3 = __builtin_shufflevector(z02, z13, 1, 5, 3, 7);
-  std::memcpy(o[l] + k, &y0, sizeof y0);
-  std::memcpy(o[l + 1] + k, &y1, sizeof y1);
-  std::memcpy(o[l + 2] + k, &y2, sizeof y2);
-  std::memcpy(o[l + 3] + k, &y3, sizeof y3);
+  std::memcpy(d0, &y0, sizeof y0);
+  std::memcpy(d1, &y1, sizeof y1);
+  std::memcpy(d2, &y2, sizeof y2);
+  std::memcpy(d3, &y3, sizeof y3);
+}
+
+// Rows k..k+3 of lanes l..l+3 into o[l..l+3] + k.
+inline void transpose_block(const double (*rows)[L], int k, int l, double* const* o) {
+  transpose4(&rows[k][l], &rows[k + 1][l], &rows[k + 2][l], &rows[k + 3][l], o[l] + k, o[l + 1] + k,
+             o[l + 2] + k, o[l + 3] + k);
 }
 
 // Rows 0..n-1 of `rows` (rows[k][lane]) into out[l][0..n-1] for lanes l < `lanes`: exact
@@ -176,36 +179,12 @@ inline void transpose_pair(const double (*rows)[L], int n, int l, double* a, dou
 // The inverse: in[l][0..n-1] for every lane into rows[k][l], four by four.
 inline void rows_to_lanes(const double* const* in, int n, double (*rows)[L]) {
   for (int l = 0; l < L; l += 4) {
-    const double* i0 = in[l];
-    const double* i1 = in[l + 1];
-    const double* i2 = in[l + 2];
-    const double* i3 = in[l + 3];
     int k = 0;
-    for (; k + 3 < n; k += 4) {
-      Quad x0, x1, x2, x3;
-      std::memcpy(&x0, i0 + k, sizeof x0);
-      std::memcpy(&x1, i1 + k, sizeof x1);
-      std::memcpy(&x2, i2 + k, sizeof x2);
-      std::memcpy(&x3, i3 + k, sizeof x3);
-      const Quad t0 = __builtin_shufflevector(x0, x1, 0, 4, 2, 6);
-      const Quad t1 = __builtin_shufflevector(x0, x1, 1, 5, 3, 7);
-      const Quad t2 = __builtin_shufflevector(x2, x3, 0, 4, 2, 6);
-      const Quad t3 = __builtin_shufflevector(x2, x3, 1, 5, 3, 7);
-      const Quad y0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-      const Quad y1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-      const Quad y2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-      const Quad y3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
-      std::memcpy(&rows[k][l], &y0, sizeof y0);
-      std::memcpy(&rows[k + 1][l], &y1, sizeof y1);
-      std::memcpy(&rows[k + 2][l], &y2, sizeof y2);
-      std::memcpy(&rows[k + 3][l], &y3, sizeof y3);
-    }
-    for (; k < n; ++k) {
-      rows[k][l] = i0[k];
-      rows[k][l + 1] = i1[k];
-      rows[k][l + 2] = i2[k];
-      rows[k][l + 3] = i3[k];
-    }
+    for (; k + 3 < n; k += 4)
+      transpose4(in[l] + k, in[l + 1] + k, in[l + 2] + k, in[l + 3] + k, &rows[k][l],
+                 &rows[k + 1][l], &rows[k + 2][l], &rows[k + 3][l]);
+    for (; k < n; ++k)
+      for (int i = 0; i < 4; ++i) rows[k][l + i] = in[l + i][k];
   }
 }
 
