@@ -157,25 +157,6 @@ inline void lanes_to_rows(const double (*rows)[L], int n, int lanes, double* con
     for (int k = 0; k < n; ++k) out[l][k] = rows[k][l];
 }
 
-// Elements 0..n-1 of lanes l and l + 1 of `rows` (rows[e][lane]) into a[0..n-1] and
-// b[0..n-1]: exact copies, just reordered.
-inline void transpose_pair(const double (*rows)[L], int n, int l, double* a, double* b) {
-  int e = 0;
-  for (; e + 1 < n; e += 2) {
-    Pair x, y;
-    std::memcpy(&x, &rows[e][l], sizeof x);
-    std::memcpy(&y, &rows[e + 1][l], sizeof y);
-    const Pair lo = __builtin_shufflevector(x, y, 0, 2);
-    const Pair hi = __builtin_shufflevector(x, y, 1, 3);
-    std::memcpy(a + e, &lo, sizeof lo);
-    std::memcpy(b + e, &hi, sizeof hi);
-  }
-  for (; e < n; ++e) {
-    a[e] = rows[e][l];
-    b[e] = rows[e][l + 1];
-  }
-}
-
 // The inverse: in[l][0..n-1] for every lane into rows[k][l], four by four.
 inline void rows_to_lanes(const double* const* in, int n, double (*rows)[L]) {
   for (int l = 0; l < L; l += 4) {
@@ -340,10 +321,7 @@ ChainBatchPoser::ChainBatchPoser(const Skeleton& skeleton, std::vector<int> chai
       chain_(std::move(chain)),
       parent_(chain_.size(), -1),
       slot_(skeleton.channel_count(), -1),
-      frame_(chain_.size()),
-      rotation_(chain_.size()),
-      start_(chain_.size()),
-      end_(chain_.size()),
+      bone_(chain_.size()),
       out_(chain_.size() * L),
       level_(simd_level()) {
   const auto read = [&](int channel) {
@@ -442,14 +420,15 @@ inline void ChainBatchPoser::pose_lanes(const Motion& motion, int first, int lan
     const int b = chain_[k];
     const int pk = parent_[k];
     const BoneChannels& ch = sk.channels(b);
-    Mat& w = frame_[k];
-    Mat& rot = rotation_[k];
+    BoneLanes& bone = bone_[k];
+    Mat& w = bone.frame;
+    Mat& rot = bone.rotation;
     frame_and_rotation_lanes(
-        sk, b, pk < 0 ? nullptr : &frame_[pk], pk < 0 ? nullptr : &rotation_[pk], sine_.data(),
-        cosine_.data(), [&](int channel) { return slot_[channel]; }, w, rot);
+        sk, b, pk < 0 ? nullptr : &bone_[pk].frame, pk < 0 ? nullptr : &bone_[pk].rotation,
+        sine_.data(), cosine_.data(), [&](int channel) { return slot_[channel]; }, w, rot);
 
-    Vec& start = start_[k];
-    Vec& end = end_[k];
+    Vec& start = bone.start;
+    Vec& end = bone.end;
     if (pk < 0) {
       const glm::dvec3& base = sk.root_position();
       for (int a = 0; a < 3; ++a)
@@ -462,7 +441,7 @@ inline void ChainBatchPoser::pose_lanes(const Motion& motion, int first, int lan
       const glm::dvec3& d = sk.bone_vector(b);
       for (int r = 0; r < 3; ++r)
         for (int l = 0; l < L; ++l) {
-          const double s = end_[pk].v[r][l];
+          const double s = bone_[pk].end.v[r][l];
           start.v[r][l] = s;
           end.v[r][l] = s + (rot.m[0 * 3 + r][l] * d.x + rot.m[1 * 3 + r][l] * d.y +
                              rot.m[2 * 3 + r][l] * d.z);
@@ -471,8 +450,9 @@ inline void ChainBatchPoser::pose_lanes(const Motion& motion, int first, int lan
     }
     // Translation or length dofs (rare): per lane, exactly as compute_chain_pose.
     for (int l = 0; l < L; ++l) {
-      const glm::dmat3 rp = lane_matrix(rotation_[pk], l), r = lane_matrix(rot, l);
-      glm::dvec3 s(end_[pk].v[0][l], end_[pk].v[1][l], end_[pk].v[2][l]);
+      const glm::dmat3 rp = lane_matrix(bone_[pk].rotation, l), r = lane_matrix(rot, l);
+      const Vec& pe = bone_[pk].end;
+      glm::dvec3 s(pe.v[0][l], pe.v[1][l], pe.v[2][l]);
       double length = sk.length(b);
       if (ch.length_channel >= 0) length += value(ch.length_channel, l);
       if (ch.trans_channel[0] >= 0 || ch.trans_channel[1] >= 0 || ch.trans_channel[2] >= 0) {
@@ -489,29 +469,14 @@ inline void ChainBatchPoser::pose_lanes(const Motion& motion, int first, int lan
     }
   }
 
-  // Lanes back to one BonePose per frame and bone, two lanes at a time (BatchPoser's transpose).
+  // Lanes back to one BonePose per frame and bone: a bone's 24 rows are its BonePose's 24
+  // doubles, so BatchPoser's 4x4 transposes write them whole.
   static_assert(sizeof(BonePose) == 24 * sizeof(double), "BonePose: 9 + 9 + 3 + 3 doubles");
+  static_assert(sizeof(BoneLanes) == 24 * sizeof(double[L]), "BoneLanes: 24 rows, no padding");
+  double* o[L];
   for (int k = 0; k < count; ++k) {
-    int l = 0;
-    for (; l + 1 < lanes; l += 2) {
-      BonePose& a = out_[static_cast<size_t>(l) * count + k];
-      BonePose& c = out_[static_cast<size_t>(l + 1) * count + k];
-      transpose_pair(rotation_[k].m, 9, l, &a.rotation[0][0], &c.rotation[0][0]);
-      transpose_pair(frame_[k].m, 9, l, &a.frame[0][0], &c.frame[0][0]);
-      transpose_pair(start_[k].v, 3, l, &a.start[0], &c.start[0]);
-      transpose_pair(end_[k].v, 3, l, &a.end[0], &c.end[0]);
-    }
-    for (; l < lanes; ++l) {
-      BonePose& a = out_[static_cast<size_t>(l) * count + k];
-      for (int e = 0; e < 9; ++e) {
-        (&a.rotation[0][0])[e] = rotation_[k].m[e][l];
-        (&a.frame[0][0])[e] = frame_[k].m[e][l];
-      }
-      for (int e = 0; e < 3; ++e) {
-        a.start[e] = start_[k].v[e][l];
-        a.end[e] = end_[k].v[e][l];
-      }
-    }
+    for (int l = 0; l < lanes; ++l) o[l] = &out_[static_cast<size_t>(l) * count + k].rotation[0][0];
+    lanes_to_rows(bone_[k].rotation.m, 24, lanes, o);
   }
 }
 

@@ -101,8 +101,13 @@ class ChainBatchPoser {
   std::vector<int> channels_;  // the channels the chain reads, each once: rotations first
   int rotation_rows_ = 0;      // how many of them are rotation channels
   std::vector<int> slot_;      // [channel]: its row in angle_/sine_/cosine_, -1 if unread
-  std::vector<Mat> frame_, rotation_;
-  std::vector<Vec> start_, end_;
+  // A chain bone's lanes in BonePose's order, 24 rows of kLanes doubles: one transpose per
+  // bone writes each frame's BonePose.
+  struct BoneLanes {
+    Mat rotation, frame;
+    Vec start, end;
+  };
+  std::vector<BoneLanes> bone_;
   std::vector<double> angle_, sine_, cosine_;  // [slot * kLanes + lane]
   std::vector<BonePose> out_;                  // [lane * chain size + k]
   SimdLevel level_;
