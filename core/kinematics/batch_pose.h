@@ -48,7 +48,8 @@ class BatchPoser {
 
   const Skeleton& skeleton_;
   std::vector<Mat> frame_, rotation_;
-  std::vector<Vec> end_, start_;  // start_: only for bones with translation or length dofs
+  std::vector<Vec> end_,
+      start_;  // start_: the parent's end but where translation or length moves it
   std::vector<double> angle_, sine_, cosine_;       // [channel * kLanes + lane]
   std::vector<std::pair<int, int>> rotation_rows_;  // [begin, end) runs of rotation channels
   SimdLevel level_;

@@ -80,9 +80,9 @@ constexpr double kAtanEighth[9][2] = {
 
 // atan(n / d) for 0 <= n <= d, d finite and positive, with d + n finite: atan(n/d) = atan(c) +
 // atan(t), c = k/8 the nearest eighth of n/d and t = (n - c d) / (d + c n), |t| <= 1/16, by the
-// series of atan(t) to t^13. t comes straight from n and d: one division fewer than t = (u - c)
-// / (1 + u c) from u = n/d (and for a ratio above one, from u = 1/a). For k = 0, t is n / d
-// exactly.
+// series of atan(t) to t^13. t comes straight from n and d, one division fewer than forming
+// (u - c) / (1 + u c) from u = n/d (two fewer for a ratio above one, which took 1/a too). For
+// k = 0, t is n / d exactly.
 // atan(t) - t = -t^3 p(t^2) for |t| <= 1/16: p to t^13 by Estrin's scheme (three dependent
 // steps, Horner's five), for a double or a vector of them (atan2_pair), with the same
 // operations in the same order. The first term left out, t^15 / 15, is below 1e-18 of t
