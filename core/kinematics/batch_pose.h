@@ -48,8 +48,8 @@ class BatchPoser {
 
   const Skeleton& skeleton_;
   std::vector<Mat> frame_, rotation_;
-  std::vector<Vec> end_,
-      start_;  // start_: the parent's end but where translation or length moves it
+  // start_: the parent's end, except where translation or length dofs move it.
+  std::vector<Vec> end_, start_;
   std::vector<double> angle_, sine_, cosine_;       // [channel * kLanes + lane]
   std::vector<std::pair<int, int>> rotation_rows_;  // [begin, end) runs of rotation channels
   SimdLevel level_;
