@@ -23,7 +23,7 @@ void BM_InferGazeShifts(benchmark::State& state) {
   GazeParams params;
   params.model = GazeModel::natural;
   const HeadFrame head = *build_head_frame(skeleton, params);
-  HeadSignalPass pass(skeleton, head, params.natural, params.fps, motion.angle_scale());
+  HeadSignalPass pass(skeleton, head, params.natural, params.fps);
   HeadSignal signal;
   std::vector<GazeShift> shifts;
   pass.run(motion, signal);  // sizes the buffers once

@@ -67,8 +67,7 @@ void add_inferred_shifts(const Scene& scene, const GazeEvaluator& gaze, int char
   if (!has_inferred || !ch.has_motion || ch.motion.frame_count() == 0) return;
   const GazeParams& params = gaze.params(character);
   HeadSignal signal;
-  HeadSignalPass pass(ch.skeleton, gaze.head(character), params.natural, params.fps,
-                      ch.motion.angle_scale());
+  HeadSignalPass pass(ch.skeleton, gaze.head(character), params.natural, params.fps);
   pass.run(ch.motion, signal);
   std::vector<GazeShift> shifts;
   detect_shifts(signal, params.natural, shifts);

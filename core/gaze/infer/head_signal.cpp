@@ -57,18 +57,17 @@ int find_torso_bone(const Skeleton& skeleton, const HeadFrame& head) {
 }
 
 HeadSignalPass::HeadSignalPass(const Skeleton& skeleton, const HeadFrame& head,
-                               const NaturalParams& params, double fps, double angle_scale)
-    : skeleton_(skeleton),
-      head_(head),
+                               const NaturalParams& params, double fps)
+    : head_(head),
       torso_(find_torso_bone(skeleton, head)),
       fps_(fps),
-      angle_scale_(angle_scale),
       torso_weight_(params.infer_torso_weight),
-      chain_poser_(skeleton, head.chain) {
-  for (std::size_t k = 0; k < head_.chain.size(); ++k) {
-    if (head_.chain[k] == torso_) torso_slot_ = static_cast<int>(k);
-    if (head_.chain[k] == head_.bone) head_slot_ = static_cast<int>(k);
-  }
+      chain_poser_(skeleton, skeleton.chain_to(head.bone)) {
+  // The root-to-head chain ends at the head, and the torso is one of its bones (an ancestor
+  // of the head, or the head itself).
+  const std::vector<int>& chain = chain_poser_.chain();
+  head_slot_ = static_cast<int>(chain.size()) - 1;
+  torso_slot_ = static_cast<int>(std::find(chain.begin(), chain.end(), torso_) - chain.begin());
   const double sigma = params.infer_smoothing * fps;
   const int r = sigma >= 0.25 ? static_cast<int>(std::ceil(3.0 * sigma)) : 0;
   kernel_.resize(r + 1);
@@ -78,7 +77,6 @@ HeadSignalPass::HeadSignalPass(const Skeleton& skeleton, const HeadFrame& head,
     sum += k == 0 ? kernel_[k] : 2.0 * kernel_[k];
   }
   for (double& w : kernel_) w /= sum;
-  pose_.resize(skeleton.bone_count());
 }
 
 void HeadSignalPass::run(const Motion& motion, HeadSignal& out) {
@@ -90,21 +88,12 @@ void HeadSignalPass::run(const Motion& motion, HeadSignal& out) {
     v->resize(n);
   const glm::dvec3 f = head_.forward, u = head_.up, l = head_.left;
   double prev_rel = 0.0, prev_heading = 0.0;
-  const bool batched = chain_poser_.valid() && torso_slot_ >= 0 && head_slot_ >= 0;
   for (int i = 0; i < n; ++i) {
-    const glm::dmat3* rt;
-    const glm::dmat3* rh;
-    if (batched) {
-      const BonePose* chain = chain_poser_.pose_of(motion, i);
-      rt = &chain[torso_slot_].rotation;
-      rh = &chain[head_slot_].rotation;
-    } else {
-      compute_chain_pose(skeleton_, head_.chain, motion.frame(i), angle_scale_, pose_);
-      rt = &pose_.rotation[torso_];
-      rh = &pose_.rotation[head_.bone];
-    }
+    const BonePose* chain = chain_poser_.pose_of(motion, i);
+    const glm::dmat3& rt = chain[torso_slot_].rotation;
+    const glm::dmat3& rh = chain[head_slot_].rotation;
     // The head's forward on the torso, in the rest frame (every bone's rest rotation is I).
-    const glm::dvec3 rel = glm::transpose(*rt) * (*rh * f);
+    const glm::dvec3 rel = glm::transpose(rt) * (rh * f);
     double rel_yaw = pmath::atan2(glm::dot(rel, l), glm::dot(rel, f));
     if (i > 0) rel_yaw = unwrap_near(rel_yaw, prev_rel);
     prev_rel = rel_yaw;
@@ -112,7 +101,7 @@ void HeadSignalPass::run(const Motion& motion, HeadSignal& out) {
     out.raw_pitch[i] = out.raw_carried_pitch[i] =
         pmath::asin(std::clamp(glm::dot(rel, u), -1.0, 1.0));
     if (torso_weight_ != 0.0) {  // the torso's own heading and elevation (skipped at 0)
-      const glm::dvec3 tf = *rt * f;
+      const glm::dvec3 tf = rt * f;
       double heading = pmath::atan2(glm::dot(tf, l), glm::dot(tf, f));
       if (i > 0) heading = unwrap_near(heading, prev_heading);
       prev_heading = heading;

@@ -39,29 +39,28 @@ struct HeadSignal {
 // neck joints, or the head itself for a skeleton of one bone.
 int find_torso_bone(const Skeleton& skeleton, const HeadFrame& head);
 
-// Computes the signal of every frame of one clip. Holds its scratch pose; run() allocates only
-// when a clip has more frames than any before.
+// Computes the signal of every frame of one clip. Holds its scratch (the chain poser's lanes);
+// run() allocates only when a clip has more frames than any before.
 class HeadSignalPass {
  public:
-  // Keeps a reference to `skeleton`; `angle_scale` is the clip's radians per stored angle.
+  // Keeps a reference to `skeleton`; run() takes the clip's radians per stored angle from its
+  // motion.
   HeadSignalPass(const Skeleton& skeleton, const HeadFrame& head, const NaturalParams& params,
-                 double fps, double angle_scale);
+                 double fps);
 
   void run(const Motion& motion, HeadSignal& out);
 
   int torso() const { return torso_; }
 
  private:
-  const Skeleton& skeleton_;
   HeadFrame head_;
   int torso_;
-  double fps_, angle_scale_, torso_weight_;
+  double fps_, torso_weight_;
   std::vector<double> kernel_;  // Gaussian taps, centre first (symmetric)
-  // The chain posed eight frames at a time (compute_chain_pose's bits); the torso's and the
-  // head's places in it. pose_ poses a frame when the chain cannot be batched.
+  // The root-to-head chain posed eight frames at a time (compute_chain_pose's bits); the
+  // torso's and the head's places in it.
   ChainBatchPoser chain_poser_;
-  int torso_slot_ = -1, head_slot_ = -1;
-  Pose pose_;
+  int torso_slot_ = 0, head_slot_ = 0;
 };
 
 }  // namespace glance

@@ -62,7 +62,7 @@ Expected<InferredGaze> infer_gaze(const Skeleton& skeleton, const Motion& motion
   const double fps = params.fps;
 
   InferredGaze g;
-  HeadSignalPass pass(skeleton, *head, np, fps, motion.angle_scale());
+  HeadSignalPass pass(skeleton, *head, np, fps);
   pass.run(motion, g.signal);
   std::vector<GazeShift> shifts;
   detect_shifts(g.signal, np, shifts);
