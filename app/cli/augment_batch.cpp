@@ -160,12 +160,11 @@ int run_augment_batch(const BatchOptions& o) {
       std::error_code ec;
       const std::uintmax_t env =
           c.clip.environment.empty() ? 0 : fs::file_size(c.clip.environment, ec);
-      std::size_t whole = 0, streamed = 0;
-      for (const OutputFile& out : c.outputs) ++(out.format->streamed ? streamed : whole);
+      RunSize run{c.clip.bytes, ec ? 0 : static_cast<std::size_t>(env)};
+      for (const OutputFile& out : c.outputs)
+        run.whole_outputs_per_motion_byte += out.format->heap_per_motion_byte;
       // A batch reads each clip's text into the heap.
-      heap_per_clip =
-          std::max(heap_per_clip,
-                   c.clip.bytes + heap_budget(c.clip.bytes + (ec ? 0 : env), whole, streamed));
+      heap_per_clip = std::max(heap_per_clip, c.clip.bytes + heap_budget(run));
     }
     // Largest clips first, so that the last to finish are short and the jobs end together.
     std::vector<std::size_t> order(clips.size());

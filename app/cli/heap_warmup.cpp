@@ -1,8 +1,10 @@
 #include "heap_warmup.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string_view>
 
 #include <cstdlib>
 
@@ -48,41 +50,56 @@ void warm_heap(const HeapPlan& plan) {
 
 void warm_thread_heap(std::size_t bytes) { map_now(bytes); }
 
-std::size_t heap_budget(std::size_t input_bytes, std::size_t whole_outputs,
-                        std::size_t streamed_outputs) {
-  // A parsed clip (its values, where its lines are, the gazed channels' values as read) and
-  // its gaze track come to about 1.3 times its text, which stays in the page cache (mapped);
-  // an output made whole costs about the inputs' size, one written a stretch at a time (at
-  // most 4096 frames, of which it rewrites a few lines each) at most half of it, and never
-  // over 4 MiB. Pre-mapping more than a run uses would only add to its memory and to the
-  // time the kernel takes to clear it.
-  const std::size_t stretch = std::min<std::size_t>(input_bytes / 2, 4u << 20);
-  const std::size_t budget =
-      input_bytes * 13 / 10 + input_bytes * whole_outputs + streamed_outputs * stretch + (2u << 20);
-  return std::min(budget, std::size_t{512} << 20);
+std::size_t heap_budget(const RunSize& run) {
+  // Measured peaks (glance-cli augment, the heap grown from nothing: 135_06, 131_04 and 07_05,
+  // with and without the five moving objects, thesis and natural, every output format; 135_06
+  // repeated to 15 and 150 MB): a parsed clip (its values, where its lines are, the gazed
+  // channels' values as read), its gaze track and the stretches of the streamed outputs come to
+  // 1.2-1.5 times its text; a parsed environment and the track sampled from it on the clip's
+  // frames to 2.4-3.4 times its text; the inference to 0.7 times the clip's; the libraries' own
+  // buffers and what the arena leaves between blocks to under 1 MiB. Each term is taken at the
+  // top of its range: the budget came out 2-30% above every peak measured (135_06 with its
+  // environment, the AMC and the eye file: 7.1 MB against 5.5-5.7 MB).
+  const double motion = static_cast<double>(run.motion_bytes);
+  const double bytes = 1.5 * motion + 3.5 * static_cast<double>(run.environment_bytes) +
+                       (run.infer_gaze ? 0.8 * motion : 0.0) +
+                       run.whole_outputs_per_motion_byte * motion + double(1u << 20);
+  return static_cast<std::size_t>(std::llround(std::min(bytes, double(std::size_t{512} << 20))));
 }
 
 HeapPlan heap_plan(int argc, char** argv) {
   // A batch's threads warm their own arenas for the clips they get (warm_thread_heap()).
   for (int i = 2; i < argc; ++i)
     if (std::strcmp(argv[i], "--batch") == 0 || std::strncmp(argv[i], "--batch=", 8) == 0)
-      return {heap_budget(0, 0, 0), false};
-  std::size_t total = 0, whole = 0, streamed = 0;
+      return {heap_budget({}), false};
+  RunSize run;
   for (int i = 2; i < argc; ++i) {
-    // An output file's old size says nothing about the run; each output costs its text.
-    if (std::strncmp(argv[i], "--out-", 6) == 0 && std::strcmp(argv[i], "--out-dir") != 0) {
-      const OutputFormat* format = nullptr;
+    const std::string_view arg = argv[i];
+    const std::size_t eq = arg.find('=');
+    const std::string_view name = arg.starts_with("--") ? arg.substr(2, eq - 2) : "";
+    // The flag's value: after its '=', else the next word.
+    const char* value = eq != std::string_view::npos ? argv[i] + eq + 1 : nullptr;
+    if (name.starts_with("out-") && name != "out-dir") {
+      // An output file's old size says nothing about the run; a format made whole costs its
+      // share of the clip's text.
       for (const OutputFormat& f : output_formats())
-        if (f.flag && std::strcmp(argv[i] + 2, f.flag) == 0) format = &f;
-      ++(format && format->streamed ? streamed : whole);
-      ++i;
+        if (f.flag && name == f.flag) run.whole_outputs_per_motion_byte += f.heap_per_motion_byte;
+      if (!value) ++i;
       continue;
     }
+    if (name == "infer-gaze") run.infer_gaze = true;
+    const bool environment = name == "env";
+    if (environment && !value) {
+      if (++i >= argc) break;
+      value = argv[i];
+    }
     struct stat st {};
-    if (stat(argv[i], &st) == 0 && S_ISREG(st.st_mode))
-      total += static_cast<std::size_t>(st.st_size);
+    const char* path = value ? value : argv[i];
+    if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
+      (environment ? run.environment_bytes : run.motion_bytes) +=
+          static_cast<std::size_t>(st.st_size);
   }
-  return {heap_budget(total, whole, streamed), true};
+  return {heap_budget(run), true};
 }
 
 }  // namespace glance::cli

@@ -18,16 +18,23 @@ struct HeapPlan {
 // the next allocations and pre-maps `plan.bytes` of it. Best effort: on failure the process
 // simply takes its page faults.
 void warm_heap(const HeapPlan& plan);
-// The plan for a command: heap_budget() of the existing files named in argv and of its
-// outputs. A folder of clips (augment --batch) runs clips on several threads at once, each
-// reusing the memory of its previous clip: there every thread gets its own arena, so that they
-// never wait for each other's allocations, and warms it with warm_thread_heap().
+// What a run reads and writes, as far as its heap goes.
+struct RunSize {
+  std::size_t motion_bytes = 0;       // the clip's text, AMC and ASF (mapped, parsed into the heap)
+  std::size_t environment_bytes = 0;  // the environment's text
+  // Over the outputs made whole: OutputFormat::heap_per_motion_byte, summed.
+  double whole_outputs_per_motion_byte = 0.0;
+  bool infer_gaze = false;  // the inference's signals and shifts
+};
+// The plan for a command: heap_budget() of the existing files named in argv (the --env file's
+// as the environment, the others' as the clip) and of its outputs. A folder of clips (augment
+// --batch) runs clips on several threads at once, each reusing the memory of its previous clip:
+// there every thread gets its own arena, so that they never wait for each other's allocations,
+// and warms it with warm_thread_heap().
 HeapPlan heap_plan(int argc, char** argv);
-// About the heap a run uses on `input_bytes` of input files (mapped, not read into the heap),
-// writing `whole_outputs` files made whole and `streamed_outputs` written a stretch at a time
-// (OutputFormat::streamed); at most 512 MiB.
-std::size_t heap_budget(std::size_t input_bytes, std::size_t whole_outputs,
-                        std::size_t streamed_outputs);
+// About the heap a run of that size uses at its peak, a little more rather than less (a page
+// short costs a fault, one too many only its clearing); at most 512 MiB.
+std::size_t heap_budget(const RunSize& run);
 // Makes `bytes` of the calling thread's own arena ready for use, backed by huge pages where
 // the kernel has them (after warm_heap(), which keeps freed memory for the next allocations):
 // for a thread about to work through clips that each need up to that much.

@@ -72,6 +72,10 @@ struct OutputFormat {
   // Whether its content is made a stretch at a time while it is written (FileContent::more),
   // so that its text is never all in memory.
   bool streamed = false;
+  // For a format made whole: the heap its writer holds at its peak, per byte of the clip's text
+  // (AMC and ASF), as measured on 135_06, 131_04 and 07_05 (glance-cli sizes the heap it
+  // pre-maps by it). A streamed format's stretches need no more than a run's fixed part.
+  double heap_per_motion_byte = 0.0;
 };
 
 // Every output format, in --help and menu order.

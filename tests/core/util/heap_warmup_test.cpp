@@ -2,8 +2,11 @@
 // is already mapped, so that writing them takes no page faults (each costs microseconds on a
 // VM). Each check runs in a child process, as warm_heap() changes malloc for the whole process.
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -12,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "app/cli/heap_warmup.h"
+#include "core/output/output_formats.h"
 
 namespace glance::cli {
 namespace {
@@ -75,14 +79,73 @@ TEST(HeapWarmup, AnEmptyPlanLeavesTheHeapAlone) {
 
 TEST(HeapWarmup, TheBudgetIsWhatARunUses) {
   const std::size_t mib = std::size_t{1} << 20;
-  // 135_06 and its environment (3.1 MB) with the AMC and the eye file, both streamed: 1.3x the
-  // inputs, half of them per streamed output, 2 MiB (augment's heap peaks at 5.5 MB there).
-  EXPECT_EQ(heap_budget(3100000, 0, 2), 3100000 * 13 / 10 + 2 * 1550000 + 2 * mib);
-  // A file made whole costs the inputs' size again.
-  EXPECT_EQ(heap_budget(3100000, 1, 0), 3100000 * 13 / 10 + 3100000 + 2 * mib);
-  // A streamed output holds at most 4 MiB however long the clip; the whole at most 512 MiB.
-  EXPECT_EQ(heap_budget(100 * mib, 0, 1), 130 * mib + 4 * mib + 2 * mib);
-  EXPECT_EQ(heap_budget(1000 * mib, 2, 2), 512 * mib);
+  // 135_06 (2.5 MB with its ASF) and the five moving objects (0.65 MB) with the AMC and the eye
+  // file, both streamed: 1.5 times the clip, 3.5 times the environment, 1 MiB (augment's heap
+  // peaks at 5.5-5.7 MB there).
+  EXPECT_EQ(heap_budget({2500000, 650000}), 3750000 + 2275000 + mib);
+  // Formats made whole add their share of the clip's text (BVH 2.1, glTF 1.2: 10.7 MB and
+  // 7.9 MB at the peak with the five objects), the inference 0.8 of it.
+  EXPECT_EQ(heap_budget({2500000, 650000, 2.1 + 1.2}), 3750000 + 2275000 + 8250000 + mib);
+  EXPECT_EQ(heap_budget({2500000, 0, 0.0, true}), 3750000 + 2000000 + mib);
+  // A run with no files, and the most: 512 MiB.
+  EXPECT_EQ(heap_budget({}), mib);
+  EXPECT_EQ(heap_budget({1000 * mib, 0, 3.3}), 512 * mib);
+  // The formats' own shares.
+  EXPECT_EQ(find_output_format("bvh")->heap_per_motion_byte, 2.1);
+  EXPECT_EQ(find_output_format("gltf")->heap_per_motion_byte, 1.2);
+  EXPECT_EQ(find_output_format("amc")->heap_per_motion_byte, 0.0);  // streamed
+}
+
+// A file of `bytes` bytes at `path`.
+void make_file(const std::string& path, std::size_t bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr) << path;
+  const std::string text(bytes, 'x');
+  std::fwrite(text.data(), 1, bytes, f);
+  std::fclose(f);
+}
+
+TEST(HeapWarmup, ThePlanSizesTheFilesOfTheCommandLine) {
+  char dir_template[] = "/tmp/glance-heap-plan-XXXXXX";
+  const char* dir = mkdtemp(dir_template);
+  ASSERT_NE(dir, nullptr);
+  const std::string d = dir;
+  make_file(d + "/a.asf", 20000);
+  make_file(d + "/a.amc", 980000);
+  make_file(d + "/a.environment", 200000);
+  make_file(d + "/old.bvh", 5000000);  // an output's old size counts for nothing
+  const std::string asf = d + "/a.asf", amc = d + "/a.amc", env = d + "/a.environment";
+  const std::string bvh = d + "/old.bvh", glb = "--out-gltf=" + d + "/new.glb";
+  const std::size_t mib = std::size_t{1} << 20;
+  {
+    // The environment by the flag (not its name), a value after '=', an output's after a space.
+    const std::string env_eq = "--env=" + env;
+    std::vector<const char*> argv = {"glance-cli", "augment",   "--asf",        asf.c_str(),
+                                     "--amc",      amc.c_str(), env_eq.c_str(), "--model",
+                                     "natural",    "--out-bvh", bvh.c_str(),    glb.c_str()};
+    const HeapPlan plan = heap_plan(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
+    EXPECT_TRUE(plan.one_arena);
+    EXPECT_EQ(plan.bytes, heap_budget({1000000, 200000, 2.1 + 1.2}));
+    EXPECT_EQ(plan.bytes, std::size_t(1500000 + 700000 + 3300000) + mib);
+  }
+  {
+    // The same environment file named by --asf would count as the clip; with --infer-gaze.
+    std::vector<const char*> argv = {"glance-cli",   "augment",    "--asf",    asf.c_str(),
+                                     "--amc",        amc.c_str(),  "--env",    env.c_str(),
+                                     "--infer-gaze", "--out-eyes", bvh.c_str()};
+    const HeapPlan plan = heap_plan(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
+    EXPECT_EQ(plan.bytes, heap_budget({1000000, 200000, 0.0, true}));
+  }
+  {
+    // A batch warms each thread's arena itself.
+    std::vector<const char*> argv = {"glance-cli", "augment", "--batch", d.c_str()};
+    const HeapPlan plan = heap_plan(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
+    EXPECT_FALSE(plan.one_arena);
+    EXPECT_EQ(plan.bytes, mib);
+  }
+  for (const char* f : {"/a.asf", "/a.amc", "/a.environment", "/old.bvh"})
+    std::remove((d + f).c_str());
+  rmdir(dir);
 }
 
 }  // namespace
