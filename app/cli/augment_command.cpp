@@ -24,6 +24,7 @@
 #include "core/output/output_files.h"
 #include "core/output/output_formats.h"
 #include "core/scene/figure_size.h"
+#include "core/util/parallel_for.h"
 #include "gaze_flags.h"
 #include "inference_flags.h"
 #include "scene_args.h"
@@ -277,8 +278,7 @@ int run_augment(int argc, char** argv) {
     return usage_error("--metres-per-unit must be > 0");
   if (batch) {
     long jobs = 0;
-    if (!args.integer("jobs", std::max(1u, std::thread::hardware_concurrency()), jobs))
-      return usage_error(args.error());
+    if (!args.integer("jobs", machine_cores(), jobs)) return usage_error(args.error());
     if (jobs < 1 || jobs > 1024) return usage_error("--jobs must be from 1 to 1024");
     return run_augment_batch({*args.get("batch"), *args.get("out-dir"), args.get_or("env-dir", ""),
                               batch_formats(args), p, metres_per_unit,

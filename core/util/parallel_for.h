@@ -35,11 +35,18 @@ class ParallelForCap {
   std::size_t saved_;
 };
 
+// The machine's cores, counted once: glibc reads them from /sys at every
+// hardware_concurrency() call (an open, a read and a close), and a run asks at every
+// parallel_for().
+inline unsigned machine_cores() {
+  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return cores;
+}
+
 // The threads a parallel_for() called here with `max_threads` would use at most: the
 // machine's cores, or `max_threads` (> 0), within this thread's cap.
 inline std::size_t parallel_for_threads(std::size_t max_threads = 0) {
-  std::size_t threads =
-      max_threads > 0 ? max_threads : std::max(1u, std::thread::hardware_concurrency());
+  std::size_t threads = max_threads > 0 ? max_threads : machine_cores();
   if (parallel_for_cap() > 0) threads = std::min(threads, parallel_for_cap());
   return threads;
 }

@@ -50,6 +50,13 @@ TEST(ParallelFor, EveryIndexOnceOnAtMostTheThreadsAskedFor) {
   EXPECT_LE(threads_used(16).size(), std::max<std::size_t>(1, std::thread::hardware_concurrency()));
 }
 
+TEST(ParallelFor, UsesTheMachinesCoresCountedOnce) {
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  EXPECT_EQ(machine_cores(), cores);
+  EXPECT_EQ(parallel_for_threads(), cores);
+  EXPECT_EQ(parallel_for_threads(3), 3u);
+}
+
 TEST(ParallelFor, AThreadsCapKeepsItsCallsOnItAndIsRestored) {
   EXPECT_EQ(parallel_for_cap(), 0u);
   {
