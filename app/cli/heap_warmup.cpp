@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <string_view>
 
 #include <cstdlib>
@@ -13,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/io/scene_reader.h"
 #include "core/output/output_formats.h"
 #include "core/util/prefault.h"
 
@@ -33,6 +37,26 @@ void map_now(std::size_t bytes) {
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
   prefault(block, bytes);
   std::free(block);
+}
+
+// The size of the file at `path`, 0 when it is not a regular file.
+std::size_t file_bytes(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size)
+                                                             : 0;
+}
+
+// A scene file's characters' clips and its environment (nothing when it cannot be read: the
+// command itself reports why).
+void add_scene(const std::string& path, RunSize& run) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto scene = parse_scene(text, path);
+  if (!scene) return;
+  for (const SceneCharacterLine& c : scene->characters)
+    run.scene_motion_bytes += file_bytes(c.asf_path) + file_bytes(c.amc_path);
+  if (!scene->environment_path.empty())
+    run.environment_bytes += file_bytes(scene->environment_path);
 }
 
 }  // namespace
@@ -59,11 +83,14 @@ std::size_t heap_budget(const RunSize& run) {
   // frames to 2.4-3.4 times its text; the inference to 0.7 times the clip's; the libraries' own
   // buffers and what the arena leaves between blocks to under 1 MiB. Each term is taken at the
   // top of its range: the budget came out 2-30% above every peak measured (135_06 with its
-  // environment, the AMC and the eye file: 7.1 MB against 5.5-5.7 MB).
+  // environment, the AMC and the eye file: 7.1 MB against 5.5-5.7 MB). A scene's character
+  // came to 12.7-13.5 times its clip's text (the demo's street of 16 characters and its five
+  // by the rolling spheres, every format in the folder, each character seeing the others).
   const double motion = static_cast<double>(run.motion_bytes);
   const double bytes = 1.5 * motion + 3.5 * static_cast<double>(run.environment_bytes) +
                        (run.infer_gaze ? 0.8 * motion : 0.0) +
-                       run.whole_outputs_per_motion_byte * motion + double(1u << 20);
+                       run.whole_outputs_per_motion_byte * motion +
+                       14.0 * static_cast<double>(run.scene_motion_bytes) + double(1u << 20);
   return static_cast<std::size_t>(std::llround(std::min(bytes, double(std::size_t{512} << 20))));
 }
 
@@ -92,6 +119,11 @@ HeapPlan heap_plan(int argc, char** argv) {
     if (environment && !value) {
       if (++i >= argc) break;
       value = argv[i];
+    }
+    if (name == "scene") {
+      if (!value && ++i < argc) value = argv[i];
+      if (value) add_scene(value, run);
+      continue;
     }
     struct stat st {};
     const char* path = value ? value : argv[i];

@@ -25,9 +25,13 @@ struct RunSize {
   // Over the outputs made whole: OutputFormat::heap_per_motion_byte, summed.
   double whole_outputs_per_motion_byte = 0.0;
   bool infer_gaze = false;  // the inference's signals and shifts
+  // A scene's (--scene) characters' clips, AMC and ASF counted once per character: each is
+  // gazed with the others as targets and written in every format of its output folder.
+  std::size_t scene_motion_bytes = 0;
 };
 // The plan for a command: heap_budget() of the existing files named in argv (the --env file's
-// as the environment, the others' as the clip) and of its outputs. A folder of clips (augment
+// as the environment, a --scene file's characters' clips and environment, the others' as the
+// clip) and of its outputs. A folder of clips (augment
 // --batch) runs clips on several threads at once, each reusing the memory of its previous clip:
 // there every thread gets its own arena, so that they never wait for each other's allocations,
 // and warms it with warm_thread_heap().

@@ -90,6 +90,11 @@ TEST(HeapWarmup, TheBudgetIsWhatARunUses) {
   // A run with no files, and the most: 512 MiB.
   EXPECT_EQ(heap_budget({}), mib);
   EXPECT_EQ(heap_budget({1000 * mib, 0, 3.3}), 512 * mib);
+  // A scene's five characters of the rolling spheres (1.57 MB of clips): 14 times, 23 MB
+  // (its heap peaks at 18.6-19.9 MB).
+  RunSize scene;
+  scene.scene_motion_bytes = 1570000;
+  EXPECT_EQ(heap_budget(scene), 14 * 1570000 + mib);
   // The formats' own shares.
   EXPECT_EQ(find_output_format("bvh")->heap_per_motion_byte, 2.1);
   EXPECT_EQ(find_output_format("gltf")->heap_per_motion_byte, 1.2);
@@ -135,6 +140,28 @@ TEST(HeapWarmup, ThePlanSizesTheFilesOfTheCommandLine) {
                                      "--infer-gaze", "--out-eyes", bvh.c_str()};
     const HeapPlan plan = heap_plan(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
     EXPECT_EQ(plan.bytes, heap_budget({1000000, 200000, 0.0, true}));
+  }
+  {
+    // A scene: its characters' clips (the ASF once per character, as each is parsed on its
+    // own) at 14 times their text, its environment as an environment; the scene file itself
+    // and a missing clip count for nothing.
+    const std::string scene = d + "/s.scene";
+    std::FILE* f = std::fopen(scene.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(
+        "character one a.asf a.amc 0 0 0 0\ncharacter two a.asf missing.amc 0 0 0 0\n"
+        "environment a.environment\n",
+        f);
+    std::fclose(f);
+    std::vector<const char*> argv = {"glance-cli",  "augment",   "--scene",
+                                     scene.c_str(), "--out-dir", d.c_str()};
+    const HeapPlan plan = heap_plan(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
+    RunSize run;
+    run.environment_bytes = 200000;
+    run.scene_motion_bytes = 20000 + 980000 + 20000;
+    EXPECT_EQ(plan.bytes, heap_budget(run));
+    EXPECT_EQ(plan.bytes, std::size_t(14 * 1020000 + 700000) + mib);
+    std::remove(scene.c_str());
   }
   {
     // A batch warms each thread's arena itself.
