@@ -31,10 +31,10 @@ struct RunSize {
 };
 // The plan for a command: heap_budget() of the existing files named in argv (the --env file's
 // as the environment, a --scene file's characters' clips and environment, the others' as the
-// clip) and of its outputs. A folder of clips (augment
-// --batch) runs clips on several threads at once, each reusing the memory of its previous clip:
-// there every thread gets its own arena, so that they never wait for each other's allocations,
-// and warms it with warm_thread_heap().
+// clip) and of its outputs. A folder of clips (augment --batch) runs clips on several threads
+// at once, each reusing the memory of its previous clip: there every thread gets its own
+// arena, so that they never wait for each other's allocations, and warms it with
+// warm_thread_heap().
 HeapPlan heap_plan(int argc, char** argv);
 // About the heap a run of that size uses at its peak, a little more rather than less (a page
 // short costs a fault, one too many only its clearing); at most 512 MiB.

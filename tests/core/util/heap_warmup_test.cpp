@@ -134,7 +134,7 @@ TEST(HeapWarmup, ThePlanSizesTheFilesOfTheCommandLine) {
     EXPECT_EQ(plan.bytes, std::size_t(1500000 + 700000 + 3300000) + mib);
   }
   {
-    // The same environment file named by --asf would count as the clip; with --infer-gaze.
+    // The environment after a space, and the inference.
     std::vector<const char*> argv = {"glance-cli",   "augment",    "--asf",    asf.c_str(),
                                      "--amc",        amc.c_str(),  "--env",    env.c_str(),
                                      "--infer-gaze", "--out-eyes", bvh.c_str()};
