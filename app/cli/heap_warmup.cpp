@@ -125,11 +125,7 @@ HeapPlan heap_plan(int argc, char** argv) {
       if (value) add_scene(value, run);
       continue;
     }
-    struct stat st {};
-    const char* path = value ? value : argv[i];
-    if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
-      (environment ? run.environment_bytes : run.motion_bytes) +=
-          static_cast<std::size_t>(st.st_size);
+    (environment ? run.environment_bytes : run.motion_bytes) += file_bytes(value ? value : argv[i]);
   }
   return {heap_budget(run), true};
 }
